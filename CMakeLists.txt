@@ -21,6 +21,13 @@ find_package(Catch2 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_library(SEGYIO_LIB segyio REQUIRED)
 find_path(SEGYIO_INCLUDE segyio/segy.h REQUIRED)
+# Gmsh (Debian libgmsh-dev) meshes the sections for the modified-DEM engine; no CMake package.
+find_library(GMSH_LIB gmsh REQUIRED)
+find_path(GMSH_INCLUDE gmsh.h REQUIRED)
+# CHOLMOD (Debian libsuitesparse-dev) is the sparse Cholesky of the FEM reference, through
+# Eigen's CholmodSupport. Without it the FEM falls back to Eigen's SimplicialLDLT (slower).
+find_path(CHOLMOD_INCLUDE cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIB cholmod)
 
 # One library per module; sources are globbed so a new file pair needs no edit here.
 function(fourd_module name)
@@ -33,7 +40,13 @@ endfunction()
 fourd_module(core)
 target_include_directories(fourd_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fourd_core PUBLIC ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
-fourd_module(geomech fourd_core GSL::gsl)
+fourd_module(geomech fourd_core GSL::gsl ${GMSH_LIB})
+target_include_directories(fourd_geomech SYSTEM PUBLIC ${GMSH_INCLUDE})
+if(CHOLMOD_INCLUDE AND CHOLMOD_LIB)
+  target_include_directories(fourd_geomech SYSTEM PUBLIC ${CHOLMOD_INCLUDE})
+  target_link_libraries(fourd_geomech PUBLIC ${CHOLMOD_LIB})
+  target_compile_definitions(fourd_geomech PUBLIC FOURD_HAVE_CHOLMOD=1)
+endif()
 fourd_module(rockphys fourd_core)
 fourd_module(seismic fourd_core)
 target_include_directories(fourd_seismic SYSTEM PUBLIC ${SEGYIO_INCLUDE})

@@ -64,10 +64,15 @@ MaterialMap map_materials(const scene::Scene& s, const Grid2D& grid) {
   m.grid = grid;
   m.material.assign(grid.size(), nullptr);
   m.reservoir.assign(grid.size(), 0);
-  const scene::Material* reservoir = &s.materials.at(s.reservoir.material);
   // The geomech engine's inside test (the boundary counts as inside), so the reservoir cells
-  // of the seismic grid and the reservoir nodes of the geomech state agree.
-  const geomech::Polygon reservoir_polygon = to_polygon(s.reservoir.polygon);
+  // of the seismic grid and the reservoir nodes of the geomech state agree. Later
+  // compartments override earlier ones, as in the engines.
+  std::vector<geomech::Polygon> reservoir_polygons;
+  std::vector<const scene::Material*> reservoir_materials;
+  for (const auto& r : s.reservoirs) {
+    reservoir_polygons.push_back(to_polygon(r.polygon));
+    reservoir_materials.push_back(&s.materials.at(r.material));
+  }
   std::vector<geomech::Polygon> unit_polygons;
   for (const auto& u : s.units) unit_polygons.push_back(to_polygon(u.polygon));
 #pragma omp parallel for
@@ -83,10 +88,11 @@ MaterialMap map_materials(const scene::Scene& s, const Grid2D& grid) {
       for (std::size_t u = 0; u < s.units.size(); ++u)
         if (unit_polygons[u].contains(x, z)) mat = &s.materials.at(s.units[u].material);
       const std::size_t n = grid.index(k, i);
-      if (reservoir_polygon.contains(x, z)) {
-        mat = reservoir;
-        m.reservoir[n] = 1;
-      }
+      for (std::size_t r = 0; r < reservoir_polygons.size(); ++r)
+        if (reservoir_polygons[r].contains(x, z)) {
+          mat = reservoir_materials[r];
+          m.reservoir[n] = 1;
+        }
       m.material[n] = mat;
     }
   }

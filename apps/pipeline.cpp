@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 
 #include "apps/model_builder.h"
@@ -17,8 +18,8 @@
 #include "core/hash.h"
 #include "core/interp.h"
 #include "core/progress.h"
-#include "geomech/geertsma.h"
-#include "geomech/geertsma_driver.h"
+#include "geomech/engine.h"
+#include "geomech/vtu.h"
 #include "rockphys/velocity_builder.h"
 #include "seismic/exploding_reflector.h"
 #include "seismic/segy.h"
@@ -38,7 +39,6 @@ struct Context {
   bool verbose;
   RunResult result;
   std::optional<geomech::GeomechState> geo;
-  std::vector<Profile> compaction, top_uz;  // per step
   std::optional<std::vector<rockphys::ElasticModel>> models;
   std::optional<std::vector<Section>> sections;
   std::optional<std::vector<Field>> timeshift, timeshift_true;  // index k-1 for step k
@@ -93,52 +93,114 @@ std::function<void(long, long)> progress_callback(Progress& p) {
 }
 
 // ---------------------------------------------------------------- geomech
-geomech::Polygon reservoir_polygon(const scene::Scene& s) {
+geomech::Polygon to_polygon(const std::vector<scene::Point>& pts) {
   geomech::Polygon p;
-  for (const auto& v : s.reservoir.polygon) p.vertices.push_back({v[0], v[1]});
+  for (const auto& v : pts) p.vertices.push_back({v[0], v[1]});
   return p;
+}
+
+// The scene as the engines' inputs (geomech/engine.h); materials in the scene's (name) order.
+geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
+  geomech::GeomechInputs in;
+  in.grid = reporting_grid(s);
+  std::map<std::string, int> index;
+  for (const auto& [name, m] : s.materials) {
+    index[name] = static_cast<int>(in.materials.size());
+    in.materials.push_back({name, m.E.value_or(s.geomech.E), m.nu.value_or(s.geomech.nu), m.biot.value_or(s.geomech.biot), m.rho});
+  }
+  geomech::SectionGeometry& g = in.geometry;
+  g.width = s.width;
+  g.depth = s.depth;
+  for (std::size_t l = 0; l < s.layers.size(); ++l) {
+    g.layer_material.push_back(index.at(s.layers[l].material));
+    if (l + 1 == s.layers.size()) break;  // the last layer's base is the section bottom
+    std::vector<geomech::Point2> h;
+    for (const auto& p : s.layers[l].base) h.push_back({p[0], p[1]});
+    g.horizons.push_back(h);
+  }
+  for (const auto& u : s.units) {
+    g.units.push_back(to_polygon(u.polygon));
+    g.unit_material.push_back(index.at(u.material));
+  }
+  for (const auto& r : s.reservoirs) {
+    g.reservoirs.push_back(to_polygon(r.polygon));
+    g.reservoir_material.push_back(index.at(r.material));
+    in.compartment_names.push_back(r.name);
+  }
+  for (const auto& st : s.schedule) {
+    in.dp.push_back(st.dp_by_compartment);
+    in.sw.push_back(st.sw);
+  }
+  in.initial.pp_gradient = s.geomech.pp_gradient;
+  in.initial.k0 = s.geomech.k0;
+  in.bottom = s.geomech.bottom == "roller" ? geomech::Bottom::roller : geomech::Bottom::fixed;
+  in.solver = s.geomech.solver == "fem" ? geomech::StaticSolver::fem : geomech::StaticSolver::explicit_dem;
+  in.relax.damping = geomech::parse_damping(s.geomech.damping);
+  in.relax.alpha = s.geomech.damping_alpha;
+  in.relax.tolerance = s.geomech.tolerance;
+  in.relax.max_cycles = static_cast<long>(s.geomech.max_cycles);
+  in.mesh.size_background = s.mesh.size_background;
+  in.mesh.size_reservoir = s.mesh.size_reservoir;
+  in.mesh.growth = s.mesh.growth;
+  in.mesh.min_angle_deg = s.mesh.min_angle;
+  in.mesh.max_triangles = static_cast<std::size_t>(s.mesh.max_triangles);
+  return in;
+}
+
+void write_mesh_data(H5Writer& w, const geomech::MeshData& md) {
+  const geomech::TriMesh& m = md.mesh;
+  std::vector<double> nodes;
+  for (const auto& p : m.nodes) nodes.insert(nodes.end(), {p[0], p[1]});
+  std::vector<int> tris;
+  for (const auto& t : m.triangles) tris.insert(tris.end(), {t[0], t[1], t[2]});
+  w.write_array("/mesh/nodes", nodes, m.nodes.size(), 2, "m");
+  w.write_array("/mesh/triangles", tris, m.triangles.size(), 3, "index");
+  w.write_array("/mesh/material", m.material, m.triangles.size(), 0, "index");
+  w.write_array("/mesh/compartment", m.compartment, m.triangles.size(), 0, "index");
+  std::string names;
+  for (const auto& n : md.material_names) names += (names.empty() ? "" : ",") + n;
+  w.attribute("/mesh/material", "names", names);
+  for (std::size_t k = 0; k < md.steps.size(); ++k) {
+    const geomech::MeshStep& ms = md.steps[k];
+    const std::string g = step_group(k);
+    w.write_array(g + "/node_ux", ms.node_ux, ms.node_ux.size(), 0, "m");
+    w.write_array(g + "/node_uz", ms.node_uz, ms.node_uz.size(), 0, "m");
+    w.write_array(g + "/cluster_sxx", ms.cluster_sxx, ms.cluster_sxx.size(), 0, "Pa");
+    w.write_array(g + "/cluster_szz", ms.cluster_szz, ms.cluster_szz.size(), 0, "Pa");
+    w.write_array(g + "/cluster_sxz", ms.cluster_sxz, ms.cluster_sxz.size(), 0, "Pa");
+  }
+}
+
+void write_vtu_files(const Context& c, const geomech::MeshData& md) {
+  for (std::size_t k = 0; k < md.steps.size(); ++k) {
+    const geomech::MeshStep& ms = md.steps[k];
+    std::vector<double> u;
+    for (std::size_t i = 0; i < ms.node_ux.size(); ++i) u.insert(u.end(), {ms.node_ux[i], ms.node_uz[i]});
+    geomech::write_vtu(c.file(fmt::format("mesh_step_{}.vtu", k)), md.mesh, {{"displacement", 2, u}},
+                       {{"sxx", 1, ms.cluster_sxx}, {"szz", 1, ms.cluster_szz}, {"sxz", 1, ms.cluster_sxz}});
+  }
 }
 
 void run_geomech(Context& c, const std::string& hash) {
   const scene::Scene& s = c.s;
-  const Grid2D grid = reporting_grid(s);
-  const MaterialMap mats = map_materials(s, grid);
-  const Field density = density_field(mats);
-  geomech::ElasticHalfPlane medium{s.geomech.E, s.geomech.nu, s.geomech.biot};
-  const geomech::Polygon poly = reservoir_polygon(s);
-  std::vector<double> dps;
-  for (const auto& st : s.schedule) dps.push_back(st.dp);
-  geomech::InitialStress init;
-  init.pp_gradient = s.geomech.pp_gradient;
-  init.k0 = s.geomech.k0;
-  Progress prog("geomech: Geertsma engine", grid.nz, c.verbose);
-  c.geo = geomech::run_geertsma(grid, density, medium, poly, dps, init, progress_callback(prog));
+  const geomech::GeomechInputs in = engine_inputs(s);
+  Progress prog(fmt::format("geomech: {} engine", s.geomech.engine), 1, c.verbose);
+  c.geo = geomech::run_engine(s.geomech.engine, in, [&prog](long done, long total) {
+    prog.set_total(total);
+    prog.update(done);
+  });
   prog.done();
-  for (std::size_t k = 1; k < c.geo->steps.size(); ++k) c.geo->steps[k].sw = s.schedule[k - 1].sw;
-
-  // Compaction and top-of-reservoir displacement along x, evaluated by the engine on the
-  // reservoir boundary itself (u is continuous there).
-  const geomech::GeertsmaEngine engine(medium, poly);
-  c.compaction.assign(c.n_steps(), Profile{grid.x0, grid.dx, std::vector<double>(grid.nx, NAN), "m"});
-  c.top_uz = c.compaction;
-  for (int i = 0; i < grid.nx; ++i) {
-    double top = 0, bottom = 0;
-    if (!polygon_vertical_extent(s.reservoir.polygon, grid.x(i), top, bottom)) continue;
-    const double ut = engine.at(grid.x(i), top, 1.0).uz, ub = engine.at(grid.x(i), bottom, 1.0).uz;
-    for (std::size_t k = 0; k < c.n_steps(); ++k) {
-      const double dp = k == 0 ? 0.0 : s.schedule[k - 1].dp;
-      c.compaction[k].values[i] = (ut - ub) * dp;
-      c.top_uz[k].values[i] = ut * dp;
-    }
-  }
+  if (c.geo->mesh)
+    for (const auto& line : c.geo->mesh->log) say(c, "    " + line);
 
   H5Writer w(c.file("geomech.h5"));
   w.root_attribute("input_hash", hash);
   w.root_attribute("engine", s.geomech.engine);
   w.root_attribute("biot", fmt::format("{:.17g}", c.geo->biot));
-  Field region(grid, "1");
+  Field region(c.geo->grid, "1");
   for (std::size_t n = 0; n < region.data.size(); ++n) region.data[n] = c.geo->region[n];
   w.write("/region", region);
+  if (!c.geo->biot_field.data.empty()) w.write("/biot", c.geo->biot_field);
   for (std::size_t k = 0; k < c.geo->steps.size(); ++k) {
     const auto& st = c.geo->steps[k];
     const std::string g = step_group(k);
@@ -155,9 +217,13 @@ void run_geomech(Context& c, const std::string& hash) {
     w.write(g + "/ezz", st.ezz);
     w.write(g + "/exz", st.exz);
     w.write(g + "/surface_uz", st.surface_uz);
-    w.write(g + "/compaction", c.compaction[k]);
-    w.write(g + "/reservoir_top_uz", c.top_uz[k]);
+    w.write(g + "/compaction", st.compaction);
+    w.write(g + "/reservoir_top_uz", st.reservoir_top_uz);
     if (!st.crack_density.data.empty()) w.write(g + "/crack_density", st.crack_density);
+  }
+  if (c.geo->mesh) {
+    write_mesh_data(w, *c.geo->mesh);
+    write_vtu_files(c, *c.geo->mesh);
   }
   w.commit();
 }
@@ -170,8 +236,7 @@ void load_geomech(Context& c) {
   st.grid = region.grid;
   for (double v : region.data) st.region.push_back(static_cast<std::uint8_t>(v));
   st.biot = std::stod(read_root_attribute(f, "biot"));
-  c.compaction.clear();
-  c.top_uz.clear();
+  if (h5_has(f, "/biot")) st.biot_field = read_field(f, "/biot");
   for (std::size_t k = 0; k < c.n_steps(); ++k) {
     const std::string g = step_group(k);
     geomech::StepState s;
@@ -189,10 +254,33 @@ void load_geomech(Context& c) {
     s.ezz = read_field(f, g + "/ezz");
     s.exz = read_field(f, g + "/exz");
     s.surface_uz = read_profile(f, g + "/surface_uz");
-    c.compaction.push_back(read_profile(f, g + "/compaction"));
-    c.top_uz.push_back(read_profile(f, g + "/reservoir_top_uz"));
+    s.compaction = read_profile(f, g + "/compaction");
+    s.reservoir_top_uz = read_profile(f, g + "/reservoir_top_uz");
     if (h5_has(f, g + "/crack_density")) s.crack_density = read_field(f, g + "/crack_density");
     st.steps.push_back(std::move(s));
+  }
+  if (h5_has(f, "/mesh") && h5_has(f, "/mesh/nodes")) {
+    geomech::MeshData md;
+    std::size_t rows = 0, cols = 0;
+    const std::vector<double> nodes = read_array(f, "/mesh/nodes", &rows, &cols);
+    for (std::size_t i = 0; i < rows; ++i) md.mesh.nodes.push_back({nodes[2 * i], nodes[2 * i + 1]});
+    const std::vector<int> tris = read_int_array(f, "/mesh/triangles", &rows, &cols);
+    for (std::size_t t = 0; t < rows; ++t) md.mesh.triangles.push_back({tris[3 * t], tris[3 * t + 1], tris[3 * t + 2]});
+    md.mesh.material = read_int_array(f, "/mesh/material");
+    md.mesh.compartment = read_int_array(f, "/mesh/compartment");
+    md.quality = geomech::mesh_quality(md.mesh);
+    const std::string names = read_dataset_attribute(f, "/mesh/material", "names");
+    for (std::size_t a = 0; a <= names.size();) {
+      const std::size_t b = std::min(names.find(',', a), names.size());
+      md.material_names.push_back(names.substr(a, b - a));
+      a = b + 1;
+    }
+    for (std::size_t k = 0; k < c.n_steps(); ++k) {
+      const std::string g = step_group(k);
+      md.steps.push_back({read_array(f, g + "/node_ux"), read_array(f, g + "/node_uz"), read_array(f, g + "/cluster_sxx"),
+                          read_array(f, g + "/cluster_szz"), read_array(f, g + "/cluster_sxz")});
+    }
+    st.mesh = std::move(md);
   }
   c.geo = std::move(st);
 }
@@ -343,7 +431,7 @@ void key_numbers(Context& c) {
   KeyNumbers& kn = c.result.numbers;
   const std::size_t last = c.n_steps() - 1;
   for (double v : c.geo->steps[last].surface_uz.values) kn.max_subsidence = std::max(kn.max_subsidence, std::abs(v));
-  for (double v : c.compaction[last].values)
+  for (double v : c.geo->steps[last].compaction.values)
     if (std::isfinite(v)) kn.max_compaction = std::max(kn.max_compaction, std::abs(v));
   if (!c.s.outputs.timeshift) return;
   load_rockphys(c);
@@ -444,7 +532,8 @@ std::vector<Figure> render_all(Context& c) {
     const auto& gk = c.geo->steps[k];
     Field dse(gk.szz.grid, "Pa");
     for (std::size_t n = 0; n < dse.data.size(); ++n)
-      dse.data[n] = (gk.szz.data[n] - g0.szz.data[n]) - c.geo->biot * (gk.pp.data[n] - g0.pp.data[n]);
+      dse.data[n] = (gk.szz.data[n] - g0.szz.data[n]) -
+                    (c.geo->biot_field.data.empty() ? c.geo->biot : c.geo->biot_field.data[n]) * (gk.pp.data[n] - g0.pp.data[n]);
     o.title = fmt::format("Effective vertical stress change, {}", label);
     o.colorbar_label = "d sigma'_zz (MPa)";
     o.value_scale = 1e-6;
@@ -461,8 +550,8 @@ std::vector<Figure> render_all(Context& c) {
       return cv;
     };
     subs.push_back(curve("surface, " + label, gk.surface_uz, 100.0));
-    subs.push_back(curve("reservoir top, " + label, c.top_uz[k], 100.0));
-    comp.push_back(curve("compaction, " + label, c.compaction[k], 100.0));
+    subs.push_back(curve("reservoir top, " + label, gk.reservoir_top_uz, 100.0));
+    comp.push_back(curve("compaction, " + label, gk.compaction, 100.0));
   }
   render::CurveOptions co;
   co.title = "Vertical displacement (down positive)";
@@ -555,7 +644,7 @@ std::string program_identity() {
 
 RunResult run_scene(const scene::Scene& s, const RunOptions& opt) {
   fs::create_directories(opt.out_dir);
-  Context c{s, opt.out_dir, opt.verbose, {}, {}, {}, {}, {}, {}, {}, {}};
+  Context c{s, opt.out_dir, opt.verbose, {}, {}, {}, {}, {}, {}};
   say(c, fmt::format("fourd run {} -> {}", s.path, opt.out_dir));
   const std::string program = program_identity() + "|";
   const std::string hg = hash_hex(program + scene::geomech_inputs(s));

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -316,8 +317,14 @@ struct Limits {
   double lo = 0, hi = 1;
 };
 
+// The limit options of ImageOptions and MeshImageOptions.
+struct LimitOptions {
+  double value_scale = 1.0;
+  std::optional<double> vmin, vmax;
+};
+
 template <typename T>
-Limits colour_limits(const std::vector<T>& data, ColourMap map, const ImageOptions& opt) {
+Limits colour_limits(const std::vector<T>& data, ColourMap map, const LimitOptions& opt) {
   std::vector<double> finite;
   finite.reserve(data.size());
   for (T v : data) {
@@ -445,6 +452,41 @@ void write_png(const std::string& path, const cv::Mat& img) {
   }
 }
 
+// ---- Colour bar ----------------------------------------------------------------------
+
+// Pixels right of the data area for the colour bar, its tick labels and its label.
+int colour_bar_margin(const Axis& bar_axis, const std::string& label) {
+  const TextSize t = measure(label, kLabelFontScale);
+  return kColorbarGap + kColorbarWidth + 2 + kTickLength + kTickGap + widest_label(bar_axis) +
+         kLabelGap + t.height + t.baseline + kPad;
+}
+
+// Colour bar right of `data`, as tall as it, one row per data row, high values at the top;
+// its label is centred in the image's last kPad + label-height columns.
+void draw_colour_bar(cv::Mat& img, const cv::Rect& data, ColourMap map, const Axis& bar_axis,
+                     const std::string& label) {
+  const TextSize bar_label = measure(label, kLabelFontScale);
+  const cv::Rect bar(data.x + data.width + kColorbarGap, data.y, kColorbarWidth, data.height);
+  for (int q = 0; q < bar.height; ++q) {
+    const cv::Vec3b c = colour_at(map, 1.0 - (q + 0.5) / bar.height);
+    auto* row = img.ptr<cv::Vec3b>(bar.y + q) + bar.x;
+    for (int p = 0; p < bar.width; ++p) row[p] = c;
+  }
+  cv::rectangle(img, {bar.x - 1, bar.y - 1}, {bar.x + bar.width, bar.y + bar.height}, kBlack, 1,
+                cv::LINE_8);
+  const int bar_tick_left = bar.x + bar.width;
+  for (std::size_t n = 0; n < bar_axis.ticks.size(); ++n) {
+    const int py = to_pixel(bar_axis, bar_axis.ticks[n], bar.y, bar.height);
+    cv::line(img, {bar_tick_left, py}, {bar_tick_left + kTickLength, py}, kBlack, 1, cv::LINE_8);
+    put_text(img, bar_axis.labels[n], {bar_tick_left + kTickLength + kTickGap, py},
+             kTickFontScale, HAlign::left, VAlign::middle);
+  }
+  put_text_vertical(img, label,
+                    {img.cols - kPad - (bar_label.height + bar_label.baseline) / 2,
+                     bar.y + bar.height / 2},
+                    kLabelFontScale);
+}
+
 // ---- Images --------------------------------------------------------------------------
 
 template <typename T>
@@ -500,18 +542,16 @@ void image_png(const std::string& path, const Field2D<T>& f, const ImageOptions&
   const ColourMap map = opt.seismic_gray ? ColourMap::gray
                         : opt.diverging  ? ColourMap::diverging
                                          : ColourMap::sequential;
-  const Limits lim = colour_limits(f.data, map, opt);
+  const Limits lim =
+      colour_limits(f.data, map, LimitOptions{opt.value_scale, opt.vmin, opt.vmax});
 
   const Axis x_axis = horizontal_axis(x_lo, x_hi, width);
   const Axis y_axis = vertical_axis(z_lo, z_hi, height);
   Axis bar_axis = vertical_axis(lim.hi, lim.lo, height);  // top = high
 
-  const TextSize bar_label = measure(opt.colorbar_label, kLabelFontScale);
   const int left = left_margin(y_axis, y_label);
   const int top = top_margin(opt.title);
-  const int right = kColorbarGap + kColorbarWidth + 2 + kTickLength + kTickGap +
-                    widest_label(bar_axis) + kLabelGap + bar_label.height + bar_label.baseline +
-                    kPad;
+  const int right = colour_bar_margin(bar_axis, opt.colorbar_label);
   const int bottom = bottom_margin(opt.x_label);
   cv::Mat img(top + height + bottom, left + width + right, CV_8UC3, kWhite);
   const cv::Rect data(left, top, width, height);
@@ -530,26 +570,7 @@ void image_png(const std::string& path, const Field2D<T>& f, const ImageOptions&
             kPad + (measure(y_label, kLabelFontScale).height +
                     measure(y_label, kLabelFontScale).baseline) / 2);
 
-  // Colour bar: one row per data row, high values at the top.
-  const cv::Rect bar(left + width + kColorbarGap, top, kColorbarWidth, height);
-  for (int q = 0; q < height; ++q) {
-    const cv::Vec3b c = colour_at(map, 1.0 - (q + 0.5) / height);
-    auto* row = img.ptr<cv::Vec3b>(top + q) + bar.x;
-    for (int p = 0; p < bar.width; ++p) row[p] = c;
-  }
-  cv::rectangle(img, {bar.x - 1, bar.y - 1}, {bar.x + bar.width, bar.y + bar.height}, kBlack, 1,
-                cv::LINE_8);
-  const int bar_tick_left = bar.x + bar.width;
-  for (std::size_t n = 0; n < bar_axis.ticks.size(); ++n) {
-    const int py = to_pixel(bar_axis, bar_axis.ticks[n], bar.y, bar.height);
-    cv::line(img, {bar_tick_left, py}, {bar_tick_left + kTickLength, py}, kBlack, 1, cv::LINE_8);
-    put_text(img, bar_axis.labels[n], {bar_tick_left + kTickLength + kTickGap, py},
-             kTickFontScale, HAlign::left, VAlign::middle);
-  }
-  put_text_vertical(img, opt.colorbar_label,
-                    {img.cols - kPad - (bar_label.height + bar_label.baseline) / 2,
-                     top + height / 2},
-                    kLabelFontScale);
+  draw_colour_bar(img, data, map, bar_axis, opt.colorbar_label);
   draw_title(img, opt.title, data);
   write_png(path, img);
 }
@@ -565,6 +586,254 @@ const std::array<cv::Scalar, 10> kLineColours{{{180, 119, 31},
                                                {127, 127, 127},
                                                {34, 189, 188},
                                                {207, 190, 23}}};
+
+// ---- Meshes --------------------------------------------------------------------------
+
+const cv::Scalar kEdgeGrey(70, 70, 70);
+constexpr int kSubpixelShift = 4;           // fractional bits of polygon and line vertices
+constexpr int kSwatchWidth = 22, kSwatchHeight = 14, kLegendRow = 22, kSwatchGap = 8;
+constexpr int kArrowCaptionHeight = 22;     // extra bottom margin for the arrow caption
+constexpr double kArrowTipFraction = 0.3;   // arrow head length / arrow length
+
+// Colour of category n: matplotlib "tab10" for the first ten (distinct and colour-blind
+// tolerable), then hues spaced by the golden angle (each new hue falls in the widest gap).
+cv::Vec3b category_colour(std::size_t n) {
+  if (n < kLineColours.size()) {
+    const cv::Scalar& c = kLineColours[n];
+    return {static_cast<uchar>(c[0]), static_cast<uchar>(c[1]), static_cast<uchar>(c[2])};
+  }
+  const double hue = std::fmod(static_cast<double>(n) * 0.6180339887498949, 1.0);  // [0, 1)
+  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(hue * 180.0, 190, n % 2 == 0 ? 215 : 175));
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  return bgr.at<cv::Vec3b>(0, 0);
+}
+
+int legend_margin(const std::vector<std::string>& names, const std::string& heading) {
+  int widest = 0;
+  for (const auto& name : names) widest = std::max(widest, measure(name, kTickFontScale).width);
+  const int rows = kSwatchWidth + kSwatchGap + widest;
+  return kColorbarGap + std::max(rows, measure(heading, kLabelFontScale).width) + kPad;
+}
+
+int legend_height(std::size_t n_names, const std::string& heading) {
+  return (heading.empty() ? 0 : kLegendRow) + static_cast<int>(n_names) * kLegendRow;
+}
+
+// Swatches with their names, top-aligned with the data area, right of it.
+void draw_legend(cv::Mat& img, const cv::Rect& data, const std::vector<std::string>& names,
+                 const std::string& heading) {
+  const int x = data.x + data.width + kColorbarGap;
+  int y = data.y;
+  if (!heading.empty()) {
+    put_text(img, heading, {x, y}, kLabelFontScale, HAlign::left, VAlign::top);
+    y += kLegendRow;
+  }
+  for (std::size_t n = 0; n < names.size(); ++n, y += kLegendRow) {
+    const cv::Vec3b c = category_colour(n);
+    cv::rectangle(img, cv::Rect(x, y, kSwatchWidth, kSwatchHeight), cv::Scalar(c[0], c[1], c[2]),
+                  cv::FILLED);
+    cv::rectangle(img, {x - 1, y - 1}, {x + kSwatchWidth, y + kSwatchHeight}, kBlack, 1,
+                  cv::LINE_8);
+    put_text(img, names[n], {x + kSwatchWidth + kSwatchGap, y + kSwatchHeight / 2},
+             kTickFontScale, HAlign::left, VAlign::middle);
+  }
+}
+
+void check_mesh_input(const std::string& path, const geomech::TriMesh& mesh,
+                      const std::vector<double>& cell_values, const MeshImageOptions& opt) {
+  if (mesh.nodes.empty() || mesh.triangles.empty()) {
+    throw InputError(fmt::format(
+        "cannot plot {}: the mesh is empty ({} nodes, {} triangles); plot a mesh with at least "
+        "one triangle",
+        path, mesh.nodes.size(), mesh.triangles.size()));
+  }
+  if (cell_values.size() != mesh.triangles.size()) {
+    throw InputError(fmt::format(
+        "cannot plot {}: {} cell values for a mesh of {} triangles; give one value per "
+        "triangle",
+        path, cell_values.size(), mesh.triangles.size()));
+  }
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
+    if (!std::isfinite(mesh.nodes[n][0]) || !std::isfinite(mesh.nodes[n][1])) {
+      throw InputError(fmt::format("cannot plot {}: node {} is at ({}, {}); coordinates must "
+                                   "be finite",
+                                   path, n, mesh.nodes[n][0], mesh.nodes[n][1]));
+    }
+  }
+  const auto n_nodes = static_cast<long long>(mesh.nodes.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int node : mesh.triangles[t]) {
+      if (node < 0 || node >= n_nodes) {
+        throw InputError(fmt::format(
+            "cannot plot {}: triangle {} refers to node {}; the mesh has nodes 0 .. {}", path,
+            t, node, n_nodes - 1));
+      }
+    }
+  }
+  if (!opt.category_names.empty()) {
+    const double n_categories = static_cast<double>(opt.category_names.size());
+    for (std::size_t t = 0; t < cell_values.size(); ++t) {
+      const double v = cell_values[t];
+      if (std::isfinite(v) && (v != std::floor(v) || v < 0 || v >= n_categories)) {
+        throw InputError(fmt::format(
+            "cannot plot {}: triangle {} has category value {}; with {} category names the "
+            "values must be integers 0 .. {}",
+            path, t, v, opt.category_names.size(), opt.category_names.size() - 1));
+      }
+    }
+  }
+  for (std::size_t n = 0; n < opt.arrows.size(); ++n) {
+    const auto& a = opt.arrows[n];
+    if (!std::isfinite(a[0]) || !std::isfinite(a[1]) || !std::isfinite(a[2]) ||
+        !std::isfinite(a[3])) {
+      throw InputError(fmt::format(
+          "cannot plot {}: arrow {} is (x, z, ax, az) = ({}, {}, {}, {}); all four must be "
+          "finite",
+          path, n, a[0], a[1], a[2], a[3]));
+    }
+  }
+  if (opt.plot_width < 16 || opt.plot_height < 0 ||
+      (opt.plot_height > 0 && opt.plot_height < 16)) {
+    throw InputError(fmt::format(
+        "cannot plot {}: plot_width = {}, plot_height = {}; use at least 16 px (plot_height 0 "
+        "chooses it from the aspect ratio)",
+        path, opt.plot_width, opt.plot_height));
+  }
+  if (!(opt.axis_scale > 0)) {
+    throw InputError(fmt::format("cannot plot {}: axis_scale = {}; it must be positive", path,
+                                 opt.axis_scale));
+  }
+}
+
+void mesh_image(const std::string& path, const geomech::TriMesh& mesh,
+                const std::vector<double>& cell_values, const MeshImageOptions& opt) {
+  check_mesh_input(path, mesh, cell_values, opt);
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  double z_min = x_min, z_max = -x_min;
+  for (const auto& node : mesh.nodes) {
+    x_min = std::min(x_min, node[0]);
+    x_max = std::max(x_max, node[0]);
+    z_min = std::min(z_min, node[1]);
+    z_max = std::max(z_max, node[1]);
+  }
+  if (!(x_max > x_min) || !(z_max > z_min)) {
+    throw InputError(fmt::format(
+        "cannot plot {}: the mesh spans x = {} .. {} m, z = {} .. {} m; it needs a positive "
+        "width and depth",
+        path, x_min, x_max, z_min, z_max));
+  }
+  const double scale = opt.axis_scale;
+  const int width = opt.plot_width;
+  int height = opt.plot_height;
+  if (height == 0) {
+    const double aspect = (z_max - z_min) / (x_max - x_min);
+    height = std::clamp(static_cast<int>(std::lround(aspect * width)), kMinAutoHeight,
+                        kMaxAutoHeight);
+  }
+  const Axis x_axis = horizontal_axis(x_min * scale, x_max * scale, width);
+  const Axis y_axis = vertical_axis(z_min * scale, z_max * scale, height);
+
+  const bool categorical = !opt.category_names.empty();
+  const ColourMap map = opt.diverging ? ColourMap::diverging : ColourMap::sequential;
+  const Limits lim = categorical ? Limits{}
+                                 : colour_limits(cell_values, map,
+                                                 LimitOptions{opt.value_scale, opt.vmin, opt.vmax});
+  const Axis bar_axis = vertical_axis(lim.hi, lim.lo, height);  // top = high
+
+  const int left = left_margin(y_axis, opt.y_label);
+  const int top = top_margin(opt.title);
+  const int right = categorical ? legend_margin(opt.category_names, opt.colorbar_label)
+                                : colour_bar_margin(bar_axis, opt.colorbar_label);
+  const int x_label_bottom = bottom_margin(opt.x_label);
+  const int bottom = x_label_bottom + (opt.arrows.empty() ? 0 : kArrowCaptionHeight);
+  int rows = top + height + bottom;
+  if (categorical) {
+    rows = std::max(rows, top + legend_height(opt.category_names.size(), opt.colorbar_label) +
+                              kPad);
+  }
+  cv::Mat img(rows, left + width + right, CV_8UC3, kWhite);
+  const cv::Rect data(left, top, width, height);
+  cv::Mat area = img(data);  // drawing into it clips to the data area
+
+  // Pixel p spans [p, p + 1) on the axis; OpenCV puts its centre at integer p.
+  const double sub = 1 << kSubpixelShift;
+  const auto to_image = [&](double x, double z) {
+    const double px = (x * scale - x_axis.lo) / (x_axis.hi - x_axis.lo) * width - 0.5;
+    const double py = (z * scale - y_axis.lo) / (y_axis.hi - y_axis.lo) * height - 0.5;
+    return cv::Point(static_cast<int>(std::lround(px * sub)),
+                     static_cast<int>(std::lround(py * sub)));
+  };
+  const double span = lim.hi - lim.lo;
+  std::array<cv::Point, 3> corners;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const auto& node = mesh.nodes[static_cast<std::size_t>(mesh.triangles[t][k])];
+      corners[k] = to_image(node[0], node[1]);
+    }
+    const double v = cell_values[t];
+    cv::Vec3b c = kNanGrey;
+    if (categorical && std::isfinite(v)) {
+      c = category_colour(static_cast<std::size_t>(v));
+    } else if (!categorical && std::isfinite(v * opt.value_scale)) {
+      c = colour_at(map, (v * opt.value_scale - lim.lo) / span);
+    }
+    cv::fillConvexPoly(area, corners.data(), 3, cv::Scalar(c[0], c[1], c[2]), cv::LINE_8,
+                       kSubpixelShift);
+  }
+  const bool edges = opt.draw_edges.value_or(mesh.triangles.size() < kMeshEdgesMaxTriangles);
+  if (edges) {
+    for (const auto& tri : mesh.triangles) {
+      for (int k = 0; k < 3; ++k) {
+        corners[k] = to_image(mesh.nodes[static_cast<std::size_t>(tri[k])][0],
+                              mesh.nodes[static_cast<std::size_t>(tri[k])][1]);
+      }
+      cv::polylines(area, std::vector<cv::Point>(corners.begin(), corners.end()), true,
+                    kEdgeGrey, 1, cv::LINE_AA, kSubpixelShift);
+    }
+  }
+
+  // Arrows: the longest is kArrowLongestFraction of the plot width; (ax, az) keep their
+  // direction on screen (az positive downward, as z).
+  double longest = 0;
+  for (const auto& a : opt.arrows) longest = std::max(longest, std::hypot(a[2], a[3]));
+  const double longest_px = kArrowLongestFraction * width;
+  if (longest > 0) {
+    const double px_per_unit = longest_px / longest;
+    for (const auto& a : opt.arrows) {
+      const double length = std::hypot(a[2], a[3]);
+      if (length == 0) continue;
+      const cv::Point foot = to_image(a[0], a[1]);
+      const cv::Point tip(foot.x + static_cast<int>(std::lround(a[2] * px_per_unit * sub)),
+                          foot.y + static_cast<int>(std::lround(a[3] * px_per_unit * sub)));
+      cv::arrowedLine(area, foot, tip, kBlack, 1, cv::LINE_AA, kSubpixelShift,
+                      kArrowTipFraction);
+    }
+  }
+
+  draw_axes(img, data, x_axis, y_axis, opt.x_label, opt.y_label,
+            kPad + (measure(opt.y_label, kLabelFontScale).height +
+                    measure(opt.y_label, kLabelFontScale).baseline) / 2);
+  if (categorical) {
+    draw_legend(img, data, opt.category_names, opt.colorbar_label);
+  } else {
+    draw_colour_bar(img, data, map, bar_axis, opt.colorbar_label);
+  }
+  if (!opt.arrows.empty()) {
+    // Reference arrow of the longest arrow's length, under the x-axis label.
+    const int y = top + height + x_label_bottom - kPad + kArrowCaptionHeight / 2;
+    const int x0 = data.x;
+    const int x1 = x0 + static_cast<int>(std::lround(longest_px));
+    cv::arrowedLine(img, {x0, y}, {x1, y}, kBlack, 1, cv::LINE_AA, 0, kArrowTipFraction);
+    const std::string caption =
+        (opt.arrow_label.empty() ? std::string("arrows") : opt.arrow_label) +
+        fmt::format(", longest arrow = {:.3g}", longest);
+    put_text(img, caption, {x1 + kSwatchGap, y}, kTickFontScale, HAlign::left, VAlign::middle);
+  }
+  draw_title(img, opt.title, data);
+  write_png(path, img);
+}
+
 
 }  // namespace
 
@@ -589,6 +858,11 @@ void field_png(const std::string& path, const Field& f, const ImageOptions& opt)
 
 void section_png(const std::string& path, const Section& s, const ImageOptions& opt) {
   image_png(path, s, opt);
+}
+
+void mesh_png(const std::string& path, const geomech::TriMesh& mesh,
+              const std::vector<double>& cell_values, const MeshImageOptions& opt) {
+  mesh_image(path, mesh, cell_values, opt);
 }
 
 void curves_png(const std::string& path, const std::vector<Curve>& curves,

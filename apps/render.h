@@ -1,6 +1,6 @@
 #pragma once
-// PNG figures of fields, seismic sections and x-profiles (report plots, not a plotting
-// library). Drawn with OpenCV (core, imgproc, imgcodecs); nothing here opens a window.
+// PNG figures of fields, seismic sections, triangle meshes and x-profiles (report plots, not
+// a plotting library). Drawn with OpenCV (core, imgproc, imgcodecs); nothing here opens a window.
 //
 // Every figure has a white background, a title, framed axes with outward ticks at "nice"
 // steps (1, 2, 5 x 10^n), numeric tick labels and axis labels. Images add a vertical colour
@@ -12,11 +12,14 @@
 // never sees a half-written figure. Bad input (an empty field, data size not matching the
 // grid, a directory that does not exist, a file that cannot be written) throws
 // fourd::InputError naming the path.
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/grid.h"
+#include "geomech/mesh.h"
 
 namespace fourd::render {
 
@@ -50,6 +53,49 @@ struct ImageOptions {
 // finite cells it covers (area averaging, no aliasing); otherwise nearest cell.
 void field_png(const std::string& path, const Field& f, const ImageOptions& opt);
 void section_png(const std::string& path, const Section& s, const ImageOptions& opt);
+
+// Options of mesh_png. Colour limits, maps and value_scale as in ImageOptions.
+struct MeshImageOptions {
+  std::string title;
+  std::string colorbar_label;    // colour-bar label, or the legend heading for categories
+  std::string x_label = "x (km)";
+  std::string y_label = "z (km)";
+  double axis_scale = 1e-3;      // metres -> tick-label units on both axes (km)
+  double value_scale = 1.0;      // value multiplier for the colour bar (1e-6: Pa -> MPa)
+  bool diverging = false;        // blue - white - red, symmetric limits (as ImageOptions)
+  std::optional<double> vmin, vmax;  // scaled units; defaults as ImageOptions
+  int plot_width = 900;          // pixels of the data area
+  // Pixels of the data area; 0: from the depth/width aspect ratio of the mesh's bounding box
+  // (true scale, as field_png for depth images), clamped to [250, 700].
+  int plot_height = 0;
+  // Thin dark grey triangle edges. Unset: drawn when the mesh has fewer than
+  // kMeshEdgesMaxTriangles triangles (beyond that the edges hide the colours).
+  std::optional<bool> draw_edges;
+  // Non-empty: the values are category indices 0 .. category_names.size() - 1 (e.g.
+  // materials), each drawn in its own discrete colour, and the colour bar becomes a legend
+  // of swatches with these names. value_scale, diverging, vmin and vmax are then unused.
+  std::vector<std::string> category_names;
+  // Arrows (x, z, ax, az): foot at (x, z) in m, direction and length (ax, az) in any units
+  // (e.g. displacement in mm), az positive downward like z. They are scaled so that the
+  // longest is kArrowLongestFraction of the plot width; a reference arrow of that length
+  // under the x axis is captioned "<arrow_label>, longest arrow = <its length>".
+  std::vector<std::array<double, 4>> arrows;
+  std::string arrow_label;       // e.g. "u (mm)"
+};
+
+constexpr std::size_t kMeshEdgesMaxTriangles = 20000;
+constexpr double kArrowLongestFraction = 0.04;
+
+// Image of a triangle mesh with one value per triangle: each triangle is filled with its
+// value's colour (values multiplied by opt.value_scale), on axes spanning the bounding box
+// of the nodes (x to the right, z increasing downwards, nice ticks), with a colour bar or,
+// for category_names, a legend. Non-finite values are drawn light grey (RGB 210, 210, 210)
+// and ignored by the limits; the plot outside the mesh is white. Throws InputError naming
+// the path when the mesh is empty or degenerate (zero width or depth), a triangle refers to
+// a missing node, cell_values.size() != mesh.triangles.size(), a category value is not an
+// integer in range, an arrow is not finite, or the file cannot be written.
+void mesh_png(const std::string& path, const geomech::TriMesh& mesh,
+              const std::vector<double>& cell_values, const MeshImageOptions& opt);
 
 // One line of a curve plot. x in metres (multiplied by CurveOptions::x_scale for the axis),
 // y already in plotted units. Non-finite points break the line. x and y have equal sizes.

@@ -10,13 +10,14 @@
 
 #include "core/error.h"
 #include "core/units.h"
+#include "geomech/mesh.h"
 
 namespace fourd::scene {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-enum class Type { quantity, boolean, string, points, horizon };
+enum class Type { quantity, boolean, string, points, horizon, pair, quantities };
 
 // One declaration per key: where it lives, its type and unit, its default (nullptr:
 // required; "": optional without default), its range and its documentation.
@@ -62,24 +63,42 @@ const KeySpec kSchema[] = {
     {"materials.*", "crack_aspect_ratio", Type::quantity, D::dimensionless, "0.001", 0, 1, true, false, "", "Crack aspect ratio for hudson."},
     {"materials.*", "crack_normal", Type::string, D::dimensionless, "x3", 0, 0, false, false, "x1|x3", "Crack normal for hudson: x3 = horizontal cracks (VTI), x1 = vertical cracks (HTI)."},
     {"materials.*", "gas_gravity", Type::quantity, D::dimensionless, "0.6", 0.55, 1.8, false, false, "", "Gas gravity (air = 1), for gas and live oil."},
+    {"materials.*", "E", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Drained (static) Young's modulus for geomechanics; default [geomech].E."},
+    {"materials.*", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio for geomechanics; default [geomech].nu."},
+    {"materials.*", "biot", Type::quantity, D::dimensionless, "", 0, 1, true, false, "", "Biot coefficient alpha; default [geomech].biot."},
     {"layers[]", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Name of a [materials.NAME] table."},
     {"layers[]", "base", Type::horizon, D::length, "", 0, kInf, true, false, "", "Base of the layer: a depth, or [[x, z], ...] points of a piecewise-linear horizon. Omitted only for the last layer (= section depth)."},
     {"units[]", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Material of a polygon unit; units override layers, later units override earlier ones."},
     {"units[]", "polygon", Type::points, D::length, nullptr, 0, kInf, false, false, "", "Vertices [[x, z], ...] of the unit (at least 3)."},
+    {"reservoir", "name", Type::string, D::dimensionless, "", 0, 0, false, false, "", "Name of the compartment (default reservoir_<i>). [[reservoirs]] entries take the keys of [reservoir], one compartment each."},
     {"reservoir", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Material of the reservoir (it overrides layers and units)."},
-    {"reservoir", "polygon", Type::points, D::length, "", 0, kInf, false, false, "", "Vertices [[x, z], ...] of the reservoir; or give the rectangle keys instead."},
+    {"reservoir", "shape", Type::string, D::dimensionless, "", 0, 0, false, false, "polygon|rectangle|ellipse", "Geometry form; default: from the keys given (polygon, or x_left/x_right/top/bottom)."},
+    {"reservoir", "polygon", Type::points, D::length, "", 0, kInf, false, false, "", "Vertices [[x, z], ...] of the reservoir; or give the rectangle or ellipse keys instead."},
+    {"reservoir", "centre", Type::pair, D::length, "", 0, kInf, false, false, "", "Ellipse form: centre [x, z]."},
+    {"reservoir", "semi_axes", Type::pair, D::length, "", 0, kInf, true, false, "", "Ellipse form: semi-axes [a_x, a_z] (> 0); meshed as a polygon whose chords deviate by at most 1 % of the smaller semi-axis."},
     {"reservoir", "x_left", Type::quantity, D::length, "", 0, kInf, false, false, "", "Rectangle form: left edge."},
     {"reservoir", "x_right", Type::quantity, D::length, "", 0, kInf, false, false, "", "Rectangle form: right edge."},
     {"reservoir", "top", Type::quantity, D::length, "", 0, kInf, true, false, "", "Rectangle form: top depth (> 0)."},
     {"reservoir", "bottom", Type::quantity, D::length, "", 0, kInf, true, false, "", "Rectangle form: bottom depth."},
-    {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma", "Geomechanics engine: analytic 2D Geertsma nucleus of strain, (1.70)-(1.79)."},
-    {"geomech", "E", Type::quantity, D::pressure, nullptr, 0, kInf, true, true, "", "Young's modulus of the homogeneous elastic half-plane (drained)."},
-    {"geomech", "nu", Type::quantity, D::dimensionless, nullptr, -1, 0.5, true, true, "", "Poisson's ratio (drained)."},
-    {"geomech", "biot", Type::quantity, D::dimensionless, "1", 0, 1, true, false, "", "Biot coefficient alpha: sigma' = sigma - alpha p."},
+    {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma|mdem", "Geomechanics engine: geertsma = analytic 2D nucleus of strain in a homogeneous half-plane, (1.70)-(1.79); mdem = modified DEM on a meshed section (thesis ch. 4): layered stiffness, several compartments, finite box."},
+    {"geomech", "E", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Drained Young's modulus of materials that give none (required unless every material has E)."},
+    {"geomech", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio of materials that give none (required unless every material has nu)."},
+    {"geomech", "biot", Type::quantity, D::dimensionless, "1", 0, 1, true, false, "", "Biot coefficient alpha of materials that give none: sigma' = sigma - alpha p."},
     {"geomech", "k0", Type::quantity, D::dimensionless, "", 0, 5, true, false, "", "Initial effective stress ratio sigma'_h / sigma'_v (default nu / (1 - nu), uniaxial strain)."},
     {"geomech", "pp_gradient", Type::quantity, D::pressure_gradient, "9.81 kPa/m", 0, kInf, false, true, "", "Initial pore-pressure gradient (pore pressure = gradient * z)."},
+    {"geomech", "bottom", Type::string, D::dimensionless, "fixed", 0, 0, false, false, "fixed|roller", "mdem: bottom boundary, fixed (ux = uz = 0) or roller (uz = 0); the sides are rollers (ux = 0), the top is free."},
+    {"geomech", "solver", Type::string, D::dimensionless, "explicit", 0, 0, false, false, "explicit|fem", "mdem: static solver, the explicit DEM cycle (1.16)-(1.21) or the sparse FEM reference on the same mesh."},
+    {"geomech", "damping", Type::string, D::dimensionless, "cundall", 0, 0, false, false, "cundall|adaptive|fire", "mdem explicit: Cundall local damping (1.26), adaptive viscous damping (Underwood 1983) or FIRE (Bitzek et al. 2006)."},
+    {"geomech", "damping_alpha", Type::quantity, D::dimensionless, "0.7", 0, 1, false, true, "", "mdem explicit: Cundall damping factor alpha (1.26)."},
+    {"geomech", "tolerance", Type::quantity, D::dimensionless, "1e-7", 0, 0.01, true, false, "", "mdem explicit: convergence when the unbalanced-force ratio (residual over the load) is below this."},
+    {"geomech", "max_cycles", Type::quantity, D::dimensionless, "2e6", 1, 1e9, false, false, "", "mdem explicit: cycles before a relaxation that has not converged stops with its residual history."},
+    {"mesh", "size_background", Type::quantity, D::length, "200 m", 0, kInf, true, true, "", "mdem: element size far from the reservoirs."},
+    {"mesh", "size_reservoir", Type::quantity, D::length, "50 m", 0, kInf, true, true, "", "mdem: element size in the reservoirs (at most size_background)."},
+    {"mesh", "growth", Type::quantity, D::dimensionless, "1.2", 1, 3, false, false, "", "mdem: size growth between neighbouring elements away from the reservoirs: h(d) = size_reservoir + (growth - 1) d."},
+    {"mesh", "min_angle", Type::quantity, D::dimensionless, "10", 0, 60, true, true, "", "mdem: quality threshold, degrees: a mesh whose smallest angle is below it is refused."},
+    {"mesh", "max_triangles", Type::quantity, D::dimensionless, "5e6", 1, 1e8, false, false, "", "mdem: a mesh estimated to need more triangles is refused before meshing (memory)."},
     {"schedule[]", "name", Type::string, D::dimensionless, "", 0, 0, false, false, "", "Label of the monitor step (default monitor_<k>)."},
-    {"schedule[]", "dp", Type::quantity, D::pressure, nullptr, -200e6, 200e6, false, false, "", "Reservoir pore-pressure change since the base survey (< 0 depletion, > 0 injection)."},
+    {"schedule[]", "dp", Type::quantities, D::pressure, nullptr, -200e6, 200e6, false, false, "", "Reservoir pore-pressure change since the base survey (< 0 depletion, > 0 injection): one value for every compartment, or a list with one per [[reservoirs]] compartment in order."},
     {"schedule[]", "sw", Type::quantity, D::dimensionless, "", 0, 1, false, false, "", "Reservoir water saturation at this step (the reservoir material needs fluid = oil or gas); default: unchanged."},
     {"seismic_grid", "dx", Type::quantity, D::length, "5 m", 0, kInf, true, true, "", "Spacing of the square cells of the velocity model and the FD solver."},
     {"seismic_grid", "depth", Type::quantity, D::length, "", 0, kInf, true, false, "", "Depth of the velocity model (default: section depth)."},
@@ -99,8 +118,8 @@ const KeySpec kSchema[] = {
     {"outputs", "report", Type::boolean, D::dimensionless, "true", 0, 0, false, false, "", "Write report.html (needs png)."},
 };
 
-const char* kTables[] = {"section", "grid", "materials", "layers", "units", "reservoir",
-                         "geomech", "schedule", "seismic_grid", "survey", "timeshift", "outputs"};
+const char* kTables[] = {"section", "grid", "materials", "layers", "units", "reservoir", "reservoirs",
+                         "geomech", "mesh", "schedule", "seismic_grid", "survey", "timeshift", "outputs"};
 
 struct Value {
   bool present = false;
@@ -134,6 +153,10 @@ std::string node_text(const toml::node& n) {
 }
 
 int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+int line_of_table(const toml::table& root, const char* name) {
+  const toml::node* n = root.get(name);
+  return n ? line_of(*n) : 0;
+}
 
 class Reader {
  public:
@@ -229,6 +252,8 @@ class Reader {
       case Type::string: return std::string(s.choices).empty() ? "a name" : fmt::format("one of {}", s.choices);
       case Type::points: return "a list of [x, z] points";
       case Type::horizon: return "a depth or a list of [x, z] points";
+      case Type::pair: return "a pair [x, z] of lengths";
+      case Type::quantities: return fmt::format("a {} or a list of them", dimension_name(s.dim));
     }
     return "?";
   }
@@ -320,6 +345,53 @@ class Reader {
       }
       case Type::points:
         return points(s, n, key, v);
+      case Type::pair: {
+        const toml::array* arr = n.as_array();
+        if (!arr || arr->size() != 2) {
+          problem(line_of(n), key, fmt::format("= {}: expected {}", node_text(n), type_text(s)));
+          return false;
+        }
+        Point p{};
+        bool ok = true;
+        for (int c = 0; c < 2; ++c) ok = number(s, (*arr)[c], key, p[c]) && ok;
+        if (!ok) return false;
+        for (int c = 0; c < 2; ++c)
+          if (!in_range(s, p[c])) {
+            problem(line_of(n), key, fmt::format("= [{:g}, {:g}]: each value must be in {}", p[0], p[1], range_text(s)));
+            return false;
+          }
+        v.points = {p};
+        return true;
+      }
+      case Type::quantities: {
+        std::vector<const toml::node*> items;
+        if (const toml::array* arr = n.as_array()) {
+          for (std::size_t i = 0; i < arr->size(); ++i) items.push_back(&(*arr)[i]);
+          if (items.empty()) {
+            problem(line_of(n), key, "= []: needs at least one value");
+            return false;
+          }
+        } else {
+          items.push_back(&n);
+        }
+        bool ok = true;
+        for (std::size_t i = 0; i < items.size(); ++i) {
+          const std::string ikey = n.is_array() ? fmt::format("{}[{}]", key, i) : key;
+          double x = 0;
+          if (!number(s, *items[i], ikey, x)) {
+            ok = false;
+            continue;
+          }
+          if (!in_range(s, x)) {
+            problem(line_of(*items[i]), ikey, fmt::format("= {}: must be in {}", node_text(*items[i]), range_text(s)));
+            ok = false;
+            continue;
+          }
+          v.points.push_back({x, 0.0});
+        }
+        if (ok) v.num = v.points.front()[0];
+        return ok;
+      }
       case Type::horizon:
         if (n.is_array()) return points(s, n, key, v);
         if (!number(s, n, key, v.num)) return false;
@@ -385,8 +457,8 @@ Scene parse(const std::string& path, Reader& r) {
     const std::string key(k.str());
     if (std::find(std::begin(kTables), std::end(kTables), key) == std::end(kTables)) {
       r.problem(line_of(node), key,
-                "is not a known table (allowed: section, grid, materials, layers, units, reservoir, "
-                "geomech, schedule, seismic_grid, survey, timeshift, outputs)");
+                "is not a known table (allowed: section, grid, materials, layers, units, reservoir, reservoirs, "
+                "geomech, mesh, schedule, seismic_grid, survey, timeshift, outputs)");
     }
   }
 
@@ -469,6 +541,9 @@ Scene parse(const std::string& path, Reader& r) {
                   fmt::format("= \"{}\": cracks on an anisotropic (walton_anisotropic) frame are not supported", m.crack_model));
       m.crack_aspect_ratio = num(v, "crack_aspect_ratio", 1e-3);
       m.crack_normal = v.count("crack_normal") ? v.at("crack_normal").text : "x3";
+      if (has(v, "E")) m.E = num(v, "E");
+      if (has(v, "nu")) m.nu = num(v, "nu");
+      if (has(v, "biot")) m.biot = num(v, "biot");
       if (m.fluid_mixing == "brie" && m.fluid != "gas")
         r.problem(line_of(node), "materials." + name + ".fluid_mixing", "= \"brie\": Brie mixing is for gas (fluid = \"gas\")");
       const int line = line_of(node);
@@ -587,52 +662,89 @@ Scene parse(const std::string& path, Reader& r) {
     }
   }
 
-  // reservoir
-  {
-    const toml::table* t = table_of("reservoir", true);
-    if (t) {
-      const Values v = r.read(*t, "reservoir", "reservoir", line_of(*t));
-      if (has(v, "material")) {
-        sc.reservoir.material = v.at("material").text;
-        check_material(v.at("material"), "reservoir.material");
-      }
-      const bool rect = has(v, "x_left") || has(v, "x_right") || has(v, "top") || has(v, "bottom");
-      if (has(v, "polygon") && rect) {
-        r.problem(line_of(*t), "[reservoir]", "gives both polygon and rectangle keys: use one form");
-      } else if (has(v, "polygon")) {
-        sc.reservoir.polygon = v.at("polygon").points;
-        if (sc.reservoir.polygon.size() < 3)
-          r.problem(v.at("polygon").line, "reservoir.polygon",
-                    fmt::format("has {} vertices: a polygon needs at least 3", sc.reservoir.polygon.size()));
-      } else if (rect) {
-        bool complete = true;
-        for (const char* k : {"x_left", "x_right", "top", "bottom"}) {
-          if (!has(v, k)) {
-            r.problem(line_of(*t), std::string("reservoir.") + k, "is missing: the rectangle form needs x_left, x_right, top, bottom");
-            complete = false;
-          }
-        }
-        if (complete) {
-          const double xl = num(v, "x_left"), xr = num(v, "x_right"), top = num(v, "top"), bot = num(v, "bottom");
-          if (!(xr > xl)) r.problem(v.at("x_right").line, "reservoir.x_right", fmt::format("= {:g} m: must exceed x_left = {:g} m", xr, xl));
-          if (!(bot > top)) r.problem(v.at("bottom").line, "reservoir.bottom", fmt::format("= {:g} m: must be deeper than top = {:g} m", bot, top));
-          sc.reservoir.polygon = {{xl, top}, {xr, top}, {xr, bot}, {xl, bot}};
-        }
-      } else {
-        r.problem(line_of(*t), "[reservoir]", "has no geometry: give polygon = [[x, z], ...] or x_left, x_right, top, bottom");
-      }
-      if (!sc.reservoir.polygon.empty()) {
-        check_inside(sc.reservoir.polygon, "reservoir.polygon", line_of(*t));
-        for (const Point& p : sc.reservoir.polygon) {
-          if (!(p[1] > 0)) {
-            r.problem(line_of(*t), "reservoir", fmt::format("vertex z = {:g} m: the reservoir must lie below the free surface (z > 0)", p[1]));
-            break;
-          }
-        }
-        if (sc.reservoir.polygon.size() >= 3 && std::abs(polygon_area(sc.reservoir.polygon)) <= 0)
-          r.problem(line_of(*t), "reservoir.polygon", "has zero area");
-      }
+  // reservoir compartments: [reservoir] or [[reservoirs]] (each entry takes [reservoir]'s keys)
+  auto parse_reservoir = [&](const toml::table& t, const std::string& prefix, std::size_t index) {
+    Reservoir res;
+    const Values v = r.read(t, "reservoir", prefix, line_of(t));
+    res.name = has(v, "name") ? v.at("name").text : fmt::format("reservoir_{}", index);
+    if (has(v, "material")) {
+      res.material = v.at("material").text;
+      check_material(v.at("material"), prefix + ".material");
     }
+    const bool rect = has(v, "x_left") || has(v, "x_right") || has(v, "top") || has(v, "bottom");
+    const bool ellipse = has(v, "centre") || has(v, "semi_axes");
+    const int forms = int(has(v, "polygon")) + int(rect) + int(ellipse);
+    std::string shape = has(v, "shape") ? v.at("shape").text : has(v, "polygon") ? "polygon" : rect ? "rectangle" : ellipse ? "ellipse" : "";
+    if (forms > 1) {
+      r.problem(line_of(t), "[" + prefix + "]", "gives keys of more than one form (polygon, rectangle x_left/x_right/top/bottom, ellipse centre/semi_axes): use one");
+    } else if (shape == "polygon") {
+      if (!has(v, "polygon")) {
+        r.problem(line_of(t), prefix + ".polygon", "is missing: shape = \"polygon\" needs polygon = [[x, z], ...]");
+      } else {
+        res.polygon = v.at("polygon").points;
+        if (res.polygon.size() < 3)
+          r.problem(v.at("polygon").line, prefix + ".polygon",
+                    fmt::format("has {} vertices: a polygon needs at least 3", res.polygon.size()));
+      }
+    } else if (shape == "rectangle") {
+      bool complete = true;
+      for (const char* k : {"x_left", "x_right", "top", "bottom"}) {
+        if (!has(v, k)) {
+          r.problem(line_of(t), prefix + "." + k, "is missing: the rectangle form needs x_left, x_right, top, bottom");
+          complete = false;
+        }
+      }
+      if (complete) {
+        const double xl = num(v, "x_left"), xr = num(v, "x_right"), top = num(v, "top"), bot = num(v, "bottom");
+        if (!(xr > xl)) r.problem(v.at("x_right").line, prefix + ".x_right", fmt::format("= {:g} m: must exceed x_left = {:g} m", xr, xl));
+        if (!(bot > top)) r.problem(v.at("bottom").line, prefix + ".bottom", fmt::format("= {:g} m: must be deeper than top = {:g} m", bot, top));
+        res.polygon = {{xl, top}, {xr, top}, {xr, bot}, {xl, bot}};
+      }
+    } else if (shape == "ellipse") {
+      if (!has(v, "centre") || !has(v, "semi_axes")) {
+        r.problem(line_of(t), prefix + (has(v, "centre") ? ".semi_axes" : ".centre"), "is missing: the ellipse form needs centre and semi_axes");
+      } else {
+        const Point c = v.at("centre").points[0], a = v.at("semi_axes").points[0];
+        const geomech::Polygon e = geomech::ellipse_polygon({c[0], c[1]}, a[0], a[1], 0.01 * std::min(a[0], a[1]));
+        for (const auto& q : e.vertices) res.polygon.push_back({q[0], q[1]});
+      }
+    } else {
+      r.problem(line_of(t), "[" + prefix + "]", "has no geometry: give polygon = [[x, z], ...], or x_left, x_right, top, bottom, or centre and semi_axes");
+    }
+    if (!res.polygon.empty()) {
+      check_inside(res.polygon, prefix + ".polygon", line_of(t));
+      for (const Point& q : res.polygon) {
+        if (!(q[1] > 0)) {
+          r.problem(line_of(t), prefix, fmt::format("vertex z = {:g} m: the reservoir must lie below the free surface (z > 0)", q[1]));
+          break;
+        }
+      }
+      if (res.polygon.size() >= 3 && std::abs(polygon_area(res.polygon)) <= 0)
+        r.problem(line_of(t), prefix + ".polygon", "has zero area");
+    }
+    return res;
+  };
+  {
+    const toml::node* single = root.get("reservoir");
+    const toml::node* many = root.get("reservoirs");
+    if (single && many) {
+      r.problem(line_of(*many), "[[reservoirs]]", "and [reservoir] both given: use [reservoir] for one compartment or [[reservoirs]] for several");
+    } else if (many) {
+      if (!many->is_array_of_tables() || many->as_array()->empty()) {
+        r.problem(line_of(*many), "reservoirs", "must be an array of tables [[reservoirs]]");
+      } else {
+        const toml::array& arr = *many->as_array();
+        for (std::size_t i = 0; i < arr.size(); ++i)
+          sc.reservoirs.push_back(parse_reservoir(*arr[i].as_table(), fmt::format("reservoirs[{}]", i), i));
+      }
+    } else if (const toml::table* t = table_of("reservoir", true)) {
+      sc.reservoirs.push_back(parse_reservoir(*t, "reservoir", 0));
+    }
+    for (std::size_t i = 0; i < sc.reservoirs.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (sc.reservoirs[i].name == sc.reservoirs[j].name)
+          r.problem(0, fmt::format("reservoirs[{}].name", i), fmt::format("= \"{}\": repeats reservoirs[{}].name; names must differ", sc.reservoirs[i].name, j));
+    if (!sc.reservoirs.empty()) sc.reservoir = sc.reservoirs.front();
   }
 
   // geomech
@@ -644,6 +756,34 @@ Scene parse(const std::string& path, Reader& r) {
     sc.geomech.biot = num(v, "biot", 1.0);
     if (has(v, "k0")) sc.geomech.k0 = num(v, "k0");
     sc.geomech.pp_gradient = num(v, "pp_gradient");
+    sc.geomech.bottom = v.at("bottom").text;
+    sc.geomech.solver = v.at("solver").text;
+    sc.geomech.damping = v.at("damping").text;
+    sc.geomech.damping_alpha = num(v, "damping_alpha");
+    sc.geomech.tolerance = num(v, "tolerance");
+    sc.geomech.max_cycles = num(v, "max_cycles");
+    // Every material needs E and nu, its own or [geomech]'s.
+    const toml::table* gt = table_of("geomech", false);
+    for (const char* key : {"E", "nu"}) {
+      if (gt && gt->get(key)) continue;  // given (a bad value is reported by its own check)
+      std::string lacking;
+      for (const auto& [n, m] : sc.materials)
+        if (!(std::string(key) == "E" ? m.E : m.nu)) lacking += (lacking.empty() ? "" : ", ") + n;
+      if (!lacking.empty())
+        r.problem(line_of_table(root, "geomech"), std::string("geomech.") + key,
+                  fmt::format("is missing: materials {} give no {}; set it there or here", lacking, key));
+    }
+  }
+  {
+    const Values v = values("mesh", false);
+    sc.mesh.size_background = num(v, "size_background");
+    sc.mesh.size_reservoir = num(v, "size_reservoir");
+    sc.mesh.growth = num(v, "growth");
+    sc.mesh.min_angle = num(v, "min_angle");
+    sc.mesh.max_triangles = num(v, "max_triangles");
+    if (sc.mesh.size_reservoir > sc.mesh.size_background)
+      r.problem(v.count("size_reservoir") ? v.at("size_reservoir").line : 0, "mesh.size_reservoir",
+                fmt::format("= {:g} m: must be at most mesh.size_background = {:g} m", sc.mesh.size_reservoir, sc.mesh.size_background));
   }
 
   // schedule
@@ -659,6 +799,14 @@ Scene parse(const std::string& path, Reader& r) {
       Step s;
       s.name = has(v, "name") ? v.at("name").text : fmt::format("monitor_{}", i + 1);
       s.dp = num(v, "dp");
+      if (has(v, "dp")) {
+        for (const Point& q : v.at("dp").points) s.dp_by_compartment.push_back(q[0]);
+        if (s.dp_by_compartment.size() == 1) s.dp_by_compartment.assign(std::max<std::size_t>(1, sc.reservoirs.size()), s.dp);
+        else if (s.dp_by_compartment.size() != sc.reservoirs.size())
+          r.problem(v.at("dp").line, prefix + ".dp",
+                    fmt::format("has {} values for {} reservoir compartments: give one value, or one per [[reservoirs]] entry",
+                                s.dp_by_compartment.size(), sc.reservoirs.size()));
+      }
       if (has(v, "sw")) {
         s.sw = num(v, "sw");
         auto res = sc.materials.find(sc.reservoir.material);
@@ -792,9 +940,11 @@ std::string reference_markdown() {
       case Type::string: type = std::string(s.choices).empty() ? "name" : fmt::format("`{}`", s.choices); break;
       case Type::points: type = "[[x, z], ...] m"; break;
       case Type::horizon: type = "m, or [[x, z], ...] m"; break;
+      case Type::pair: type = "[x, z] m"; break;
+      case Type::quantities: type = fmt::format("{}, or a list", si_unit(s.dim)); break;
     }
     const std::string def = s.def == nullptr ? "required" : (std::string(s.def).empty() ? "none" : fmt::format("`{}`", s.def));
-    const std::string range = s.type == Type::quantity ? range_text(s) : "";
+    const std::string range = s.type == Type::quantity || s.type == Type::quantities || s.type == Type::pair ? range_text(s) : "";
     out += fmt::format("| `{}` | {} | {} | {} | {} |\n", s.key, type, def, range, s.doc);
   }
   out +=
@@ -802,6 +952,11 @@ std::string reference_markdown() {
       "- materials named by layers, units and the reservoir must exist; `vs < vp / sqrt(4/3)`.\n"
       "- layers go top down, their bases must not cross, the last one reaches the section depth.\n"
       "- every polygon vertex lies inside the section; the reservoir lies below z = 0.\n"
+      "- one of `[reservoir]` or `[[reservoirs]]`; each compartment in one form (polygon, rectangle, ellipse);\n"
+      "  `schedule[].dp` is one value or one per compartment; compartment names differ.\n"
+      "- every material has `E` and `nu`, its own or `[geomech]`'s; `geomech.engine = \"geertsma\"` needs\n"
+      "  them equal in every material (a homogeneous half-plane) and one compartment.\n"
+      "- `mesh.size_reservoir <= mesh.size_background`.\n"
       "- `survey.trace_spacing` is a multiple of `seismic_grid.dx`; `survey.sample_interval < 0.15 / f_peak`;\n"
       "  the slowest material gets at least 3 cells per wavelength at `2 f_peak` with half velocity\n"
       "  (exploding reflector): `seismic_grid.dx <= vp_min / (12 f_peak)`.\n"
@@ -817,15 +972,25 @@ std::string reference_markdown() {
 }
 
 std::string geomech_inputs(const Scene& s) {
-  std::string t = fmt::format("v1|section {:.17g} {:.17g}|grid {:.17g} {:.17g}|", s.width, s.depth, s.grid_dx, s.grid_dz);
-  for (const auto& [n, m] : s.materials) t += fmt::format("mat {} rho {:.17g}|", n, m.rho);
+  auto opt = [](const std::optional<double>& v) { return v ? fmt::format("{:.17g}", *v) : std::string("-"); };
+  std::string t = fmt::format("v2|section {:.17g} {:.17g}|grid {:.17g} {:.17g}|", s.width, s.depth, s.grid_dx, s.grid_dz);
+  for (const auto& [n, m] : s.materials)
+    t += fmt::format("mat {} rho {:.17g} E {} nu {} biot {}|", n, m.rho, opt(m.E), opt(m.nu), opt(m.biot));
   for (const auto& l : s.layers) t += "layer " + l.material + points_text(l.base) + "|";
   for (const auto& u : s.units) t += "unit " + u.material + points_text(u.polygon) + "|";
-  t += "res " + s.reservoir.material + points_text(s.reservoir.polygon) + "|";
-  t += fmt::format("geo {} {:.17g} {:.17g} {:.17g} {} {:.17g}|", s.geomech.engine, s.geomech.E, s.geomech.nu,
-                   s.geomech.biot, s.geomech.k0 ? fmt::format("{:.17g}", *s.geomech.k0) : "auto", s.geomech.pp_gradient);
-  for (const auto& st : s.schedule)
-    t += fmt::format("step {} {:.17g} {}|", st.name, st.dp, st.sw ? fmt::format("{:.17g}", *st.sw) : "-");
+  for (const auto& r : s.reservoirs) t += "res " + r.name + " " + r.material + points_text(r.polygon) + "|";
+  const Geomech& g = s.geomech;
+  t += fmt::format("geo {} {:.17g} {:.17g} {:.17g} {} {:.17g}|", g.engine, g.E, g.nu, g.biot,
+                   g.k0 ? fmt::format("{:.17g}", *g.k0) : "auto", g.pp_gradient);
+  if (g.engine == "mdem")
+    t += fmt::format("mdem {} {} {} {:.17g} {:.17g} {:.17g}|mesh {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}|", g.bottom, g.solver,
+                     g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
+                     s.mesh.growth, s.mesh.min_angle, s.mesh.max_triangles);
+  for (const auto& st : s.schedule) {
+    t += fmt::format("step {} {:.17g} {}", st.name, st.dp, st.sw ? fmt::format("{:.17g}", *st.sw) : "-");
+    for (double d : st.dp_by_compartment) t += fmt::format(" {:.17g}", d);
+    t += "|";
+  }
   return t;
 }
 

@@ -34,6 +34,8 @@ struct Material {
   std::string crack_model = "none";     // none | budiansky_oconnell | hudson
   double crack_aspect_ratio = 1e-3;
   std::string crack_normal = "x3";      // x3 (horizontal cracks, VTI) | x1 (vertical, HTI)
+  // Drained (static) mechanical properties for geomechanics; unset: [geomech]'s values.
+  std::optional<double> E, nu, biot;
 };
 
 // A horizon-bounded layer: from the previous layer's base (or z = 0) down to `base`, a
@@ -48,21 +50,35 @@ struct PolygonUnit {
   std::vector<Point> polygon;
 };
 
+// A reservoir compartment. The ellipse form is stored as its polygon (geomech::ellipse_polygon).
 struct Reservoir {
+  std::string name;
   std::string material;
   std::vector<Point> polygon;
 };
 
 struct Geomech {
-  std::string engine = "geertsma";
-  double E = 0, nu = 0, biot = 1.0;
+  std::string engine = "geertsma";  // geertsma | mdem
+  double E = 0, nu = 0, biot = 1.0;  // defaults for materials without their own (E, nu: 0 = none)
   std::optional<double> k0;  // sigma'_h / sigma'_v initially; default nu / (1 - nu)
   double pp_gradient = 9810.0;  // Pa/m, hydrostatic water
+  std::string bottom = "fixed";      // mdem: fixed | roller (sides are rollers, top free)
+  std::string solver = "explicit";   // mdem: explicit | fem
+  std::string damping = "cundall";   // mdem explicit: cundall | adaptive | fire
+  double damping_alpha = 0.7;
+  double tolerance = 1e-7;           // unbalanced-force ratio
+  double max_cycles = 2e6;
+};
+
+struct Mesh {
+  double size_background = 200, size_reservoir = 50, growth = 1.2, min_angle = 10;  // m, m, -, degrees
+  double max_triangles = 5e6;
 };
 
 struct Step {
   std::string name;
-  double dp = 0;  // Pa, cumulative since the base survey; < 0 depletion
+  double dp = 0;  // Pa, cumulative since the base survey; < 0 depletion (first compartment)
+  std::vector<double> dp_by_compartment;  // Pa, one per reservoir compartment
   std::optional<double> sw;  // reservoir water saturation at this step (oil / gas reservoirs)
 };
 
@@ -101,8 +117,10 @@ struct Scene {
   std::map<std::string, Material> materials;
   std::vector<Layer> layers;
   std::vector<PolygonUnit> units;
-  Reservoir reservoir;
+  Reservoir reservoir;                // the first compartment (reservoirs[0])
+  std::vector<Reservoir> reservoirs;  // every compartment: [reservoir], or the [[reservoirs]]
   Geomech geomech;
+  Mesh mesh;
   std::vector<Step> schedule;
   SeismicGrid seismic_grid;
   Survey survey;

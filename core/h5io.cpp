@@ -5,6 +5,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <type_traits>
+#include <vector>
 
 #include "core/error.h"
 
@@ -37,6 +39,19 @@ void ensure_groups(H5::H5File& file, const std::string& path) {
   }
 }
 
+// nameExists for a full path: HDF5 1.10 fails (rather than answering false) when an
+// intermediate group is missing, so each prefix is checked in turn.
+bool path_exists(const H5::H5File& file, const std::string& path) {
+  std::size_t pos = 1;
+  while (true) {
+    pos = path.find('/', pos);
+    const std::string prefix = path.substr(0, pos);
+    if (!prefix.empty() && prefix != "/" && !file.nameExists(prefix)) return false;
+    if (pos == std::string::npos) return true;
+    ++pos;
+  }
+}
+
 void string_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
   H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
   H5::Attribute attr = obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
@@ -62,6 +77,35 @@ void write_grid_field(H5::H5File& file, const std::string& path, const Field2D<T
   number_attr(ds, time ? "t0" : "z0", f.grid.z0);
   number_attr(ds, time ? "dt" : "dz", f.grid.dz);
   string_attr(ds, "units", f.units);
+}
+
+// Shape text for messages: "12" (1D) or "4 x 3".
+std::string shape_text(std::size_t rows, std::size_t cols) {
+  return cols == 0 ? fmt::format("{}", rows) : fmt::format("{} x {}", rows, cols);
+}
+
+template <typename T>
+void write_plain_array(H5::H5File& file, const std::string& path, const std::vector<T>& data,
+                       std::size_t rows, std::size_t cols, const std::string& units,
+                       const H5::PredType& type) {
+  const std::size_t expected = cols == 0 ? rows : rows * cols;
+  if (cols != 0 && rows != 0 && expected / cols != rows) {
+    throw InputError(fmt::format("shape {} x {} overflows; give the true shape", rows, cols));
+  }
+  if (data.size() != expected) {
+    throw InputError(fmt::format(
+        "{} values given for a dataset of shape {} ({} values); pass rows and cols (0 for 1D) "
+        "that match the data",
+        data.size(), shape_text(rows, cols), expected));
+  }
+  if (path_exists(file, path)) {
+    throw InputError("the dataset exists already; write each dataset once");
+  }
+  ensure_groups(file, path);
+  const hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
+  H5::DataSet ds = file.createDataSet(path, type, H5::DataSpace(cols == 0 ? 1 : 2, dims));
+  if (!data.empty()) ds.write(data.data(), type);
+  string_attr(ds, "units", units);
 }
 
 }  // namespace
@@ -113,6 +157,50 @@ void H5Writer::root_attribute(const std::string& name, const std::string& value)
 });
 }
 
+void H5Writer::write_array(const std::string& path, const std::vector<double>& data,
+                           std::size_t rows, std::size_t cols, const std::string& units) {
+  return guarded(tmp_path_, path, [&] {
+  if (!file_) throw InputError("the writer was committed already; write before commit()");
+  write_plain_array(*file_, path, data, rows, cols, units, H5::PredType::NATIVE_DOUBLE);
+});
+}
+
+void H5Writer::write_array(const std::string& path, const std::vector<int>& data,
+                           std::size_t rows, std::size_t cols, const std::string& units) {
+  return guarded(tmp_path_, path, [&] {
+  if (!file_) throw InputError("the writer was committed already; write before commit()");
+  write_plain_array(*file_, path, data, rows, cols, units, H5::PredType::NATIVE_INT);
+});
+}
+
+void H5Writer::attribute(const std::string& object_path, const std::string& name,
+                         const std::string& value) {
+  return guarded(tmp_path_, object_path + " attribute " + name, [&] {
+  if (!file_) throw InputError("the writer was committed already; write before commit()");
+  const auto set = [&](H5::H5Object& obj) {
+    if (obj.attrExists(name)) obj.removeAttr(name);
+    string_attr(obj, name, value);
+  };
+  if (object_path == "/") {
+    H5::Group root = file_->openGroup("/");
+    set(root);
+    return;
+  }
+  if (!path_exists(*file_, object_path)) {
+    throw InputError(fmt::format(
+        "no dataset or group {}; write it before setting its attribute \"{}\"", object_path,
+        name));
+  }
+  if (file_->childObjType(object_path) == H5O_TYPE_GROUP) {
+    H5::Group group = file_->openGroup(object_path);
+    set(group);
+  } else {
+    H5::DataSet ds = file_->openDataSet(object_path);
+    set(ds);
+  }
+});
+}
+
 void H5Writer::commit() {
   return guarded(tmp_path_, std::string("commit"), [&] {
   file_->close();
@@ -146,6 +234,32 @@ H5::H5File open_read(const std::string& file) {
   } catch (const H5::Exception& e) {
     throw InputError(fmt::format("{}: cannot open HDF5 file ({})", file, e.getDetailMsg()));
   }
+}
+
+template <typename T>
+std::vector<T> read_plain_array(const std::string& file, const std::string& path,
+                                const H5::PredType& type, std::size_t* rows,
+                                std::size_t* cols) {
+  H5::H5File f = open_read(file);
+  if (!path_exists(f, path)) throw InputError(fmt::format("{}: no dataset {}", file, path));
+  H5::DataSet ds = f.openDataSet(path);
+  const H5::DataSpace space = ds.getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  if (rank != 1 && rank != 2) {
+    throw InputError(fmt::format("{}:{} has rank {}; expected a 1D or 2D dataset", file, path,
+                                 rank));
+  }
+  if (std::is_integral_v<T> && ds.getTypeClass() != H5T_INTEGER) {
+    throw InputError(fmt::format(
+        "{}:{} is not an integer dataset; read it with read_array", file, path));
+  }
+  hsize_t dims[2] = {0, 0};
+  space.getSimpleExtentDims(dims);
+  std::vector<T> out(static_cast<std::size_t>(dims[0]) * (rank == 2 ? dims[1] : 1));
+  if (!out.empty()) ds.read(out.data(), type);
+  if (rows) *rows = static_cast<std::size_t>(dims[0]);
+  if (cols) *cols = rank == 2 ? static_cast<std::size_t>(dims[1]) : 0;
+  return out;
 }
 
 }  // namespace
@@ -212,7 +326,7 @@ std::string read_root_attribute(const std::string& file, const std::string& name
 bool h5_has(const std::string& file, const std::string& path) {
   return guarded(file, path, [&] {
   H5::H5File f = open_read(file);
-  return f.nameExists(path);
+  return path_exists(f, path);
 });
 }
 
@@ -229,6 +343,35 @@ double read_dataset_number(const std::string& file, const std::string& path,
   return guarded(file, path, [&] {
   H5::H5File f = open_read(file);
   return attr_number(f.openDataSet(path), name);
+});
+}
+
+std::string read_attribute(const std::string& file, const std::string& object_path,
+                           const std::string& name) {
+  return guarded(file, object_path, [&] {
+  H5::H5File f = open_read(file);
+  if (object_path == "/") return attr_string(f.openGroup("/"), name);
+  if (!path_exists(f, object_path)) {
+    throw InputError(fmt::format("{}: no dataset or group {}", file, object_path));
+  }
+  if (f.childObjType(object_path) == H5O_TYPE_GROUP) {
+    return attr_string(f.openGroup(object_path), name);
+  }
+  return attr_string(f.openDataSet(object_path), name);
+});
+}
+
+std::vector<double> read_array(const std::string& file, const std::string& path,
+                               std::size_t* rows, std::size_t* cols) {
+  return guarded(file, path, [&] {
+  return read_plain_array<double>(file, path, H5::PredType::NATIVE_DOUBLE, rows, cols);
+});
+}
+
+std::vector<int> read_int_array(const std::string& file, const std::string& path,
+                                std::size_t* rows, std::size_t* cols) {
+  return guarded(file, path, [&] {
+  return read_plain_array<int>(file, path, H5::PredType::NATIVE_INT, rows, cols);
 });
 }
 

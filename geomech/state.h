@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/grid.h"
+#include "geomech/mesh.h"
 
 namespace fourd::geomech {
 
@@ -27,13 +28,33 @@ struct StepState {
   // Crack density (1.88) per node from engines that crack (DEM clusters); empty (no data)
   // for engines that do not (the Geertsma engine): rockphys then sees no crack change.
   Field crack_density;
+  // Along x on the reporting grid's columns (NaN where a column misses every reservoir):
+  // compaction = uz(reservoir top) - uz(reservoir bottom), and uz at the reservoir top, m.
+  Profile compaction, reservoir_top_uz;
+};
+
+// Mesh-based engines (modified DEM) keep their own data beside the reporting grid
+// (DESIGN.md "Output contract": /mesh/..., /step_<k>/node_ux, cluster_sxx, ...).
+struct MeshStep {
+  std::vector<double> node_ux, node_uz;                  // per node, m, since step 0 (z down)
+  std::vector<double> cluster_sxx, cluster_szz, cluster_sxz;  // per triangle, Pa, compression positive
+};
+
+struct MeshData {
+  TriMesh mesh;
+  MeshQuality quality;
+  std::vector<std::string> material_names;  // mesh.material indexes these
+  std::vector<MeshStep> steps;              // steps[0]: the initial (equilibrated) state
+  std::vector<std::string> log;             // solver lines for the report (one per solve)
 };
 
 struct GeomechState {
   Grid2D grid;                       // reporting grid (depth)
   std::vector<std::uint8_t> region;  // Region per node, row-major like the fields
   double biot = 1.0;                 // Biot coefficient alpha used for effective stress
+  Field biot_field;                  // per node when materials differ; empty: `biot` everywhere
   std::vector<StepState> steps;      // steps[0] is the initial state (zero change)
+  std::optional<MeshData> mesh;      // mesh-based engines only
 };
 
 }  // namespace fourd::geomech

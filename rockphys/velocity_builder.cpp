@@ -23,9 +23,13 @@ double mean_effective_stress(const geomech::StepState& s, double biot, std::size
 
 namespace {
 
-Field mean_effective_field(const geomech::StepState& s, double biot) {
+// Per-node Biot coefficient where the engine reports one (materials that differ), else the
+// state's single value.
+Field mean_effective_field(const geomech::StepState& s, const geomech::GeomechState& state) {
   Field f(s.sxx.grid, "Pa");
-  for (std::size_t n = 0; n < f.data.size(); ++n) f.data[n] = mean_effective_stress(s, biot, n);
+  const bool per_node = state.biot_field.data.size() == f.data.size();
+  for (std::size_t n = 0; n < f.data.size(); ++n)
+    f.data[n] = mean_effective_stress(s, per_node ? state.biot_field.data[n] : state.biot, n);
   return f;
 }
 
@@ -156,7 +160,7 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
   std::vector<ElasticModel> out;
   out.push_back({base.vp, base.vs, base.rho, {}, {}, {}, {}});
   if (state.steps.empty()) return out;
-  const Field sm0 = mean_effective_field(state.steps[0], state.biot);
+  const Field sm0 = mean_effective_field(state.steps[0], state);
   // Hertz-Mindlin, MacBeth and Walton need a compressive initial state wherever a unit uses
   // them: checked on the seismic cells' own units.
   for (std::size_t n = 0; n < base.unit.size(); ++n) {
@@ -212,7 +216,7 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
   const long total = static_cast<long>(state.steps.size() - 1) * g.nz;
   for (std::size_t step = 1; step < state.steps.size(); ++step) {
     const geomech::StepState& s = state.steps[step];
-    const Field sm = mean_effective_field(s, state.biot);
+    const Field sm = mean_effective_field(s, state);
     const bool has_cracks = !s.crack_density.data.empty();
     ElasticModel m{Field(g, "m/s"), Field(g, "m/s"), Field(g, "kg/m^3"), {}, {}, {}, {}};
     if (anisotropic) m.c11 = m.c13 = m.c33 = m.c55 = Field(g, "Pa");

@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(g++ cmake make pkg-config
   libeigen3-dev libfftw3-dev libhdf5-dev libopencv-dev libgsl-dev catch2
-  libtomlplusplus-dev libcli11-dev libfmt-dev libsegyio-dev nlohmann-json3-dev)
+  libtomlplusplus-dev libcli11-dev libfmt-dev libsegyio-dev nlohmann-json3-dev
+  libgmsh-dev libsuitesparse-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

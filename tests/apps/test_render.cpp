@@ -81,6 +81,47 @@ Field linear_in_x(int nx, int nz) {
   return f;
 }
 
+// A 1000 m x 1000 m square from z = 0, split along its diagonal: triangle 0 is the upper
+// right half (x > z), triangle 1 the lower left. Both counter-clockwise in (x, z).
+fourd::geomech::TriMesh square_two_triangles() {
+  fourd::geomech::TriMesh mesh;
+  mesh.nodes = {{0.0, 0.0}, {1000.0, 0.0}, {1000.0, 1000.0}, {0.0, 1000.0}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  mesh.material = {0, 0};
+  mesh.compartment = {-1, -1};
+  return mesh;
+}
+
+// The same square as four triangles around its centre: top, right, bottom, left.
+fourd::geomech::TriMesh square_four_triangles() {
+  fourd::geomech::TriMesh mesh;
+  mesh.nodes = {{0.0, 0.0}, {1000.0, 0.0}, {1000.0, 1000.0}, {0.0, 1000.0}, {500.0, 500.0}};
+  mesh.triangles = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  mesh.material = {0, 0, 0, 0};
+  mesh.compartment = {-1, -1, -1, -1};
+  return mesh;
+}
+
+// A width x depth rectangle starting at z = z_top, n x n squares each split in two.
+fourd::geomech::TriMesh rectangle_mesh(double width, double depth, double z_top, int n) {
+  fourd::geomech::TriMesh mesh;
+  for (int k = 0; k <= n; ++k) {
+    for (int i = 0; i <= n; ++i) mesh.nodes.push_back({width * i / n, z_top + depth * k / n});
+  }
+  const auto node = [n](int i, int k) { return k * (n + 1) + i; };
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < n; ++i) {
+      mesh.triangles.push_back({node(i, k), node(i + 1, k), node(i + 1, k + 1)});
+      mesh.triangles.push_back({node(i, k), node(i + 1, k + 1), node(i, k + 1)});
+    }
+  }
+  mesh.material.assign(mesh.triangles.size(), 0);
+  mesh.compartment.assign(mesh.triangles.size(), -1);
+  return mesh;
+}
+
+int brightness(const cv::Vec3b& c) { return int(c[0]) + int(c[1]) + int(c[2]); }
+
 }  // namespace
 
 TEST_CASE("nice ticks step by 1, 2 or 5 times a power of ten", "[render]") {
@@ -303,6 +344,218 @@ TEST_CASE("an empty field or empty curves throw naming the path", "[render]") {
   CHECK_FALSE(fs::exists(path));
 }
 
+TEST_CASE("mesh image has a data area of the mesh's true aspect ratio", "[render]") {
+  const std::string path = temp_png("mesh_size.png");
+  fs::remove(path);
+  MeshImageOptions opt;
+  opt.title = "Mesh";
+  opt.colorbar_label = "E (GPa)";
+  opt.plot_width = 400;  // 1000 m wide, 750 m deep: 300 px high
+  const auto mesh = rectangle_mesh(1000.0, 750.0, 2000.0, 4);
+  mesh_png(path, mesh, std::vector<double>(mesh.triangles.size(), 10.0), opt);
+  REQUIRE(fs::exists(path));
+  CHECK_FALSE(fs::exists(path + ".tmp.png"));
+  const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  REQUIRE_FALSE(img.empty());
+  CHECK(img.cols > 400);
+  CHECK(img.cols < 400 + 350);
+  CHECK(img.rows > 300);
+  CHECK(img.rows < 300 + 200);
+  CHECK(find_frame(img, 400, 300).has_value());
+}
+
+TEST_CASE("each triangle is filled with the colour of its value", "[render]") {
+  const std::string path = temp_png("mesh_values.png");
+  MeshImageOptions opt;
+  opt.plot_width = 300;
+  SECTION("sequential: the lowest value gets the first viridis entry, the highest the last") {
+    mesh_png(path, square_two_triangles(), {2.0e9, 5.0e9}, opt);
+    const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+    const auto data = find_frame(img, 300, 300);
+    REQUIRE(data.has_value());
+    const cv::Vec3b upper_right = img.at<cv::Vec3b>(data->y + 75, data->x + 225);
+    const cv::Vec3b lower_left = img.at<cv::Vec3b>(data->y + 225, data->x + 75);
+    INFO("upper right BGR " << upper_right << ", lower left " << lower_left);
+    CHECK(near(upper_right, viridis(0)));
+    CHECK(near(lower_left, viridis(255)));
+  }
+  SECTION("diverging with given limits: the value scale applies before the limits") {
+    opt.diverging = true;
+    opt.value_scale = 1e-6;  // Pa -> MPa
+    opt.vmax = 4.0;          // MPa, half-range 4: +-2 MPa at a quarter from the centre
+    mesh_png(path, square_two_triangles(), {-4.0e6, 4.0e6}, opt);
+    const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+    const auto data = find_frame(img, 300, 300);
+    REQUIRE(data.has_value());
+    const cv::Vec3b upper_right = img.at<cv::Vec3b>(data->y + 75, data->x + 225);
+    const cv::Vec3b lower_left = img.at<cv::Vec3b>(data->y + 225, data->x + 75);
+    INFO("upper right BGR " << upper_right << ", lower left " << lower_left);
+    CHECK(near(upper_right, cv::Vec3b(97, 48, 5)));   // RdBu end, RGB (5, 48, 97)
+    CHECK(near(lower_left, cv::Vec3b(31, 0, 103)));   // RGB (103, 0, 31)
+  }
+}
+
+TEST_CASE("a mesh of many triangles covers the data area without gaps", "[render]") {
+  const std::string path = temp_png("mesh_cover.png");
+  MeshImageOptions opt;
+  opt.plot_width = 250;
+  opt.plot_height = 250;
+  opt.draw_edges = false;
+  opt.vmin = 0.0;
+  opt.vmax = 1.0;
+  const auto mesh = rectangle_mesh(1000.0, 1000.0, 0.0, 37);  // edges off pixel boundaries
+  mesh_png(path, mesh, std::vector<double>(mesh.triangles.size(), 1.0), opt);
+  const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  const auto data = find_frame(img, 250, 250);
+  REQUIRE(data.has_value());
+  const cv::Vec3b top_colour = viridis(255);
+  int n_other = 0;
+  for (int y = data->y; y < data->y + data->height; ++y) {
+    for (int x = data->x; x < data->x + data->width; ++x) {
+      if (!near(img.at<cv::Vec3b>(y, x), top_colour, 2)) ++n_other;
+    }
+  }
+  CHECK(n_other == 0);
+}
+
+TEST_CASE("triangle edges are drawn dark grey unless switched off", "[render]") {
+  const std::string path = temp_png("mesh_edges.png");
+  MeshImageOptions opt;
+  opt.plot_width = 300;
+  opt.vmin = 0.0;
+  opt.vmax = 1.0;
+  const auto diagonal_greyest = [&](const cv::Mat& img, const cv::Rect& data) {
+    // The diagonal edge runs from the top-left to the bottom-right corner of the data area.
+    int greyest = 1000;
+    for (int d = -2; d <= 2; ++d) {
+      const cv::Vec3b c = img.at<cv::Vec3b>(data.y + 150 + d, data.x + 150);
+      greyest = std::min(greyest, std::abs(int(c[0]) - 70) + std::abs(int(c[1]) - 70) +
+                                      std::abs(int(c[2]) - 70));
+    }
+    return greyest;
+  };
+  mesh_png(path, square_two_triangles(), {0.5, 0.5}, opt);  // default: edges on
+  cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  auto data = find_frame(img, 300, 300);
+  REQUIRE(data.has_value());
+  CHECK(diagonal_greyest(img, *data) < 60);
+  CHECK(near(img.at<cv::Vec3b>(data->y + 75, data->x + 225), viridis(128)));
+
+  opt.draw_edges = false;
+  mesh_png(path, square_two_triangles(), {0.5, 0.5}, opt);
+  img = cv::imread(path, cv::IMREAD_COLOR);
+  data = find_frame(img, 300, 300);
+  REQUIRE(data.has_value());
+  CHECK(near(img.at<cv::Vec3b>(data->y + 150, data->x + 150), viridis(128)));
+  CHECK(diagonal_greyest(img, *data) > 150);
+}
+
+TEST_CASE("category values get distinct colours and a legend of swatches", "[render]") {
+  const std::string path = temp_png("mesh_categories.png");
+  MeshImageOptions opt;
+  opt.plot_width = 300;
+  opt.colorbar_label = "material";
+  opt.category_names = {"shale", "sand", "salt"};
+  // Triangles top, right, bottom, left: categories 0, 1, 2, 0.
+  mesh_png(path, square_four_triangles(), {0, 1, 2, 0}, opt);
+  const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  const auto data = find_frame(img, 300, 300);
+  REQUIRE(data.has_value());
+  const cv::Vec3b top = img.at<cv::Vec3b>(data->y + 40, data->x + 150);
+  const cv::Vec3b right = img.at<cv::Vec3b>(data->y + 150, data->x + 260);
+  const cv::Vec3b bottom = img.at<cv::Vec3b>(data->y + 260, data->x + 150);
+  const cv::Vec3b left = img.at<cv::Vec3b>(data->y + 150, data->x + 40);
+  INFO("top " << top << ", right " << right << ", bottom " << bottom << ", left " << left);
+  CHECK(near(top, left, 0));
+  CHECK_FALSE(near(top, right, 60));
+  CHECK_FALSE(near(top, bottom, 60));
+  CHECK_FALSE(near(right, bottom, 60));
+  // Each category's colour appears right of the data area (its swatch), in category order
+  // from the top.
+  const auto first_row_with = [&](const cv::Vec3b& colour) {
+    for (int y = 0; y < img.rows; ++y) {
+      for (int x = data->x + data->width + 2; x < img.cols; ++x) {
+        if (near(img.at<cv::Vec3b>(y, x), colour, 0)) return y;
+      }
+    }
+    return -1;
+  };
+  const int row_0 = first_row_with(top), row_1 = first_row_with(right),
+            row_2 = first_row_with(bottom);
+  INFO("swatch rows " << row_0 << ", " << row_1 << ", " << row_2);
+  CHECK(row_0 >= data->y);
+  CHECK(row_1 > row_0);
+  CHECK(row_2 > row_1);
+
+  REQUIRE_THROWS_WITH(mesh_png(path, square_four_triangles(), {0, 1, 3, 0}, opt),
+                      Catch::Contains(path) && Catch::Contains("triangle 2") &&
+                          Catch::Contains("0 .. 2"));
+  REQUIRE_THROWS_WITH(mesh_png(path, square_four_triangles(), {0, 0.5, 1, 0}, opt),
+                      Catch::Contains("triangle 1"));
+}
+
+TEST_CASE("arrows are scaled so that the longest is 4 % of the plot width", "[render]") {
+  const std::string path = temp_png("mesh_arrows.png");
+  MeshImageOptions opt;
+  opt.plot_width = 300;  // longest arrow 12 px
+  opt.draw_edges = false;
+  opt.vmin = 0.0;
+  opt.vmax = 1.0;
+  const std::vector<double> values{1.0, 1.0};  // bright yellow under the black arrows
+  // Feet at pixel centres: pixel p spans [p, p + 1) * 1000 / 300 m.
+  const auto centre_of = [](int p) { return (p + 0.5) * 1000.0 / 300.0; };
+  opt.arrows = {{centre_of(150), centre_of(100), 4.0, 0.0},   // right, 12 px
+                {centre_of(75), centre_of(200), 0.0, 2.0}};   // down (z), 6 px
+  opt.arrow_label = "u (mm)";
+  mesh_png(path, square_two_triangles(), values, opt);
+  const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  const auto data = find_frame(img, 300, 300);
+  REQUIRE(data.has_value());
+  const auto at = [&](int p, int q) { return img.at<cv::Vec3b>(data->y + q, data->x + p); };
+  const int fill = brightness(viridis(255));
+  CHECK(brightness(at(156, 100)) < fill / 3);   // along the first arrow
+  CHECK(brightness(at(144, 100)) > fill - 30);  // behind its foot
+  CHECK(brightness(at(166, 100)) > fill - 30);  // beyond its 12 px
+  CHECK(brightness(at(75, 203)) < fill / 3);    // along the second, downward
+  CHECK(brightness(at(75, 197)) > fill - 30);   // above its foot
+  CHECK(brightness(at(75, 210)) > fill - 30);   // beyond its 6 px
+  // The reference arrow under the x axis: 12 px long from the data area's left edge (its
+  // anti-aliased ends are not fully dark).
+  const MeshImageOptions no_arrows = [&] {
+    MeshImageOptions o = opt;
+    o.arrows.clear();
+    return o;
+  }();
+  const std::string path_without = temp_png("mesh_no_arrows.png");
+  mesh_png(path_without, square_two_triangles(), values, no_arrows);
+  const int rows_without = cv::imread(path_without, cv::IMREAD_COLOR).rows;
+  REQUIRE(img.rows > rows_without);
+  bool reference_found = false;
+  for (int y = rows_without - 12; y < img.rows && !reference_found; ++y) {
+    int n_dark = 0;
+    for (int x = data->x - 2; x < data->x + 16; ++x) n_dark += dark(img.at<cv::Vec3b>(y, x));
+    reference_found = n_dark >= 10 && n_dark <= 13;
+  }
+  CHECK(reference_found);
+}
+
+TEST_CASE("mesh values of the wrong size or an empty mesh throw naming the path", "[render]") {
+  const std::string path = temp_png("mesh_bad.png");
+  fs::remove(path);
+  REQUIRE_THROWS_AS(mesh_png(path, square_two_triangles(), {1.0, 2.0, 3.0}, MeshImageOptions{}),
+                    fourd::InputError);
+  REQUIRE_THROWS_WITH(mesh_png(path, square_two_triangles(), {1.0}, MeshImageOptions{}),
+                      Catch::Contains(path) && Catch::Contains("1 cell values") &&
+                          Catch::Contains("2 triangles"));
+  REQUIRE_THROWS_WITH(mesh_png(path, fourd::geomech::TriMesh{}, {}, MeshImageOptions{}),
+                      Catch::Contains(path) && Catch::Contains("empty"));
+  auto broken = square_two_triangles();
+  broken.triangles[1][1] = 7;
+  REQUIRE_THROWS_WITH(mesh_png(path, broken, {1.0, 2.0}, MeshImageOptions{}),
+                      Catch::Contains(path) && Catch::Contains("node 7"));
+  CHECK_FALSE(fs::exists(path));
+}
+
 // Hidden (run with "[render-example]"): writes example figures to look at by eye.
 TEST_CASE("example figures for visual inspection", "[.][render-example]") {
   Grid2D g;
@@ -345,4 +598,37 @@ TEST_CASE("example figures for visual inspection", "[.][render-example]") {
   copt.title = "Surface subsidence";
   copt.y_label = "uz (mm)";
   curves_png("/tmp/render_curves.png", {a, b, c}, copt);
+
+  // A mesh with a pressure-like value per triangle, displacement arrows at some nodes, and
+  // the same mesh coloured by material.
+  const auto mesh = rectangle_mesh(6000.0, 3000.0, 0.0, 24);
+  std::vector<double> dp, material;
+  for (const auto& tri : mesh.triangles) {
+    double x = 0, z = 0;
+    for (int k : tri) {
+      x += mesh.nodes[k][0] / 3;
+      z += mesh.nodes[k][1] / 3;
+    }
+    const double r2 = std::pow((x - 3000.0) / 1200.0, 2) + std::pow((z - 2000.0) / 250.0, 2);
+    dp.push_back(-20e6 * std::exp(-r2));
+    material.push_back(z < 1000 ? 0 : (z < 1800 ? 1 : 2));
+  }
+  MeshImageOptions mopt;
+  mopt.title = "Pressure change and displacement";
+  mopt.colorbar_label = "dP (MPa)";
+  mopt.value_scale = 1e-6;
+  mopt.diverging = true;
+  for (std::size_t n = 0; n < mesh.nodes.size(); n += 7) {
+    const double x = mesh.nodes[n][0], z = mesh.nodes[n][1];
+    const double r2 = std::pow((x - 3000.0) / 1500.0, 2) + std::pow((z - 2000.0) / 900.0, 2);
+    mopt.arrows.push_back({x, z, -5.0 * (x - 3000.0) / 1500.0 * std::exp(-r2),
+                           30.0 * std::exp(-r2) * (z < 2000 ? 1 : -1)});
+  }
+  mopt.arrow_label = "u (mm)";
+  mesh_png("/tmp/render_mesh.png", mesh, dp, mopt);
+  MeshImageOptions cat;
+  cat.title = "Materials";
+  cat.colorbar_label = "material";
+  cat.category_names = {"overburden shale", "chalk", "reservoir sand"};
+  mesh_png("/tmp/render_materials.png", mesh, material, cat);
 }

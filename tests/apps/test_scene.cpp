@@ -40,7 +40,7 @@ std::vector<MalformedCase> malformed_cases() {
       {"negative_density", "rho = \"2100 kg/m^3\"", "rho = \"-2100 kg/m^3\"", "materials.shale.rho = \"-2100 kg/m^3\": must be in (0, inf) kg/m^3"},
       {"syntax", "[geomech]", "[geomech", "TOML syntax error"},
       {"unknown_table", "[timeshift]", "[timeshifts]", "timeshifts is not a known table"},
-      {"missing_required", "E = \"5 GPa\"\n", "", "geomech.E is missing: required (a pressure"},
+      {"missing_required", "E = \"5 GPa\"\n", "", "geomech.E is missing: materials deep, sand, shale, shale2 give no E; set it there or here"},
       {"trace_spacing", "trace_spacing = \"50 m\"", "trace_spacing = \"55 m\"", "survey.trace_spacing = 55 m: must be a multiple of seismic_grid.dx = 10 m"},
       {"vs_above_vp", "vs = \"1000 m/s\"", "vs = \"1900 m/s\"", "materials.shale.vs = 1900 m/s: must be below vp / sqrt(4/3)"},
       {"undersampled", "sample_interval = \"4 ms\"", "sample_interval = \"20 ms\"", "survey.sample_interval = 0.02 s: must be below 0.15 / f_peak = 0.01 s"},

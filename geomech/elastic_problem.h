@@ -1,0 +1,49 @@
+#pragma once
+// A linear-elastic static problem on a triangle mesh, the common input of the sparse FEM
+// reference (geomech/fem.h) and the explicit modified-DEM relaxation (geomech/relax.h): both
+// solve   sum_e (internal forces of triangle e) + f = 0   for the nodal displacements u with
+// the same stiffness, loads and constraints, so their answers differ only by the relaxation's
+// convergence.
+//
+// Per triangle e the stress is sigma_e = C_e eps_e(u) + s0_e, where s0_e ("prestress") is the
+// stress at zero displacement: an installed initial stress, or the pore-pressure term
+// -alpha dp (1, 1, 0) of the effective-stress law (CONVENTIONS.md: sigma' = sigma - alpha p).
+// Sign convention as geomech/cluster.h: tension positive, extension positive, Voigt
+// (xx, zz, xz) with engineering shear. Units: m, Pa, N/m (per metre out of the plane).
+// Degrees of freedom: 2 per node, dof 2 i = ux of node i, 2 i + 1 = uz (z down).
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "geomech/cluster.h"
+#include "geomech/mesh.h"
+
+namespace fourd::geomech {
+
+struct ElasticProblem {
+  const TriMesh* mesh = nullptr;           // not owned; outlives the problem
+  std::vector<Eigen::Matrix3d> C;          // per triangle, Pa (in-plane plane-strain stiffness)
+  std::vector<Voigt3> prestress;           // per triangle, Pa; empty: none
+  std::vector<double> force;               // per dof, N/m (external nodal forces); empty: none
+  std::vector<std::uint8_t> constrained;   // per dof: 1 where the displacement is prescribed
+  std::vector<double> prescribed;          // per dof, m (read where constrained); empty: zeros
+  std::size_t n_dofs() const { return mesh ? 2 * mesh->nodes.size() : 0; }
+};
+
+// Throws InputError when the sizes do not match the mesh (naming the array) or no dof is
+// constrained in x or in z (a free-floating body has no static solution).
+void validate(const ElasticProblem& p);
+
+// Strain per triangle, eps_e = B_e u (constant-strain triangles), extension positive.
+std::vector<Voigt3> triangle_strains(const TriMesh& mesh, const std::vector<double>& u);
+// Stress per triangle, sigma_e = C_e eps_e + s0_e (tension positive).
+std::vector<Voigt3> triangle_stresses(const ElasticProblem& p, const std::vector<double>& u);
+// Unbalanced nodal force f + internal forces at u, per dof (0 at constrained dofs), N/m.
+std::vector<double> unbalanced_force(const ElasticProblem& p, const std::vector<double>& u);
+
+// Lumped gravity load: each triangle's weight rho_e g A_e split equally among its corners, in
+// +z (down). rho per triangle (kg/m^3), g in m/s^2. Returns per-dof forces, N/m.
+std::vector<double> gravity_load(const TriMesh& mesh, const std::vector<double>& rho, double g);
+
+}  // namespace fourd::geomech

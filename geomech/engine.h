@@ -1,0 +1,59 @@
+#pragma once
+// The geomech stage's engines behind one interface (DESIGN.md "Adding an engine"): the
+// section's geometry, its materials' mechanical properties and the production schedule in,
+// a GeomechState out. apps/ parses the scene into GeomechInputs and writes the state; it does
+// not know which engine filled it. Engines are registered by name.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/grid.h"
+#include "geomech/geostatic.h"
+#include "geomech/mesh.h"
+#include "geomech/relax.h"
+#include "geomech/state.h"
+
+namespace fourd::geomech {
+
+struct MechanicalMaterial {
+  std::string name;
+  double E = 0, nu = 0;  // drained Young's modulus (Pa) and Poisson's ratio, plane strain
+  double biot = 1.0;     // Biot coefficient alpha, (0, 1]
+  double rho = 0;        // bulk density, kg/m^3 (loads the geostatic stress)
+};
+
+enum class Bottom { fixed, roller };
+enum class StaticSolver { explicit_dem, fem };
+
+struct GeomechInputs {
+  Grid2D grid;                                // reporting grid (depth, cell-centred)
+  SectionGeometry geometry;                   // materials index `materials`
+  std::vector<MechanicalMaterial> materials;
+  std::vector<std::string> compartment_names; // one per geometry.reservoirs entry
+  // dp[k][c]: pore-pressure change of compartment c at schedule step k + 1, Pa, cumulative
+  // since step 0 (< 0 depletion).
+  std::vector<std::vector<double>> dp;
+  std::vector<std::optional<double>> sw;      // per schedule step (carried to rockphys)
+  InitialStress initial;
+  // Modified DEM only:
+  Bottom bottom = Bottom::fixed;              // sides are rollers, the top is free
+  MeshOptions mesh;
+  StaticSolver solver = StaticSolver::explicit_dem;
+  RelaxOptions relax;
+};
+
+using Progress = std::function<void(long, long)>;
+using EngineFn = std::function<GeomechState(const GeomechInputs&, const Progress&)>;
+
+// Names of the registered engines ("geertsma", "mdem").
+std::vector<std::string> engine_names();
+// Runs the engine `name`. Throws InputError for an unknown name (listing the known ones) or
+// inputs the engine cannot take (e.g. Geertsma with materials that differ mechanically).
+GeomechState run_engine(const std::string& name, const GeomechInputs& in, const Progress& progress = {});
+
+// The engines (also reachable by name).
+GeomechState run_geertsma_engine(const GeomechInputs& in, const Progress& progress);
+GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress);
+
+}  // namespace fourd::geomech

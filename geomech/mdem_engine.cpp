@@ -1,0 +1,305 @@
+// The modified-DEM engine, part 1 (thesis ch. 4): the section meshed into clusters
+// (geomech/mesh.h, cluster.h), an equilibrated geostatic initial state, and the response to
+// the pore-pressure change of each compartment and schedule step through Biot's effective
+// stress, solved by the explicit DEM cycle (relax.h) or the sparse FEM reference (fem.h) on
+// the same mesh, sampled onto the reporting grid for the contract (state.h).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+
+#include "core/error.h"
+#include "geomech/cluster.h"
+#include "geomech/elastic_problem.h"
+#include "geomech/engine.h"
+#include "geomech/fem.h"
+#include "geomech/mesh_sampler.h"
+#include "geomech/relax.h"
+#include "geomech/section_column.h"
+
+namespace fourd::geomech {
+
+namespace {
+
+// Rollers on the sides (ux = 0), the bottom fixed (ux = uz = 0) or a roller (uz = 0), the top
+// free. A node is on a side within 1e-9 of the section size (Gmsh places boundary nodes on
+// the boundary to rounding).
+std::vector<std::uint8_t> section_constraints(const TriMesh& mesh, const SectionGeometry& g, Bottom bottom) {
+  const double tol = 1e-9 * std::max(g.width, g.depth);
+  std::vector<std::uint8_t> c(2 * mesh.nodes.size(), 0);
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    const double x = mesh.nodes[i][0], z = mesh.nodes[i][1];
+    if (std::abs(x) < tol || std::abs(x - g.width) < tol) c[2 * i] = 1;
+    if (std::abs(z - g.depth) < tol) {
+      c[2 * i + 1] = 1;
+      if (bottom == Bottom::fixed) c[2 * i] = 1;
+    }
+  }
+  return c;
+}
+
+// One static solve behind either solver; the explicit one starts from the previous answer.
+class StaticSolve {
+ public:
+  StaticSolve(const ElasticProblem& p, const std::vector<double>& rho, const GeomechInputs& in)
+      : in_(in) {
+    if (in.solver == StaticSolver::fem) fem_ = std::make_unique<FemSolver>(p);
+    else explicit_ = std::make_unique<ExplicitSolver>(p, rho);
+  }
+  std::vector<double> solve(const ElasticProblem& q, const std::string& what, const std::vector<double>& start,
+                            std::vector<std::string>& log) {
+    if (fem_) {
+      std::vector<double> u = fem_->solve(q);
+      const FemTimings& t = fem_->timings();
+      log.push_back(fmt::format("{}: FEM ({}), {} free dofs, factorise {:.3g} s, solve {:.3g} s", what, t.backend,
+                                t.n_free_dofs, t.factorize_s, t.solve_s));
+      return u;
+    }
+    try {
+      RelaxResult r = explicit_->relax(q, in_.relax, start);
+      log.push_back(fmt::format("{}: explicit DEM cycle, {} damping, {} cycles to unbalanced-force ratio {:.2e} "
+                                "(tolerance {:.1e}), {:.3g} s; physical critical step {:.3g} s (scaled step 1)",
+                                what, damping_name(in_.relax.damping), r.cycles, r.ratio, in_.relax.tolerance,
+                                r.seconds, r.physical_dt));
+      return std::move(r.u);
+    } catch (const NumericalError& e) {
+      throw NumericalError(fmt::format("mdem engine, {}: {}", what, e.what()));
+    }
+  }
+
+ private:
+  const GeomechInputs& in_;
+  std::unique_ptr<FemSolver> fem_;
+  std::unique_ptr<ExplicitSolver> explicit_;
+};
+
+void validate_inputs(const GeomechInputs& in) {
+  const std::size_t n_mat = in.materials.size();
+  for (const auto& m : in.materials) {
+    if (!(m.E > 0) || !std::isfinite(m.E))
+      throw InputError(fmt::format("materials.{}.E = {:g} Pa: Young's modulus must be finite and > 0", m.name, m.E));
+    if (!(m.nu > -1 && m.nu < 0.5))
+      throw InputError(fmt::format("materials.{}.nu = {:g}: Poisson's ratio must be in (-1, 0.5)", m.name, m.nu));
+    if (!(m.biot > 0 && m.biot <= 1))
+      throw InputError(fmt::format("materials.{}.biot = {:g}: must be in (0, 1]", m.name, m.biot));
+    if (!(m.rho > 0)) throw InputError(fmt::format("materials.{}.rho = {:g} kg/m^3: must be > 0", m.name, m.rho));
+  }
+  auto check_index = [&](const std::vector<int>& v, const char* what) {
+    for (int i : v)
+      if (i < 0 || static_cast<std::size_t>(i) >= n_mat)
+        throw InputError(fmt::format("mdem engine: {} material index {} outside the {} materials", what, i, n_mat));
+  };
+  check_index(in.geometry.layer_material, "layer");
+  check_index(in.geometry.unit_material, "unit");
+  check_index(in.geometry.reservoir_material, "reservoir");
+  for (std::size_t k = 0; k < in.dp.size(); ++k) {
+    if (in.dp[k].size() != in.geometry.reservoirs.size())
+      throw InputError(fmt::format("mdem engine: schedule step {} has {} dp values for {} compartments", k + 1,
+                                   in.dp[k].size(), in.geometry.reservoirs.size()));
+    for (double d : in.dp[k])
+      if (!std::isfinite(d)) throw InputError(fmt::format("schedule[{}].dp = {:g}: must be finite", k, d));
+  }
+  validate(in.initial);
+}
+
+}  // namespace
+
+GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) {
+  validate_inputs(in);
+  const SectionGeometry& g = in.geometry;
+  MeshData md;
+  md.mesh = mesh_section(g, in.mesh);
+  const TriMesh& mesh = md.mesh;
+  md.quality = mesh_quality(mesh);
+  for (const auto& m : in.materials) md.material_names.push_back(m.name);
+  const std::size_t nt = mesh.triangles.size(), nn = mesh.nodes.size();
+  const long total = static_cast<long>(in.dp.size()) + 2;  // initial state, steps, sampling
+  long done = 0;
+  auto tick = [&] {
+    if (progress) progress(++done, total);
+  };
+
+  // Per-triangle material properties.
+  std::vector<PlaneStiffness> stiff(in.materials.size());
+  for (std::size_t m = 0; m < in.materials.size(); ++m) stiff[m] = isotropic_plane_strain(in.materials[m].E, in.materials[m].nu);
+  std::vector<double> rho_of_material, rho(nt), biot(nt);
+  for (const auto& m : in.materials) rho_of_material.push_back(m.rho);
+  ElasticProblem p;
+  p.mesh = &mesh;
+  p.C.resize(nt);
+  for (std::size_t e = 0; e < nt; ++e) {
+    const int m = mesh.material[e];
+    p.C[e] = stiff[m].C;
+    rho[e] = in.materials[m].rho;
+    biot[e] = in.materials[m].biot;
+  }
+  p.constrained = section_constraints(mesh, g, in.bottom);
+  StaticSolve solver(p, rho, in);
+
+  // ---- Initial state: geostatic stress installed per cluster, then brought to equilibrium.
+  // sigma_v = integral of rho g above the centroid (exact through the layers), pp hydrostatic,
+  // sigma_h = k0 (sigma_v - alpha pp) + alpha pp with k0 from the scene or nu / (1 - nu) of the
+  // cluster's material (uniaxial strain). On flat layers this field is already in equilibrium
+  // with the lumped gravity load; elsewhere the unbalanced force is relaxed (its displacement
+  // is not reported: displacements count from step 0).
+  std::vector<Voigt3> s_geo(nt);          // tension positive
+  std::vector<double> syy0(nt), pp0_tri(nt);
+  for (std::size_t e = 0; e < nt; ++e) {
+    const Point2 c = mesh.centroid(e);
+    const MechanicalMaterial& mat = in.materials[mesh.material[e]];
+    const double sv = overburden_stress(g, rho_of_material, in.initial.gravity, c[0], c[1]);
+    const double pp = in.initial.pp_surface + in.initial.pp_gradient * c[1];
+    const double k0 = in.initial.k0 ? *in.initial.k0 : mat.nu / (1.0 - mat.nu);
+    const double sh = k0 * (sv - mat.biot * pp) + mat.biot * pp;
+    s_geo[e] = Voigt3(-sh, -sv, 0.0);
+    syy0[e] = sh;
+    pp0_tri[e] = pp;
+  }
+  ElasticProblem p0 = p;
+  p0.prestress = s_geo;
+  p0.force = gravity_load(mesh, rho, in.initial.gravity);
+  double f_norm = 0;
+  for (double f : p0.force) f_norm += f * f;
+  const std::vector<double> unbalanced0 = unbalanced_force(p0, std::vector<double>(2 * nn, 0.0));
+  double r_norm = 0;
+  for (double f : unbalanced0) r_norm += f * f;
+  const double imbalance = std::sqrt(r_norm / f_norm);
+  std::vector<Voigt3> sigma0 = s_geo;  // tension positive, equilibrated
+  if (imbalance > 1e-12) {
+    const std::vector<double> uc = solver.solve(p0, "initial equilibrium", {}, md.log);
+    const std::vector<Voigt3> eps_c = triangle_strains(mesh, uc);
+    for (std::size_t e = 0; e < nt; ++e) {
+      sigma0[e] += p.C[e] * eps_c[e];
+      syy0[e] -= stiff[mesh.material[e]].c_yy * eps_c[e];
+    }
+  }
+  md.log.insert(md.log.begin(), fmt::format(
+      "initial state: geostatic stress installed in {} clusters; unbalanced force {:.2e} of the weight{}", nt,
+      imbalance, imbalance > 1e-12 ? ", relaxed to equilibrium" : " (in equilibrium as installed)"));
+  tick();
+
+  // ---- Production steps: the pore-pressure term -alpha dp (1, 1, 0) in each compartment.
+  std::vector<std::vector<double>> u_steps{std::vector<double>(2 * nn, 0.0)};
+  for (std::size_t k = 0; k < in.dp.size(); ++k) {
+    ElasticProblem q = p;
+    q.prestress.assign(nt, Voigt3::Zero());
+    bool any = false;
+    for (std::size_t e = 0; e < nt; ++e) {
+      const int c = mesh.compartment[e];
+      if (c < 0) continue;
+      const double s = -biot[e] * in.dp[k][c];
+      q.prestress[e] = Voigt3(s, s, 0.0);
+      any = any || s != 0.0;
+    }
+    if (!any) {
+      u_steps.push_back(std::vector<double>(2 * nn, 0.0));
+    } else {
+      u_steps.push_back(solver.solve(q, fmt::format("step {}", k + 1), u_steps.back(), md.log));
+    }
+    tick();
+  }
+
+  // ---- Per step: cluster stresses (compression positive) and the reporting grid.
+  const MeshSampler sampler(mesh);
+  const Grid2D& grid = in.grid;
+  std::vector<MeshSampler::Location> loc(grid.size());
+  std::vector<int> region_compartment(grid.size(), -1);
+  for (int kk = 0; kk < grid.nz; ++kk)
+    for (int i = 0; i < grid.nx; ++i) {
+      const std::size_t n = grid.index(kk, i);
+      loc[n] = sampler.locate(grid.x(i), grid.z(kk));
+      if (loc[n].triangle < 0)
+        throw NumericalError(fmt::format("mdem engine: reporting-grid node ({:g}, {:g}) m lies outside the mesh",
+                                         grid.x(i), grid.z(kk)));
+      region_compartment[n] = classify(g, grid.x(i), grid.z(kk)).compartment;
+    }
+  std::vector<MeshSampler::Location> surface(grid.nx);
+  for (int i = 0; i < grid.nx; ++i) surface[i] = sampler.locate(grid.x(i), 0.0);
+
+  GeomechState st;
+  st.grid = grid;
+  st.region.resize(grid.size());
+  for (std::size_t n = 0; n < grid.size(); ++n) st.region[n] = region_compartment[n] >= 0 ? kReservoir : kOutside;
+  bool uniform_biot = true;
+  for (const auto& m : in.materials) uniform_biot = uniform_biot && m.biot == in.materials.front().biot;
+  st.biot = in.materials.front().biot;
+  if (!uniform_biot) {
+    st.biot_field = Field(grid, "1");
+    for (std::size_t n = 0; n < grid.size(); ++n) st.biot_field.data[n] = biot[loc[n].triangle];
+  }
+  // Reservoir top and bottom per column, over all compartments.
+  std::vector<double> col_top(grid.nx, NAN), col_bottom(grid.nx, NAN);
+  for (int i = 0; i < grid.nx; ++i)
+    for (const Polygon& r : g.reservoirs) {
+      double t = 0, b = 0;
+      if (!vertical_extent(r, grid.x(i), t, b)) continue;
+      col_top[i] = std::isnan(col_top[i]) ? t : std::min(col_top[i], t);
+      col_bottom[i] = std::isnan(col_bottom[i]) ? b : std::max(col_bottom[i], b);
+    }
+
+  for (std::size_t k = 0; k < u_steps.size(); ++k) {
+    const std::vector<double>& u = u_steps[k];
+    const double dp_any = k == 0 || in.dp[k - 1].empty() ? 0.0 : in.dp[k - 1][0];
+    std::vector<double> ux(nn), uz(nn);
+    for (std::size_t i = 0; i < nn; ++i) {
+      ux[i] = u[2 * i];
+      uz[i] = u[2 * i + 1];
+    }
+    const std::vector<Voigt3> eps = triangle_strains(mesh, u);
+    std::vector<double> sxx(nt), szz(nt), sxz(nt), syy(nt), exx(nt), ezz(nt), exz(nt);
+    for (std::size_t e = 0; e < nt; ++e) {
+      const int c = mesh.compartment[e];
+      const double dp = k == 0 || c < 0 ? 0.0 : in.dp[k - 1][c];
+      // Total stress, tension positive: sigma0 + C eps - alpha dp (1, 1, 0); then compression positive.
+      const Voigt3 s = sigma0[e] + p.C[e] * eps[e] - Voigt3(biot[e] * dp, biot[e] * dp, 0.0);
+      sxx[e] = -s(0);
+      szz[e] = -s(1);
+      sxz[e] = -s(2);
+      syy[e] = syy0[e] - stiff[mesh.material[e]].c_yy * eps[e] + biot[e] * dp;
+      exx[e] = eps[e](0);
+      ezz[e] = eps[e](1);
+      exz[e] = 0.5 * eps[e](2);  // tensor shear, as the contract
+    }
+    StepState s;
+    s.dp = dp_any;
+    if (k > 0 && k - 1 < in.sw.size()) s.sw = in.sw[k - 1];
+    for (Field* f : {&s.ux, &s.uz}) *f = Field(grid, "m");
+    for (Field* f : {&s.sxx, &s.szz, &s.sxz, &s.syy, &s.pp}) *f = Field(grid, "Pa");
+    for (Field* f : {&s.exx, &s.ezz, &s.exz}) *f = Field(grid, "1");
+#pragma omp parallel for schedule(static)
+    for (std::size_t n = 0; n < grid.size(); ++n) {
+      const MeshSampler::Location& l = loc[n];
+      s.ux.data[n] = sampler.nodal(l, ux);
+      s.uz.data[n] = sampler.nodal(l, uz);
+      s.sxx.data[n] = sampler.recovered(l, sxx);
+      s.szz.data[n] = sampler.recovered(l, szz);
+      s.sxz.data[n] = sampler.recovered(l, sxz);
+      s.syy.data[n] = sampler.recovered(l, syy);
+      s.exx.data[n] = sampler.recovered(l, exx);
+      s.ezz.data[n] = sampler.recovered(l, ezz);
+      s.exz.data[n] = sampler.recovered(l, exz);
+      const int kk = static_cast<int>(n / grid.nx);
+      const int c = region_compartment[n];
+      s.pp.data[n] = in.initial.pp_surface + in.initial.pp_gradient * grid.z(kk) + (k == 0 || c < 0 ? 0.0 : in.dp[k - 1][c]);
+    }
+    s.surface_uz = Profile{grid.x0, grid.dx, std::vector<double>(grid.nx, 0.0), "m"};
+    s.compaction = Profile{grid.x0, grid.dx, std::vector<double>(grid.nx, NAN), "m"};
+    s.reservoir_top_uz = s.compaction;
+    for (int i = 0; i < grid.nx; ++i) {
+      if (surface[i].triangle >= 0) s.surface_uz.values[i] = sampler.nodal(surface[i], uz);
+      if (std::isnan(col_top[i])) continue;
+      const auto lt = sampler.locate(grid.x(i), col_top[i]), lb = sampler.locate(grid.x(i), col_bottom[i]);
+      if (lt.triangle < 0 || lb.triangle < 0) continue;
+      const double ut = sampler.nodal(lt, uz), ub = sampler.nodal(lb, uz);
+      s.compaction.values[i] = ut - ub;
+      s.reservoir_top_uz.values[i] = ut;
+    }
+    st.steps.push_back(std::move(s));
+    md.steps.push_back(MeshStep{std::move(ux), std::move(uz), std::move(sxx), std::move(szz), std::move(sxz)});
+  }
+  st.mesh = std::move(md);
+  tick();
+  return st;
+}
+
+}  // namespace fourd::geomech

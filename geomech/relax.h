@@ -1,0 +1,93 @@
+#pragma once
+// The explicit modified-DEM cycle (thesis §4.2.1, Fig 4.3, with the particle-DEM cycle of
+// §1.2.2): per cycle, (1) every cluster computes its three contact forces from the relative
+// normal displacements of its elements, F = K U + F0 (4.2)-(4.3), and the resulting forces on
+// its three corners, which it owns (Fig 4.4: each cluster has its own sub-edges); (2) every
+// element (mesh node) sums the forces of the clusters around it, adds the external force, and
+// moves by the central-difference scheme (1.16), (1.19), (1.21), with damping. F0 = A M^-T s0
+// carries the problem's prestress (installed initial stress, pore-pressure term).
+//
+// Statics only: density scaling (1.30) replaces the physical masses by m_i = k_i / 3 for a time
+// step of 1, where k_i is the Gershgorin bound sum_j |K_ij| of the node's stiffness row (the
+// larger of its two dofs). Then every eigenfrequency of M^-1 K is below sqrt(3) and the
+// central-difference step (stable for omega dt < 2) is stable with a margin; the time step is
+// thus computed from stiffness and mass, not guessed. The physical critical step
+// 2 / sqrt(max_i k_i / m_i) for the real lumped masses is reported too.
+//
+// Damping (how the cycle reaches the static answer):
+//  - cundall: local non-viscous damping (1.26)-(1.27), F_d = -alpha |F| sign(v) per dof,
+//    alpha = 0.7 by default (the thesis's value, §1.2.3);
+//  - adaptive: viscous damping c = 2 omega_1 at the current estimate of the lowest
+//    frequency, from the Rayleigh quotient of the displacement since the start
+//    (Underwood 1983, "Dynamic relaxation", Computational Methods for Transient Analysis);
+//  - fire: the FIRE inertial relaxation (Bitzek et al. 2006, PRL 97, 170201; the
+//    semi-implicit "FIRE 2.0" variant of Guenole et al. 2020, Comput. Mater. Sci. 175),
+//    in mass-weighted coordinates so that the heterogeneous scaled masses mix consistently.
+// Convergence: the unbalanced-force ratio r = ||f_unbalanced(u)||_2 / ||f_unbalanced(0)||_2
+// over the free dofs (the residual relative to the load that started the relaxation) falls
+// below `tolerance`. A relaxation that reaches max_cycles first throws NumericalError with its
+// residual history (unless throw_on_failure is false, for benchmarks).
+//
+// Threads: OpenMP. The cluster loop writes only its own six corner forces, and the node loop
+// reads the corner forces of its clusters through a node -> (cluster, corner) list: no
+// atomics, no races, and the same result for any thread count (sums in a fixed order).
+#include <string>
+#include <vector>
+
+#include "geomech/elastic_problem.h"
+
+namespace fourd::geomech {
+
+enum class Damping { cundall, adaptive, fire };
+Damping parse_damping(const std::string& name);  // "cundall" | "adaptive" | "fire"
+const char* damping_name(Damping d);
+
+struct RelaxOptions {
+  Damping damping = Damping::cundall;
+  double alpha = 0.7;        // Cundall local damping factor, [0, 1)
+  double tolerance = 1e-7;   // unbalanced-force ratio at convergence
+  long max_cycles = 2'000'000;
+  int history_every = 100;   // cycles between residual-history entries
+  bool throw_on_failure = true;
+};
+
+struct RelaxResult {
+  std::vector<double> u;        // per dof, m
+  long cycles = 0;
+  double ratio = 0;             // final unbalanced-force ratio
+  bool converged = false;
+  double physical_dt = 0;       // s, critical step for the real masses (information)
+  double seconds = 0;
+  std::vector<std::pair<long, double>> history;  // (cycle, ratio)
+};
+
+class ExplicitSolver {
+ public:
+  // Builds the clusters (micro-stiffness per triangle from p.C), the node lists, the scaled
+  // masses, and the real masses from rho (kg/m^3 per triangle; empty: physical_dt is 0).
+  // Throws as validate(p) and make_cluster.
+  ExplicitSolver(const ElasticProblem& p, const std::vector<double>& rho = {});
+
+  // Relaxes the loads of q (same mesh, C and constraints) from u_start (empty: zero; its
+  // constrained dofs are replaced by q.prescribed).
+  RelaxResult relax(const ElasticProblem& q, const RelaxOptions& opt,
+                    const std::vector<double>& u_start = {}) const;
+
+  std::size_t n_clusters() const { return node_.size() / 3; }
+  const std::vector<double>& scaled_mass() const { return mass_; }
+
+ private:
+  const TriMesh* mesh_;
+  std::vector<std::uint8_t> constrained_;
+  // Structure of arrays, per cluster e: corner nodes node_[3e..3e+2]; contact unit vectors
+  // normal_[6e..6e+5] (l_m1, l_m2 for m = 0, 1, 2); symmetric K in k_[6e..6e+5]
+  // (K00, K11, K22, K01, K02, K12); the corner-force pair of each element's ux/uz.
+  std::vector<int> node_;
+  std::vector<double> normal_, k_;
+  std::vector<Cluster> clusters_;            // full clusters, for the prestress forces
+  std::vector<int> node_start_, node_slots_;  // CSR: node i -> slots (6 e + 2 corner)
+  std::vector<double> mass_;                 // per dof, scaled (dt = 1)
+  double physical_dt_ = 0;
+};
+
+}  // namespace fourd::geomech
