@@ -565,6 +565,44 @@ std::vector<Figure> render_all(Context& c) {
   render::curves_png(c.file("compaction.png"), comp, co);
   add("compaction.png", "Reservoir compaction along x.");
 
+  if (c.geo->mesh) {  // mesh-based engines: the mesh and its results on the clusters
+    const geomech::MeshData& md = *c.geo->mesh;
+    render::MeshImageOptions mo;
+    mo.title = fmt::format("Mesh quality: smallest angle per triangle ({} triangles, {} obtuse)", md.mesh.triangles.size(),
+                           md.quality.n_obtuse);
+    mo.colorbar_label = "min angle (deg)";
+    render::mesh_png(c.file("mesh_quality.png"), md.mesh, md.quality.min_angle_per_triangle, mo);
+    add("mesh_quality.png", fmt::format("Modified-DEM mesh coloured by each triangle's smallest angle (overall {:.1f} deg; "
+                                        "obtuse triangles carry an imaginary cluster edge, thesis Fig 4.7).",
+                                        md.quality.min_angle_deg));
+    render::MeshImageOptions mm;
+    mm.title = "Mesh by material";
+    mm.category_names = md.material_names;
+    std::vector<double> mat(md.mesh.material.begin(), md.mesh.material.end());
+    render::mesh_png(c.file("mesh_material.png"), md.mesh, mat, mm);
+    add("mesh_material.png", "Modified-DEM clusters by material: horizons, units and reservoir outlines are mesh edges.");
+    for (std::size_t k = 1; k < md.steps.size(); ++k) {
+      const geomech::MeshStep& m0 = md.steps[0];
+      const geomech::MeshStep& mk = md.steps[k];
+      std::vector<double> dszz(mk.cluster_szz.size());
+      for (std::size_t e = 0; e < dszz.size(); ++e) dszz[e] = mk.cluster_szz[e] - m0.cluster_szz[e];
+      render::MeshImageOptions ms;
+      ms.title = fmt::format("Total vertical stress change on the clusters, {}", s.schedule[k - 1].name);
+      ms.colorbar_label = "d sigma_zz (MPa)";
+      ms.value_scale = 1e-6;
+      ms.diverging = true;
+      // Displacement vectors on a sparse subset of nodes (about 400).
+      const std::size_t stride = std::max<std::size_t>(1, mk.node_ux.size() / 400);
+      for (std::size_t i = 0; i < mk.node_ux.size(); i += stride)
+        ms.arrows.push_back({md.mesh.nodes[i][0], md.mesh.nodes[i][1], mk.node_ux[i], mk.node_uz[i]});
+      double umax = 0;
+      for (std::size_t i = 0; i < mk.node_ux.size(); ++i) umax = std::max(umax, std::hypot(mk.node_ux[i], mk.node_uz[i]));
+      ms.arrow_label = fmt::format("displacement (largest {:.3g} cm)", umax * 100);
+      const std::string name = fmt::format("mesh_dszz_step_{}.png", k);
+      render::mesh_png(c.file(name), md.mesh, dszz, ms);
+      add(name, "Total vertical stress change per cluster (compression positive) and nodal displacement vectors.");
+    }
+  }
   if (s.outputs.seismic) {
     load_seismic(c);
     for (std::size_t k = 0; k < c.n_steps(); ++k) {

@@ -57,6 +57,8 @@ Field read_field(const std::string& file, const std::string& path);
 Profile read_profile(const std::string& file, const std::string& path);
 // Empty string when the file or attribute does not exist.
 std::string read_root_attribute(const std::string& file, const std::string& name);
+// Whether a dataset or group exists at `path` (false also when a group on the way is
+// missing). Throws InputError when the file cannot be opened.
 bool h5_has(const std::string& file, const std::string& path);
 // A string attribute of a dataset (e.g. "units"); empty when absent.
 std::string read_dataset_attribute(const std::string& file, const std::string& path,

@@ -168,3 +168,16 @@ TEST_CASE("reading a missing or wrong-typed array names the file and the dataset
   CHECK(rows == 2);
   CHECK(cols == 2);
 }
+
+TEST_CASE("h5_has answers false for a path below a missing group", "[core][h5io]") {
+  const std::string path = fresh_h5("fourd_test_h5io_has");
+  {
+    H5Writer w(path);
+    w.write_array("/mesh/nodes", std::vector<double>{0.0, 1.0}, 1, 2, "m");
+    w.commit();
+  }
+  CHECK(h5_has(path, "/mesh"));
+  CHECK(h5_has(path, "/mesh/nodes"));
+  CHECK_FALSE(h5_has(path, "/mesh/absent"));
+  CHECK_FALSE(h5_has(path, "/step_3/crack_density"));
+}
