@@ -136,3 +136,41 @@ TEST_CASE("a brine-saturated reservoir follows Gassmann with Batzle-Wang through
   CHECK(base_hm == 2800.0);
   CHECK(mon_hm > 1.02 * base_hm);
 }
+
+TEST_CASE("an mdem scene with two compartments and layered stiffness runs through the pipeline", "[apps][e2e]") {
+  const fs::path dir = test::temp_dir("e2e_mdem");
+  std::string text = test::small_scene_text();
+  text = test::replace_once(text, "engine = \"geertsma\"", "engine = \"mdem\"\nsolver = \"explicit\"");
+  text = test::replace_once(text, "rho = \"2100 kg/m^3\"", "rho = \"2100 kg/m^3\"\nE = \"2 GPa\"");
+  text = test::replace_once(text, "[reservoir]\nmaterial = \"sand\"\nx_left = \"1200 m\"\nx_right = \"2800 m\"\ntop = \"800 m\"\nbottom = \"1100 m\"",
+                            "[[reservoirs]]\nname = \"west\"\nmaterial = \"sand\"\nx_left = \"1000 m\"\nx_right = \"1900 m\"\ntop = \"800 m\"\nbottom = \"1100 m\"\n\n"
+                            "[[reservoirs]]\nname = \"east\"\nmaterial = \"sand\"\nshape = \"ellipse\"\ncentre = [\"2800 m\", \"950 m\"]\nsemi_axes = [\"600 m\", \"120 m\"]");
+  text = test::replace_once(text, "dp = \"-10 MPa\"", "dp = [\"-10 MPa\", \"0 MPa\"]");
+  text += "\n[mesh]\nsize_background = \"200 m\"\nsize_reservoir = \"50 m\"\n\n[outputs]\nseismic = false\ntimeshift = false\n";
+  const std::string path = test::write_file(dir / "mdem.toml", text);
+  const fs::path out = dir / "out";
+  apps::RunOptions opt;
+  opt.out_dir = out.string();
+  opt.verbose = false;
+  const apps::RunResult r = apps::run_scene(scene::load(path), opt);
+  CHECK(status_of(r, "geomech") == "ran");
+  const std::string geo = (out / "geomech.h5").string();
+  std::size_t rows = 0, cols = 0;
+  const std::vector<double> nodes = read_array(geo, "/mesh/nodes", &rows, &cols);
+  CHECK(cols == 2);
+  const std::vector<int> tris = read_int_array(geo, "/mesh/triangles", &rows, &cols);
+  CHECK(cols == 3);
+  CHECK(read_array(geo, "/step_1/cluster_szz").size() == rows);
+  CHECK(read_array(geo, "/step_1/node_uz").size() == nodes.size() / 2);
+  for (const char* f : {"mesh_quality.png", "mesh_material.png", "mesh_dszz_step_1.png", "mesh_step_1.vtu", "report.html"})
+    CHECK(fs::exists(out / f));
+  // Only the west compartment is depleted: the compaction is positive over it and zero over
+  // the east one (no pressure change, and a stiff neighbour's response is second order).
+  const Profile comp = read_profile(geo, "/step_1/compaction");
+  const auto at = [&](double x) { return comp.values[static_cast<std::size_t>((x - comp.x0) / comp.dx)]; };
+  CHECK(at(1450) > 0);
+  CHECK(std::abs(at(2800)) < 0.05 * at(1450));
+  // A rerun reuses the stage.
+  const apps::RunResult again = apps::run_scene(scene::load(path), opt);
+  CHECK(status_of(again, "geomech") == "reused");
+}

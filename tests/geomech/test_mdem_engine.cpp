@@ -75,6 +75,8 @@ TEST_CASE("mdem: the explicit DEM cycle matches the FEM on the same mesh (thesis
   const MeshStep& e = ex.mesh->steps[1];
   const double scale = std::max(max_abs(f.node_ux), max_abs(f.node_uz));
   INFO(ex.mesh->log.back());
+  // The figure docs/validation.md quotes (printed with -s).
+  CAPTURE(max_diff(e.node_uz, f.node_uz) / scale, max_diff(e.node_ux, f.node_ux) / scale, fem.mesh->mesh.triangles.size());
   CHECK(max_diff(e.node_uz, f.node_uz) / scale < kExplicitVsFem);
   CHECK(max_diff(e.node_ux, f.node_ux) / scale < kExplicitVsFem);
   // Depletion: the reservoir compacts, the surface subsides (z down: uz > 0 at the top).
