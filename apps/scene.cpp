@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "geomech/mesh.h"
+#include "geomech/section_column.h"
 
 namespace fourd::scene {
 namespace {
@@ -409,16 +410,7 @@ class Reader {
   std::vector<std::string> problems_;
 };
 
-double horizon_depth_impl(const std::vector<Point>& h, double x) {
-  if (h.size() == 1 || x <= h.front()[0]) return h.front()[1];
-  for (std::size_t i = 1; i < h.size(); ++i) {
-    if (x <= h[i][0]) {
-      const double t = (x - h[i - 1][0]) / (h[i][0] - h[i - 1][0]);
-      return h[i - 1][1] + t * (h[i][1] - h[i - 1][1]);
-    }
-  }
-  return h.back()[1];
-}
+double horizon_depth_impl(const std::vector<Point>& h, double x) { return geomech::horizon_depth_at(h, x); }
 
 double polygon_area(const std::vector<Point>& p) {
   double a = 0;

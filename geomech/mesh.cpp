@@ -1,5 +1,7 @@
 #include "geomech/mesh.h"
 
+#include "geomech/section_column.h"
+
 #include <fmt/format.h>
 #include <gmsh.h>
 
@@ -127,17 +129,6 @@ void validate_inside_section(const Polygon& polygon, const std::string& what, do
           "section",
           what, i, point_text(p), width, depth));
   }
-}
-
-// Depth of a horizon at x: piecewise linear, constant beyond the end points.
-double horizon_depth_at(const std::vector<Point2>& horizon, double x) {
-  if (horizon.size() == 1 || x <= horizon.front()[0]) return horizon.front()[1];
-  for (std::size_t i = 1; i < horizon.size(); ++i)
-    if (x <= horizon[i][0]) {
-      const double t = (x - horizon[i - 1][0]) / (horizon[i][0] - horizon[i - 1][0]);
-      return horizon[i - 1][1] + t * (horizon[i][1] - horizon[i - 1][1]);
-    }
-  return horizon.back()[1];
 }
 
 // The horizon as a polyline from x = 0 to x = width (end points inserted or clipped),
@@ -599,20 +590,10 @@ TriMesh mesh_section(const SectionGeometry& geometry, const MeshOptions& options
   mesh.compartment.assign(n, -1);
   for (std::size_t t = 0; t < n; ++t) {
     const Point2 c = mesh.centroid(t);
-    // Override rule (mesh.h): layer, then units in order, then reservoirs in order. Horizons
-    // do not cross, so the layer is the number of horizons above the centroid.
-    std::size_t layer = 0;
-    for (const auto& horizon : geometry.horizons)
-      if (horizon_depth_at(horizon, c[0]) < c[1]) ++layer;
-    int material = geometry.layer_material[layer];
-    for (std::size_t u = 0; u < geometry.units.size(); ++u)
-      if (geometry.units[u].contains(c[0], c[1])) material = geometry.unit_material[u];
-    for (std::size_t r = 0; r < geometry.reservoirs.size(); ++r)
-      if (geometry.reservoirs[r].contains(c[0], c[1])) {
-        material = geometry.reservoir_material[r];
-        mesh.compartment[t] = static_cast<int>(r);
-      }
-    mesh.material[t] = material;
+    // Override rule (mesh.h): layer, then units in order, then reservoirs in order.
+    const PointClass pc = classify(geometry, c[0], c[1]);
+    mesh.material[t] = pc.material;
+    mesh.compartment[t] = pc.compartment;
   }
 
   const MeshQuality quality = mesh_quality(mesh);
