@@ -43,9 +43,7 @@ PlaneStiffness plane_strain_from_3d(const Eigen::Matrix<double, 6, 6>& C6) {
 
 namespace {
 
-double signed_area(const std::array<Point2, 3>& p) {
-  return 0.5 * ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]));
-}
+double signed_area(const std::array<Point2, 3>& p) { return 0.5 * orient2d(p[0], p[1], p[2]); }
 
 void require_positive_area(const std::array<Point2, 3>& p, double A) {
   // Relative to the squared longest edge: below ~1e-12 the triangle is degenerate to rounding.

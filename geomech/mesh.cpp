@@ -18,18 +18,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double cross(const Point2& o, const Point2& a, const Point2& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
-double segment_distance(const Point2& p, const Point2& a, const Point2& b) {
-  const double ex = b[0] - a[0], ez = b[1] - a[1];
-  const double len2 = ex * ex + ez * ez;
-  double s = len2 > 0.0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ez) / len2 : 0.0;
-  s = std::clamp(s, 0.0, 1.0);
-  return std::hypot(p[0] - (a[0] + s * ex), p[1] - (a[1] + s * ez));
-}
-
 double outline_distance(const Polygon& polygon, const Point2& p) {
   const auto& v = polygon.vertices;
   double d = std::numeric_limits<double>::infinity();
@@ -46,77 +34,14 @@ bool strictly_inside(const Polygon& polygon, const Point2& p) {
 
 int sign(double v, double tol) { return v > tol ? 1 : (v < -tol ? -1 : 0); }
 
-// Whether the closed segments [a, b] and [c, d] share a point (tol: area tolerance for
-// collinearity), as polygon.cpp's simplicity test.
-bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
-                    double tol) {
-  const int s1 = sign(cross(c, d, a), tol), s2 = sign(cross(c, d, b), tol);
-  const int s3 = sign(cross(a, b, c), tol), s4 = sign(cross(a, b, d), tol);
-  if (s1 * s2 < 0 && s3 * s4 < 0) return true;
-  auto in_box = [](const Point2& p, const Point2& q, const Point2& r) {
-    return std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) &&
-           std::min(p[1], q[1]) <= r[1] && r[1] <= std::max(p[1], q[1]);
-  };
-  return (s1 == 0 && in_box(c, d, a)) || (s2 == 0 && in_box(c, d, b)) ||
-         (s3 == 0 && in_box(a, b, c)) || (s4 == 0 && in_box(a, b, d));
-}
-
 // Segments crossing at a single point interior to both (touching and overlap excluded).
 bool segments_cross_properly(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
                              double tol) {
-  return sign(cross(c, d, a), tol) * sign(cross(c, d, b), tol) < 0 &&
-         sign(cross(a, b, c), tol) * sign(cross(a, b, d), tol) < 0;
+  return sign(orient2d(c, d, a), tol) * sign(orient2d(c, d, b), tol) < 0 &&
+         sign(orient2d(a, b, c), tol) * sign(orient2d(a, b, d), tol) < 0;
 }
 
 std::string point_text(const Point2& p) { return fmt::format("({}, {})", p[0], p[1]); }
-
-// Simple polygon check for units (which, unlike reservoirs, may reach z = 0).
-void validate_simple_polygon(const Polygon& polygon, const std::string& what) {
-  const auto& v = polygon.vertices;
-  const std::size_t n = v.size();
-  if (n < 3)
-    throw InputError(
-        fmt::format("{}: {} vertices: a polygon needs at least 3 (x, z) vertices", what, n));
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(v[i][0]) || !std::isfinite(v[i][1]))
-      throw InputError(fmt::format("{}: vertex {} ({}, {}) m: coordinates must be finite", what, i,
-                                   v[i][0], v[i][1]));
-  const double diam = polygon.diameter();
-  const double tol = 1e-12 * diam * diam;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2& a = v[i];
-    const Point2& b = v[(i + 1) % n];
-    if (a == b)
-      throw InputError(fmt::format("{}: vertices {} and {} coincide at {} m: remove one", what, i,
-                                   (i + 1) % n, point_text(a)));
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (j == i + 1 || (i == 0 && j == n - 1)) continue;
-      const Point2& c = v[j];
-      const Point2& d = v[(j + 1) % n];
-      if (segments_touch(a, b, c, d, tol))
-        throw InputError(fmt::format(
-            "{}: edges {} {}-{} and {} {}-{} m cross or touch: a unit outline must be a simple "
-            "polygon; reorder or move the vertices",
-            what, i, point_text(a), point_text(b), j, point_text(c), point_text(d)));
-    }
-  }
-  if (!(polygon.area() > 1e-12 * diam * diam))
-    throw InputError(fmt::format(
-        "{}: area {} m^2 with diameter {} m: the polygon is degenerate (area must be > 1e-12 * "
-        "diameter^2)",
-        what, polygon.area(), diam));
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2& prev = v[(i + n - 1) % n];
-    const Point2& cur = v[i];
-    const Point2& next = v[(i + 1) % n];
-    const double dot =
-        (cur[0] - prev[0]) * (next[0] - cur[0]) + (cur[1] - prev[1]) * (next[1] - cur[1]);
-    if (std::abs(cross(prev, cur, next)) <= tol && dot < 0.0)
-      throw InputError(fmt::format(
-          "{}: the outline folds back on itself at vertex {} {} m: it must be a simple polygon",
-          what, i, point_text(cur)));
-  }
-}
 
 void validate_inside_section(const Polygon& polygon, const std::string& what, double width,
                              double depth) {
@@ -352,7 +277,7 @@ RawMesh gmsh_mesh(const SectionGeometry& geometry, const MeshOptions& options) {
       }
       tri[k] = index[tag];
     }
-    if (cross(mesh.nodes[tri[0]], mesh.nodes[tri[1]], mesh.nodes[tri[2]]) < 0.0)
+    if (orient2d(mesh.nodes[tri[0]], mesh.nodes[tri[1]], mesh.nodes[tri[2]]) < 0.0)
       std::swap(tri[1], tri[2]);
     mesh.triangles.push_back(tri);
   }
@@ -363,7 +288,7 @@ RawMesh gmsh_mesh(const SectionGeometry& geometry, const MeshOptions& options) {
 
 double TriMesh::area(std::size_t t) const {
   const auto& tri = triangles.at(t);
-  return 0.5 * cross(nodes[tri[0]], nodes[tri[1]], nodes[tri[2]]);
+  return 0.5 * orient2d(nodes[tri[0]], nodes[tri[1]], nodes[tri[2]]);
 }
 
 Point2 TriMesh::centroid(std::size_t t) const {

@@ -8,9 +8,7 @@
 #include "core/error.h"
 
 namespace fourd::geomech {
-namespace {
-
-double cross(const Point2& o, const Point2& a, const Point2& b) {
+double orient2d(const Point2& o, const Point2& a, const Point2& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 
@@ -27,8 +25,8 @@ double segment_distance(const Point2& p, const Point2& a, const Point2& b) {
 // for collinearity.
 bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
                     double tol) {
-  const double d1 = cross(c, d, a), d2 = cross(c, d, b);
-  const double d3 = cross(a, b, c), d4 = cross(a, b, d);
+  const double d1 = orient2d(c, d, a), d2 = orient2d(c, d, b);
+  const double d3 = orient2d(a, b, c), d4 = orient2d(a, b, d);
   auto sgn = [tol](double v) { return v > tol ? 1 : (v < -tol ? -1 : 0); };
   const int s1 = sgn(d1), s2 = sgn(d2), s3 = sgn(d3), s4 = sgn(d4);
   if (s1 * s2 < 0 && s3 * s4 < 0) return true;
@@ -44,9 +42,11 @@ bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Poi
   return false;
 }
 
+namespace {
+
 bool point_in_triangle(const Point2& p, const Point2& a, const Point2& b, const Point2& c) {
   // Closed test for a counter-clockwise triangle.
-  return cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0;
+  return orient2d(a, b, p) >= 0.0 && orient2d(b, c, p) >= 0.0 && orient2d(c, a, p) >= 0.0;
 }
 
 }  // namespace
@@ -104,21 +104,26 @@ bool Polygon::contains(double x, double z) const {
 }
 
 void validate_reservoir_polygon(const Polygon& polygon, const std::string& what) {
+  validate_simple_polygon(polygon, what);
   const auto& v = polygon.vertices;
-  const std::size_t n = v.size();
-  if (n < 3)
-    throw InputError(fmt::format(
-        "{} polygon has {} vertices: a polygon needs at least 3 (x, z) vertices", what, n));
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i][0]) || !std::isfinite(v[i][1]))
-      throw InputError(fmt::format("{} polygon vertex {} = ({}, {}) m: coordinates must be finite",
-                                   what, i, v[i][0], v[i][1]));
+  for (std::size_t i = 0; i < v.size(); ++i)
     if (!(v[i][1] > 0.0))
       throw InputError(fmt::format(
           "{} polygon vertex {} = ({}, {}) m: z = {} must be > 0 (below the free surface z = 0, "
           "z positive down); move the reservoir down",
           what, i, v[i][0], v[i][1], v[i][1]));
-  }
+}
+
+void validate_simple_polygon(const Polygon& polygon, const std::string& what) {
+  const auto& v = polygon.vertices;
+  const std::size_t n = v.size();
+  if (n < 3)
+    throw InputError(fmt::format(
+        "{} polygon has {} vertices: a polygon needs at least 3 (x, z) vertices", what, n));
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i][0]) || !std::isfinite(v[i][1]))
+      throw InputError(fmt::format("{} polygon vertex {} = ({}, {}) m: coordinates must be finite",
+                                   what, i, v[i][0], v[i][1]));
   const double diam = polygon.diameter();
   // Simple: non-adjacent edges must not touch; adjacent edges share only their common vertex.
   const double tol = 1e-12 * diam * diam;
@@ -151,7 +156,7 @@ void validate_reservoir_polygon(const Polygon& polygon, const std::string& what)
     const Point2& prev = v[(i + n - 1) % n];
     const Point2& cur = v[i];
     const Point2& next = v[(i + 1) % n];
-    const double c = cross(prev, cur, next);
+    const double c = orient2d(prev, cur, next);
     const double dot =
         (cur[0] - prev[0]) * (next[0] - cur[0]) + (cur[1] - prev[1]) * (next[1] - cur[1]);
     if (std::abs(c) <= tol && dot < 0.0)
@@ -181,7 +186,7 @@ std::vector<Triangle> triangulate(const Polygon& polygon) {
       const Point2& a = ring[(i + n - 1) % n];
       const Point2& b = ring[i];
       const Point2& c = ring[(i + 1) % n];
-      const double turn = cross(a, b, c);
+      const double turn = orient2d(a, b, c);
       if (std::abs(turn) <= collinear) {
         // b lies on the chord a-c: dropping it leaves the outline unchanged.
         ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
@@ -206,7 +211,7 @@ std::vector<Triangle> triangulate(const Polygon& polygon) {
           "it with validate_reservoir_polygon)",
           ring.size()));
   }
-  if (ring.size() == 3 && std::abs(cross(ring[0], ring[1], ring[2])) > collinear)
+  if (ring.size() == 3 && std::abs(orient2d(ring[0], ring[1], ring[2])) > collinear)
     triangles.push_back({ring[0], ring[1], ring[2]});
   return triangles;
 }

@@ -31,6 +31,19 @@ struct Polygon {
   double boundary_tolerance() const;
 };
 
+// Twice the signed area of the triangle o, a, b: > 0 when counter-clockwise in (x, z).
+double orient2d(const Point2& o, const Point2& a, const Point2& b);
+// Distance from p to the segment [a, b], m.
+double segment_distance(const Point2& p, const Point2& a, const Point2& b);
+// Whether the closed segments [a, b] and [c, d] share a point; `tol` is an area tolerance
+// (of orient2d) for collinearity.
+bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Point2& d, double tol);
+
+// Checks an outline: at least 3 vertices, finite coordinates, non-zero area, simple (no two
+// edges cross or overlap, no fold-back). Throws InputError naming `what`, the vertex or edges
+// and the rule.
+void validate_simple_polygon(const Polygon& polygon, const std::string& what);
+
 // Checks a reservoir outline: at least 3 vertices, finite coordinates, every vertex strictly
 // below the free surface (z > 0), non-zero area, simple (no two edges cross or overlap).
 // Throws InputError naming `what` (e.g. "reservoir"), the vertex and value, and the rule.

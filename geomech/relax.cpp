@@ -205,11 +205,10 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
         break;
       }
       case Damping::fire: {
-        double P = 0, vv = 0, ff = 0;
-#pragma omp parallel for schedule(static) reduction(+ : P, vv, ff)
+        double P = 0, ff = 0;
+#pragma omp parallel for schedule(static) reduction(+ : P, ff)
         for (std::size_t d = 0; d < nd; ++d) {
           P += f[d] * v[d];
-          vv += mass_[d] * v[d] * v[d];
           ff += f[d] * f[d] / mass_[d];
         }
         if (P > 0) {
@@ -227,18 +226,17 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
             u[d] -= 0.5 * fire_dt * v[d];
             v[d] = 0.0;
           }
-          vv = 0;
         }
         const double dt = fire_dt, a = fire_alpha;
         // Mixing after the velocity update (semi-implicit Euler), mass-weighted norms.
-        double vv_new = 0, ff_new = ff;
+        double vv_new = 0;
 #pragma omp parallel for schedule(static) reduction(+ : vv_new)
         for (std::size_t d = 0; d < nd; ++d) {
           if (constrained_[d]) continue;
           v[d] += dt * f[d] / mass_[d];
           vv_new += mass_[d] * v[d] * v[d];
         }
-        const double scale = ff_new > 0 ? std::sqrt(vv_new / ff_new) : 0.0;
+        const double scale = ff > 0 ? std::sqrt(vv_new / ff) : 0.0;
 #pragma omp parallel for schedule(static)
         for (std::size_t d = 0; d < nd; ++d) {
           if (constrained_[d]) continue;

@@ -33,7 +33,7 @@ PointClass classify(const SectionGeometry& g, double x, double z) {
 
 namespace {
 
-void outline_crossings(const Polygon& p, double x, double z_max, std::vector<double>& out) {
+void outline_crossings(const Polygon& p, double x, std::vector<double>& out) {
   const auto& v = p.vertices;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
     const double xi = v[i][0], zi = v[i][1], xj = v[j][0], zj = v[j][1];
@@ -45,14 +45,13 @@ void outline_crossings(const Polygon& p, double x, double z_max, std::vector<dou
       out.push_back(zi + (x - xi) * (zj - zi) / (xj - xi));
     }
   }
-  (void)z_max;
 }
 
 }  // namespace
 
 bool vertical_extent(const Polygon& p, double x, double& top, double& bottom) {
   std::vector<double> z;
-  outline_crossings(p, x, 0.0, z);
+  outline_crossings(p, x, z);
   if (z.empty()) return false;
   top = *std::min_element(z.begin(), z.end());
   bottom = *std::max_element(z.begin(), z.end());
@@ -64,8 +63,8 @@ double overburden_stress(const SectionGeometry& g, const std::vector<double>& rh
   if (!(z > 0)) return 0.0;
   std::vector<double> cuts{0.0, z};
   for (const auto& h : g.horizons) cuts.push_back(horizon_depth_at(h, x));
-  for (const auto& u : g.units) outline_crossings(u, x, z, cuts);
-  for (const auto& r : g.reservoirs) outline_crossings(r, x, z, cuts);
+  for (const auto& u : g.units) outline_crossings(u, x, cuts);
+  for (const auto& r : g.reservoirs) outline_crossings(r, x, cuts);
   std::vector<double> inside;
   for (double c : cuts)
     if (c >= 0.0 && c <= z) inside.push_back(c);

@@ -13,6 +13,7 @@
 #include "geomech/relax.h"
 #include "geomech/structured_mesh.h"
 #include "tests/geomech/mdem_tolerances.h"
+#include "tests/geomech/vector_norms.h"
 
 using namespace fourd;
 using namespace fourd::geomech;
@@ -44,18 +45,6 @@ void deplete(ElasticProblem& p, double alpha, double dp) {
   p.prestress.assign(p.mesh->triangles.size(), Voigt3::Zero());
   for (std::size_t e = 0; e < p.mesh->triangles.size(); ++e)
     if (p.mesh->compartment[e] >= 0) p.prestress[e] = Voigt3(-alpha * dp, -alpha * dp, 0.0);
-}
-
-double max_abs(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
-}
-
-double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
 }
 
 // The section of the explicit-vs-FEM checks: 4 km x 2 km, a 1 km x 200 m reservoir at 1 km.

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "geomech/engine.h"
 #include "tests/geomech/mdem_tolerances.h"
+#include "tests/geomech/vector_norms.h"
 
 using namespace fourd;
 using namespace fourd::geomech;
@@ -46,18 +47,6 @@ GeomechInputs section_4_3() {
   in.mesh.size_reservoir = 50;
   in.mesh.growth = 1.3;
   return in;
-}
-
-double max_abs(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
-}
-
-double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
 }
 
 }  // namespace
