@@ -10,6 +10,7 @@
 #include "apps/render.h"
 #include "apps/rockphys_cli.h"
 #include "apps/scene.h"
+#include "apps/validate.h"
 #include "core/error.h"
 #include "core/h5io.h"
 #include "seismic/segy.h"
@@ -137,6 +138,16 @@ int main(int argc, char** argv) {
   rp->add_option("--png", rp_png, "With --sweep: also plot the outputs to this PNG");
   rp->allow_extras();
 
+  std::vector<std::string> val_cases;
+  std::string val_out = "out/validate";
+  bool val_list = false;
+  auto* val = app.add_subcommand("validate",
+                                 "Built-in cases against analytic and reference solutions: measured, reference, "
+                                 "tolerance, PASS/FAIL per figure; exit 1 on any failure (docs/validation.md)");
+  val->add_option("CASE", val_cases, "Cases to run (default all); a prefix ending in '.' picks a family, e.g. mdem.");
+  val->add_flag("--list", val_list, "List the cases");
+  val->add_option("--out", val_out, "Where summary.json goes (default out/validate)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (run->parsed()) return cmd_run(scene_path, out, quiet);
@@ -146,6 +157,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (ts->parsed()) return cmd_timeshift(base, monitor, out, window, max_shift);
+    if (val->parsed()) {
+      if (val_list) {
+        apps::list_validation_cases(std::cout);
+        return 0;
+      }
+      return apps::run_validation(val_cases, val_out, std::cout);
+    }
     if (rp->parsed()) return cmd_rockphys(rp_model, rp->remaining(), rp_sweep, rp_batch, rp_list, rp_png);
   } catch (const NumericalError& e) {
     fmt::print(stderr, "numerical error: {}\n", e.what());

@@ -3,6 +3,7 @@
 // section's geometry, its materials' mechanical properties and the production schedule in,
 // a GeomechState out. apps/ parses the scene into GeomechInputs and writes the state; it does
 // not know which engine filled it. Engines are registered by name.
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -38,6 +39,11 @@ struct GeomechInputs {
   InitialStress initial;
   // Modified DEM only:
   Bottom bottom = Bottom::fixed;              // sides are rollers, the top is free
+  // Optional: both displacement components prescribed on the sides and the bottom instead of
+  // rollers and `bottom`, as a function of the schedule step k (1-based) and the boundary
+  // node's (x, z), m (z down). Used to embed the box in a known far field, e.g. the analytic
+  // half-plane's (validation: then only the discretisation differs). Step 0 gets zero.
+  std::function<std::array<double, 2>(std::size_t step, double x, double z)> boundary_displacement;
   MeshOptions mesh;
   StaticSolver solver = StaticSolver::explicit_dem;
   RelaxOptions relax;

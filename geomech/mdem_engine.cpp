@@ -22,20 +22,43 @@ namespace fourd::geomech {
 namespace {
 
 // Rollers on the sides (ux = 0), the bottom fixed (ux = uz = 0) or a roller (uz = 0), the top
-// free. A node is on a side within 1e-9 of the section size (Gmsh places boundary nodes on
-// the boundary to rounding).
-std::vector<std::uint8_t> section_constraints(const TriMesh& mesh, const SectionGeometry& g, Bottom bottom) {
+// free; with `prescribed_far_field` both components on the sides and the bottom. A node is on
+// a side within 1e-9 of the section size (Gmsh places boundary nodes on the boundary to
+// rounding).
+std::vector<std::uint8_t> section_constraints(const TriMesh& mesh, const SectionGeometry& g, Bottom bottom,
+                                              bool prescribed_far_field) {
   const double tol = 1e-9 * std::max(g.width, g.depth);
   std::vector<std::uint8_t> c(2 * mesh.nodes.size(), 0);
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
     const double x = mesh.nodes[i][0], z = mesh.nodes[i][1];
-    if (std::abs(x) < tol || std::abs(x - g.width) < tol) c[2 * i] = 1;
-    if (std::abs(z - g.depth) < tol) {
+    const bool side = std::abs(x) < tol || std::abs(x - g.width) < tol, base = std::abs(z - g.depth) < tol;
+    if (prescribed_far_field) {
+      if (side || base) c[2 * i] = c[2 * i + 1] = 1;
+      continue;
+    }
+    if (side) c[2 * i] = 1;
+    if (base) {
       c[2 * i + 1] = 1;
       if (bottom == Bottom::fixed) c[2 * i] = 1;
     }
   }
   return c;
+}
+
+// The prescribed boundary displacement of schedule step k (1-based) at the constrained dofs.
+std::vector<double> boundary_values(const GeomechInputs& in, const TriMesh& mesh,
+                                    const std::vector<std::uint8_t>& constrained, std::size_t k) {
+  std::vector<double> u(constrained.size(), 0.0);
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    if (!constrained[2 * i] && !constrained[2 * i + 1]) continue;
+    const std::array<double, 2> v = in.boundary_displacement(k, mesh.nodes[i][0], mesh.nodes[i][1]);
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
+      throw InputError(fmt::format("mdem engine: the prescribed boundary displacement at ({:g}, {:g}) m, step {}, "
+                                   "is not finite", mesh.nodes[i][0], mesh.nodes[i][1], k));
+    u[2 * i] = v[0];
+    u[2 * i + 1] = v[1];
+  }
+  return u;
 }
 
 // One static solve behind either solver; the explicit one starts from the previous answer.
@@ -133,7 +156,8 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     rho[e] = in.materials[m].rho;
     biot[e] = in.materials[m].biot;
   }
-  p.constrained = section_constraints(mesh, g, in.bottom);
+  const bool far_field = static_cast<bool>(in.boundary_displacement);
+  p.constrained = section_constraints(mesh, g, in.bottom, far_field);
   StaticSolve solver(p, rho, in);
 
   // ---- Initial state: geostatic stress installed per cluster, then brought to equilibrium.
@@ -184,6 +208,10 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     ElasticProblem q = p;
     q.prestress.assign(nt, Voigt3::Zero());
     bool any = false;
+    if (far_field) {
+      q.prescribed = boundary_values(in, mesh, p.constrained, k + 1);
+      for (double v : q.prescribed) any = any || v != 0.0;
+    }
     for (std::size_t e = 0; e < nt; ++e) {
       const int c = mesh.compartment[e];
       if (c < 0) continue;

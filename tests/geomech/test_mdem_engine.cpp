@@ -1,6 +1,6 @@
-// The modified-DEM engine end to end on Gmsh meshes: the thesis §4.3 comparison of the
-// explicit DEM cycle with the FEM on the same mesh, uniaxial compaction of a wide layer, a
-// layered case the homogeneous Geertsma engine cannot take, and the step-0 equilibrium.
+// The modified-DEM engine end to end on Gmsh meshes: signs, boundaries and the step-0
+// equilibrium. The comparisons with references (explicit vs FEM, Geertsma, uniaxial, layered)
+// are validation cases: tests/geomech/test_validation.cpp.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -51,54 +51,45 @@ GeomechInputs section_4_3() {
 
 }  // namespace
 
-TEST_CASE("mdem: the explicit DEM cycle matches the FEM on the same mesh (thesis section 4.3)", "[geomech]") {
+TEST_CASE("mdem: depletion compacts the reservoir and the surface subsides", "[geomech]") {
   GeomechInputs in = section_4_3();
   in.solver = StaticSolver::fem;
-  const GeomechState fem = run_engine("mdem", in);
-  in.solver = StaticSolver::explicit_dem;
-  const GeomechState ex = run_engine("mdem", in);
-  REQUIRE(fem.mesh);
-  REQUIRE(ex.mesh);
-  REQUIRE(fem.mesh->mesh.nodes == ex.mesh->mesh.nodes);
-  const MeshStep& f = fem.mesh->steps[1];
-  const MeshStep& e = ex.mesh->steps[1];
-  const double scale = std::max(max_abs(f.node_ux), max_abs(f.node_uz));
-  INFO(ex.mesh->log.back());
-  // The figure docs/validation.md quotes (printed with -s).
-  CAPTURE(max_diff(e.node_uz, f.node_uz) / scale, max_diff(e.node_ux, f.node_ux) / scale, fem.mesh->mesh.triangles.size());
-  CHECK(max_diff(e.node_uz, f.node_uz) / scale < kExplicitVsFem);
-  CHECK(max_diff(e.node_ux, f.node_ux) / scale < kExplicitVsFem);
-  // Depletion: the reservoir compacts, the surface subsides (z down: uz > 0 at the top).
-  CHECK(fem.steps[1].compaction.values[in.grid.nx / 2] > 0);
-  CHECK(fem.steps[1].surface_uz.values[in.grid.nx / 2] > 0);
+  const GeomechState st = run_engine("mdem", in);
+  // z down: compaction uz(top) - uz(bottom) > 0 and surface uz > 0 above the centre.
+  CHECK(st.steps[1].compaction.values[in.grid.nx / 2] > 0);
+  CHECK(st.steps[1].surface_uz.values[in.grid.nx / 2] > 0);
+  // Rollers: no horizontal displacement on the sides; fixed bottom: none there either.
+  const TriMesh& mesh = st.mesh->mesh;
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    if (mesh.nodes[i][0] == 0 || mesh.nodes[i][0] == in.geometry.width) CHECK(st.mesh->steps[1].node_ux[i] == 0);
+    if (mesh.nodes[i][1] == in.geometry.depth) CHECK(st.mesh->steps[1].node_uz[i] == 0);
+  }
 }
 
-TEST_CASE("mdem: a laterally confined layer compacts by c_m alpha dP h", "[geomech]") {
-  // The reservoir spans the whole width: with roller sides the strain is uniaxial and the
-  // compaction c_m alpha dP h, c_m = 1 / (lambda + 2 mu), exactly on any mesh (linear u).
-  GeomechInputs in;
-  in.grid = grid_of(4000, 3000, 100);
-  in.geometry.width = 4000;
-  in.geometry.depth = 3000;
-  in.geometry.layer_material = {0};
-  in.geometry.reservoirs = {rect(0, 4000, 2000, 2150)};
-  in.geometry.reservoir_material = {1};
-  in.compartment_names = {"layer"};
-  const double E = 8e9, nu = 0.3, alpha = 0.9, dp = -6e6, h = 150;
-  in.materials = {{"over", 20e9, 0.2, 1.0, 2300}, {"res", E, nu, alpha, 2100}};
-  in.dp = {{dp}};
-  in.sw = {std::nullopt};
-  in.mesh.size_background = 400;
-  in.mesh.size_reservoir = 50;
+TEST_CASE("mdem: a prescribed boundary displacement is imposed on the sides and the bottom only", "[geomech]") {
+  GeomechInputs in = section_4_3();
   in.solver = StaticSolver::fem;
+  in.boundary_displacement = [](std::size_t k, double x, double z) {
+    return std::array<double, 2>{1e-3 * static_cast<double>(k) * x / 12000, 2e-3 * z / 5000};
+  };
   const GeomechState st = run_engine("mdem", in);
-  const double c_m = (1 + nu) * (1 - 2 * nu) / (E * (1 - nu));
-  // Compaction = uz(top) - uz(bottom) (z down), positive when depleting.
-  const double expected = -c_m * alpha * dp * h;
-  for (double v : st.steps[1].compaction.values) CHECK(v == Approx(expected).epsilon(kSparseSolve));
-  // Below the layer nothing strains (the bottom is fixed) and above it nothing strains (the
-  // total vertical stress is unchanged): the surface subsides by the compaction.
-  for (double v : st.steps[1].surface_uz.values) CHECK(v == Approx(expected).epsilon(kSparseSolve));
+  const TriMesh& mesh = st.mesh->mesh;
+  int n_side = 0, n_top = 0;
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    const double x = mesh.nodes[i][0], z = mesh.nodes[i][1];
+    if (x == 0 || x == 12000 || z == 5000) {
+      ++n_side;
+      CHECK(st.mesh->steps[1].node_ux[i] == Approx(1e-3 * x / 12000).margin(1e-15));
+      CHECK(st.mesh->steps[1].node_uz[i] == Approx(2e-3 * z / 5000).margin(1e-15));
+    } else if (z == 0) {
+      ++n_top;  // free: moves with the field, not prescribed
+    }
+  }
+  CHECK(n_side > 20);
+  CHECK(n_top > 5);
+  in.boundary_displacement = [](std::size_t, double, double) { return std::array<double, 2>{NAN, 0.0}; };
+  REQUIRE_THROWS_WITH(run_engine("mdem", in), Catch::Contains("prescribed boundary displacement") &&
+                                                  Catch::Contains("not finite"));
 }
 
 TEST_CASE("mdem: step 0 is in equilibrium and geostatic on flat layers", "[geomech]") {
@@ -129,21 +120,9 @@ TEST_CASE("mdem: step 0 is in equilibrium and geostatic on flat layers", "[geome
   CHECK(s0.pp(k, i) == Approx(pp).epsilon(1e-12));
 }
 
-TEST_CASE("mdem: soft overburden over a stiff reservoir differs from the homogeneous answer", "[geomech]") {
+TEST_CASE("the Geertsma engine refuses materials that differ mechanically, naming them", "[geomech]") {
   GeomechInputs in = section_4_3();
-  in.solver = StaticSolver::fem;
-  const GeomechState homogeneous = run_engine("mdem", in);
-  in.materials[0].E = 2e9;    // soft overburden
-  in.materials[1].E = 20e9;   // stiff reservoir
-  const GeomechState layered = run_engine("mdem", in);
-  in.solver = StaticSolver::explicit_dem;
-  const GeomechState layered_ex = run_engine("mdem", in);
-  const int mid = in.grid.nx / 2;
-  // A stiffer reservoir compacts less; the explicit cycle agrees with the FEM.
-  CHECK(std::abs(layered.steps[1].compaction.values[mid]) < 0.7 * std::abs(homogeneous.steps[1].compaction.values[mid]));
-  const double scale = max_abs(layered.mesh->steps[1].node_uz);
-  CHECK(max_diff(layered_ex.mesh->steps[1].node_uz, layered.mesh->steps[1].node_uz) / scale < kExplicitVsFem);
-  // Geertsma cannot take it, and says which materials differ.
+  in.materials[0].E = 2e9;
   REQUIRE_THROWS_WITH(run_engine("geertsma", in), Catch::Contains("materials rock") && Catch::Contains("differ mechanically"));
 }
 

@@ -1,0 +1,124 @@
+#include "apps/validate.h"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "geomech/validation.h"
+
+namespace fs = std::filesystem;
+
+namespace fourd::apps {
+
+std::vector<validation::Case> all_validation_cases() {
+  std::vector<validation::Case> cases = geomech::validation_cases();
+  return cases;
+}
+
+void list_validation_cases(std::ostream& out) {
+  for (const auto& c : all_validation_cases()) fmt::print(out, "{:<26} {}\n", c.name, c.description);
+}
+
+namespace {
+
+std::vector<validation::Case> select(const std::vector<std::string>& names) {
+  const std::vector<validation::Case> all = all_validation_cases();
+  if (names.empty()) return all;
+  std::vector<validation::Case> picked;
+  for (const std::string& n : names) {
+    bool found = false;
+    for (const auto& c : all) {
+      const bool match = c.name == n || (!n.empty() && n.back() == '.' && c.name.rfind(n, 0) == 0);
+      if (match) {
+        picked.push_back(c);
+        found = true;
+      }
+    }
+    if (!found) {
+      std::string known;
+      for (const auto& c : all) known += "\n  " + c.name;
+      throw InputError(fmt::format("validate: no case \"{}\" (fourd validate --list); the cases are:{}", n, known));
+    }
+  }
+  return picked;
+}
+
+std::string num(double v) { return fmt::format("{:.4g}", v); }
+
+}  // namespace
+
+int run_validation(const std::vector<std::string>& names, const std::string& out_dir, std::ostream& out) {
+  const std::vector<validation::Case> cases = select(names);
+  nlohmann::json summary = nlohmann::json::object();
+  summary["cases"] = nlohmann::json::array();
+  int n_fail = 0, n_figures = 0;
+  for (const auto& c : cases) {
+    fmt::print(out, "== {}: {}\n", c.name, c.description);
+    out.flush();
+    const auto t0 = std::chrono::steady_clock::now();
+    const validation::Result r = c.run();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const auto& t : r.tables) {
+      fmt::print(out, "  {}\n", t.title);
+      std::vector<std::size_t> w(t.columns.size(), 0);
+      for (std::size_t j = 0; j < t.columns.size(); ++j) w[j] = t.columns[j].size();
+      for (const auto& row : t.rows)
+        for (std::size_t j = 0; j < row.size() && j < w.size(); ++j) w[j] = std::max(w[j], row[j].size());
+      auto line = [&](const std::vector<std::string>& cells) {
+        std::string s = "   ";
+        for (std::size_t j = 0; j < w.size(); ++j) s += fmt::format(" {:>{}}", j < cells.size() ? cells[j] : "", w[j]);
+        fmt::print(out, "{}\n", s);
+      };
+      line(t.columns);
+      for (const auto& row : t.rows) line(row);
+    }
+    fmt::print(out, "  {:<56} {:>11} {:>11} {:>16}  {}\n", "figure", "measured", "reference", "tolerance", "result");
+    nlohmann::json jf = nlohmann::json::array();
+    for (const auto& f : r.figures) {
+      ++n_figures;
+      const bool ok = f.pass();
+      fmt::print(out, "  {:<56} {:>11} {:>11} {:>16}  {}\n", f.name, num(f.measured), num(f.reference),
+                 fmt::format("{} {}", validation::compare_name(f.compare), num(f.tolerance)), ok ? "PASS" : "FAIL");
+      jf.push_back({{"name", f.name},
+                    {"measured", f.measured},
+                    {"reference", f.reference},
+                    {"tolerance", f.tolerance},
+                    {"compare", validation::compare_name(f.compare)},
+                    {"unit", f.unit},
+                    {"pass", ok}});
+    }
+    for (const auto& n : r.notes) fmt::print(out, "  note: {}\n", n);
+    const bool ok = r.pass();
+    if (!ok) ++n_fail;
+    fmt::print(out, "  {} ({:.1f} s)\n\n", ok ? "PASS" : "FAIL", seconds);
+    nlohmann::json jt = nlohmann::json::array();
+    for (const auto& t : r.tables) jt.push_back({{"title", t.title}, {"columns", t.columns}, {"rows", t.rows}});
+    summary["cases"].push_back({{"name", c.name},
+                                {"description", c.description},
+                                {"pass", ok},
+                                {"seconds", seconds},
+                                {"figures", jf},
+                                {"tables", jt},
+                                {"notes", r.notes}});
+  }
+  summary["pass"] = n_fail == 0;
+  fs::create_directories(out_dir);
+  const fs::path path = fs::path(out_dir) / "summary.json";
+  const fs::path tmp = fs::path(out_dir) / ".summary.json.tmp";
+  {
+    std::ofstream f(tmp);
+    f << summary.dump(2) << "\n";
+    if (!f) throw InputError(fmt::format("validate: cannot write {}", tmp.string()));
+  }
+  fs::rename(tmp, path);
+  fmt::print(out, "{} of {} cases passed ({} figures); wrote {}\n", cases.size() - n_fail, cases.size(), n_figures,
+             path.string());
+  return n_fail == 0 ? 0 : 1;
+}
+
+}  // namespace fourd::apps

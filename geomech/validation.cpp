@@ -1,0 +1,336 @@
+#include "geomech/validation.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "geomech/engine.h"
+#include "geomech/geertsma.h"
+
+namespace fourd::geomech {
+
+using validation::Compare;
+using validation::Figure;
+using validation::Result;
+using validation::Table;
+
+namespace {
+
+// A cell-centred reporting grid with an odd number of columns, so that the middle column
+// sits at x = width / 2 (the symmetry axis of the cases below).
+Grid2D grid_of(double width, double depth, int nx, int nz) {
+  Grid2D g;
+  g.nx = nx | 1;
+  g.nz = nz;
+  g.dx = width / g.nx;
+  g.dz = depth / g.nz;
+  g.x0 = 0.5 * g.dx;
+  g.z0 = 0.5 * g.dz;
+  return g;
+}
+
+Polygon rect(double x0, double x1, double z0, double z1) { return Polygon{{{x0, z0}, {x1, z0}, {x1, z1}, {x0, z1}}}; }
+
+double max_abs(const std::vector<double>& a) {
+  double m = 0;
+  for (double v : a) m = std::max(m, std::abs(v));
+  return m;
+}
+
+double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+// max |a - b| / max |b| over the entries where b is finite (profiles are NaN off the reservoir).
+double profile_error(const Profile& a, const Profile& b) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < b.values.size(); ++i) {
+    if (!std::isfinite(b.values[i])) continue;
+    num = std::max(num, std::abs(a.values[i] - b.values[i]));
+    den = std::max(den, std::abs(b.values[i]));
+  }
+  return den > 0 ? num / den : NAN;
+}
+
+// Least-squares slope of log(y) against log(x).
+double log_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+std::string sci(double v) { return fmt::format("{:.3e}", v); }
+
+// ---- Thesis §4.3 (Fig 4.8): a 2000 m x 200 m reservoir at 2500 m, E = 10 GPa, nu = 0.25,
+// depleted by 2 MPa, in a 12 km x 5 km section.
+GeomechInputs section_4_3() {
+  GeomechInputs in;
+  in.grid = grid_of(12000, 5000, 48, 20);
+  in.geometry.width = 12000;
+  in.geometry.depth = 5000;
+  in.geometry.layer_material = {0};
+  in.geometry.reservoirs = {rect(5000, 7000, 2500, 2700)};
+  in.geometry.reservoir_material = {1};
+  in.compartment_names = {"reservoir"};
+  in.materials = {{"rock", 10e9, 0.25, 1.0, 2200}, {"reservoir", 10e9, 0.25, 1.0, 2200}};
+  in.dp = {{-2e6}};
+  in.sw = {std::nullopt};
+  in.mesh.size_background = 500;
+  in.mesh.size_reservoir = 50;
+  in.mesh.growth = 1.3;
+  return in;
+}
+
+// ---- The thesis's Table 2.1 setting (the default scene): a 4000 m x 500 m reservoir, top at
+// 2000 m, E = 30 GPa, nu = 0.14, alpha = 1, depleted by 10 MPa, centred in a box
+// width x depth. Mesh: size_reservoir h, background 10 h, growth 1 + 0.3 h / 100 m, so that
+// halving h halves the whole size field h(d) = h + (g - 1) d (a uniform refinement).
+GeomechInputs table_2_1(double width, double depth, double h) {
+  GeomechInputs in;
+  const double xc = 0.5 * width;
+  in.grid = grid_of(width, depth, static_cast<int>(std::lround(width / 100.0)), static_cast<int>(depth / 250.0));
+  in.geometry.width = width;
+  in.geometry.depth = depth;
+  in.geometry.layer_material = {0};
+  in.geometry.reservoirs = {rect(xc - 2000, xc + 2000, 2000, 2500)};
+  in.geometry.reservoir_material = {1};
+  in.compartment_names = {"reservoir"};
+  in.materials = {{"rock", 30e9, 0.14, 1.0, 2000}, {"chalk", 30e9, 0.14, 1.0, 2000}};
+  in.dp = {{-10e6}};
+  in.sw = {std::nullopt};
+  in.mesh.size_reservoir = h;
+  in.mesh.size_background = 10 * h;
+  in.mesh.growth = 1.0 + 0.3 * h / 100.0;
+  in.mesh.max_triangles = 2'000'000;
+  in.solver = StaticSolver::fem;
+  return in;
+}
+
+// Geertsma's half-plane displacement on the box boundary, the far field of case b.
+void prescribe_geertsma(GeomechInputs& in) {
+  const MechanicalMaterial& m = in.materials[0];
+  const auto engine = std::make_shared<GeertsmaEngine>(ElasticHalfPlane{m.E, m.nu, m.biot}, in.geometry.reservoirs[0]);
+  const std::vector<std::vector<double>> dp = in.dp;
+  in.boundary_displacement = [engine, dp](std::size_t k, double x, double z) {
+    const ReservoirResponse r = engine->at(x, z, dp.at(k - 1).at(0));
+    return std::array<double, 2>{r.ux, r.uz};
+  };
+}
+
+Result explicit_vs_fem() {
+  Result res;
+  GeomechInputs in = section_4_3();
+  in.solver = StaticSolver::fem;
+  const GeomechState fem = run_engine("mdem", in);
+  in.solver = StaticSolver::explicit_dem;
+  const GeomechState ex = run_engine("mdem", in);
+  const MeshStep& f = fem.mesh->steps[1];
+  const MeshStep& e = ex.mesh->steps[1];
+  const double scale = std::max(max_abs(f.node_ux), max_abs(f.node_uz));
+  // Issue 6, point 6a: relative 1e-3 in displacement (max-norm error over the FEM's max-norm).
+  res.figures.push_back({"node uz, max |explicit - FEM| / max |u_FEM|", max_diff(e.node_uz, f.node_uz) / scale, 0,
+                         1e-3, Compare::at_most, "1"});
+  res.figures.push_back({"node ux, max |explicit - FEM| / max |u_FEM|", max_diff(e.node_ux, f.node_ux) / scale, 0,
+                         1e-3, Compare::at_most, "1"});
+  res.notes.push_back(fmt::format("{} clusters, {} nodes", fem.mesh->mesh.triangles.size(), fem.mesh->mesh.nodes.size()));
+  res.notes.push_back(ex.mesh->log.back());
+  res.notes.push_back(fem.mesh->log.back());
+  return res;
+}
+
+// Case b. The FEM on a graded mesh family against Geertsma, Geertsma's displacement on the
+// sides and the bottom. Expected order: linear triangles converge as h^2 in displacement
+// (L2, and pointwise away from singularities; Aubin-Nitsche). The solution has strain jumps
+// across the reservoir outline, which the mesh follows, and log-singular strain at the
+// reservoir's four corners (u ~ r log r there). Away from the corners (the surface, the
+// reservoir top above the centre) that costs log factors: the error behaves as
+// h^2 log(L / h)^k (k <= 2), order 2. Over the measured range (L / h = 20 to 160) a factor
+// log(L / h)^2 lowers the local slope by k ln(log(L / h2) / log(L / h1)) / ln 2 ~ 0.2-0.6, and
+// the non-nested (unstructured) mesh family scatters the error about the trend, so the slope
+// fitted over four levels is checked to 2 +/- 0.4. Near a corner the pointwise error is of order
+// h^2 |u''| ~ h^2 / r at r ~ h, i.e. order 1: the maximum over the whole reservoir top, which
+// includes the corners, converges more slowly (table only).
+Result geertsma_far_field() {
+  Result res;
+  const double width = 10000, depth = 4300;
+  const std::vector<double> sizes{200, 100, 50, 25};
+  Table t{"FEM against Geertsma, Geertsma's displacement on the sides and bottom (Table 2.1 setting, 10 km x 4.3 km); "
+          "errors relative to the profile's maximum",
+          {"size_reservoir (m)", "clusters", "surface uz, max error", "top uz at centre", "top uz, max error"}, {}};
+  std::vector<double> e_surf, e_mid, e_top;
+  for (double h : sizes) {
+    GeomechInputs in = table_2_1(width, depth, h);
+    prescribe_geertsma(in);
+    const GeomechState fem = run_engine("mdem", in);
+    const GeomechState ref = run_engine("geertsma", in);
+    const Profile &top = fem.steps[1].reservoir_top_uz, &top_ref = ref.steps[1].reservoir_top_uz;
+    const int mid = in.grid.nx / 2;
+    e_surf.push_back(profile_error(fem.steps[1].surface_uz, ref.steps[1].surface_uz));
+    e_mid.push_back(std::abs(top.values[mid] - top_ref.values[mid]) / std::abs(top_ref.values[mid]));
+    e_top.push_back(profile_error(top, top_ref));
+    t.rows.push_back({fmt::format("{:g}", h), std::to_string(fem.mesh->mesh.triangles.size()), sci(e_surf.back()),
+                      sci(e_mid.back()), sci(e_top.back())});
+  }
+  const double p_surf = log_slope(sizes, e_surf), p_mid = log_slope(sizes, e_mid);
+  t.rows.push_back({"fitted order", "", fmt::format("{:.2f}", p_surf), fmt::format("{:.2f}", p_mid),
+                    fmt::format("{:.2f}", log_slope(sizes, e_top))});
+  res.tables.push_back(t);
+  // Issue 6, point 6b: within 1 % (error max over the profile / max of the profile).
+  res.figures.push_back({"FEM surface uz, max error / max (size 50 m)", e_surf[2], 0, 0.01, Compare::at_most, "1"});
+  res.figures.push_back({"FEM reservoir-top uz, max error / max (size 50 m)", e_top[2], 0, 0.01, Compare::at_most, "1"});
+  res.figures.push_back({"convergence order, surface uz", p_surf, 2.0, 0.4, Compare::absolute, "1"});
+  res.figures.push_back({"convergence order, reservoir-top uz at the centre", p_mid, 2.0, 0.4, Compare::absolute, "1"});
+  // The explicit cycle on the 50 m mesh: its relaxation error (1e-3 of the FEM at most) adds
+  // to the discretisation error, still within 1 %.
+  GeomechInputs in = table_2_1(width, depth, 50);
+  prescribe_geertsma(in);
+  in.solver = StaticSolver::explicit_dem;
+  const GeomechState ex = run_engine("mdem", in);
+  const GeomechState ref = run_engine("geertsma", in);
+  res.figures.push_back({"explicit surface uz, max error / max (size 50 m)",
+                         profile_error(ex.steps[1].surface_uz, ref.steps[1].surface_uz), 0, 0.01, Compare::at_most, "1"});
+  res.figures.push_back({"explicit reservoir-top uz, max error / max (size 50 m)",
+                         profile_error(ex.steps[1].reservoir_top_uz, ref.steps[1].reservoir_top_uz), 0, 0.01,
+                         Compare::at_most, "1"});
+  res.notes.push_back(ex.mesh->log.back());
+  return res;
+}
+
+// Case b, second half: the ordinary boundaries. A nucleus of strain's displacement decays as
+// 1 / r in 2D, so rollers (ux = 0) at distance W / 2 and a fixed bottom (u = 0) at depth D
+// remove a boundary field of order 1 / L, and the subsidence deficit against the half-plane
+// falls as 1 / L: order 1 in the box size. The deficit is measured against the same mesh with
+// Geertsma's displacement on the boundary, so that the discretisation error cancels.
+Result box_size() {
+  Result res;
+  const std::vector<double> widths{10000, 20000, 40000, 80000, 160000};
+  Table t{"Surface subsidence above the centre, roller sides and fixed bottom, against the half-plane (Table 2.1 "
+          "setting; box depth = width / 2)",
+          {"box (km)", "clusters", "half-plane (m)", "box (m)", "deficit"}, {}};
+  std::vector<double> deficit;
+  for (double w : widths) {
+    GeomechInputs in = table_2_1(w, 0.5 * w, 100);
+    in.mesh.size_background = std::max(1000.0, w / 40);
+    in.mesh.growth = 1.3;
+    in.bottom = Bottom::fixed;
+    const GeomechState box = run_engine("mdem", in);
+    prescribe_geertsma(in);
+    const GeomechState far = run_engine("mdem", in);
+    const int mid = in.grid.nx / 2;
+    const double ub = box.steps[1].surface_uz.values[mid], uf = far.steps[1].surface_uz.values[mid];
+    deficit.push_back((uf - ub) / uf);
+    t.rows.push_back({fmt::format("{:g} x {:g}", w / 1000, w / 2000), std::to_string(box.mesh->mesh.triangles.size()),
+                      fmt::format("{:.4f}", uf), fmt::format("{:.4f}", ub), fmt::format("{:.1f} %", 100 * deficit.back())});
+  }
+  res.tables.push_back(t);
+  const std::vector<double> w_big(widths.begin() + 2, widths.end()), d_big(deficit.begin() + 2, deficit.end());
+  res.figures.push_back({"deficit decay order in box size (40-160 km)", -log_slope(w_big, d_big), 1.0, 0.15,
+                         Compare::absolute, "1"});
+  return res;
+}
+
+// Case c: the reservoir spans the width; with roller sides the strain is uniaxial and the
+// compaction c_m alpha dP h with c_m = 1 / (lambda + 2 mu), exactly on any mesh (u is linear
+// in z): the sparse solve's rounding only, ~1e-16 times the condition number (L / h)^2 ~ 1e4.
+Result uniaxial() {
+  Result res;
+  GeomechInputs in;
+  in.grid = grid_of(4000, 3000, 40, 30);
+  in.geometry.width = 4000;
+  in.geometry.depth = 3000;
+  in.geometry.layer_material = {0};
+  in.geometry.reservoirs = {rect(0, 4000, 2000, 2150)};
+  in.geometry.reservoir_material = {1};
+  in.compartment_names = {"layer"};
+  const double E = 8e9, nu = 0.3, alpha = 0.9, dp = -6e6, h = 150;
+  in.materials = {{"over", 20e9, 0.2, 1.0, 2300}, {"res", E, nu, alpha, 2100}};
+  in.dp = {{dp}};
+  in.sw = {std::nullopt};
+  in.mesh.size_background = 400;
+  in.mesh.size_reservoir = 50;
+  in.solver = StaticSolver::fem;
+  const GeomechState st = run_engine("mdem", in);
+  const double c_m = (1 + nu) * (1 - 2 * nu) / (E * (1 - nu));
+  const double expected = -c_m * alpha * dp * h;  // compaction uz(top) - uz(bottom) > 0 when depleting
+  double worst_c = 0, worst_s = 0;
+  for (double v : st.steps[1].compaction.values) worst_c = std::max(worst_c, std::abs(v - expected));
+  // Above the layer nothing strains (the total vertical stress is unchanged), below it the
+  // bottom is fixed: the surface subsides by the compaction.
+  for (double v : st.steps[1].surface_uz.values) worst_s = std::max(worst_s, std::abs(v - expected));
+  res.figures.push_back({"compaction, worst column", expected + worst_c, expected, 1e-9, Compare::relative, "m"});
+  res.figures.push_back({"surface uz, worst column", expected + worst_s, expected, 1e-9, Compare::relative, "m"});
+  return res;
+}
+
+// Case d: soft rock (E = 2 GPa) around a stiff reservoir (20 GPa) in the §4.3 section.
+// Geertsma cannot take it; FEM and explicit must agree to 1e-3. Bracket for the compaction at
+// the centre of this wide, thin reservoir (total vertical stress nearly unchanged): laterally
+// confined (eps_xx = 0) it is the uniaxial c_m alpha dP h; laterally free (sigma_xx unchanged)
+// the pore-pressure strain splits between x and z, alpha dP / (2 (lambda + mu)) each, a
+// fraction (lambda + 2 mu) / (2 (lambda + mu)) = 0.75 (nu = 0.25) of the uniaxial value. Soft
+// surroundings confine the reservoir only partly, so the ratio lies in [0.75, 1]; in the
+// homogeneous case it is close to 1.
+Result layered() {
+  Result res;
+  GeomechInputs in = section_4_3();
+  in.solver = StaticSolver::fem;
+  const GeomechState homogeneous = run_engine("mdem", in);
+  in.materials[0].E = 2e9;
+  in.materials[1].E = 20e9;
+  const GeomechState fem = run_engine("mdem", in);
+  in.solver = StaticSolver::explicit_dem;
+  const GeomechState ex = run_engine("mdem", in);
+  const double scale = max_abs(fem.mesh->steps[1].node_uz);
+  res.figures.push_back({"node uz, max |explicit - FEM| / max |u_FEM|",
+                         max_diff(ex.mesh->steps[1].node_uz, fem.mesh->steps[1].node_uz) / scale, 0, 1e-3,
+                         Compare::at_most, "1"});
+  const int mid = in.grid.nx / 2;
+  const MechanicalMaterial& r = in.materials[1];
+  const double c_m = (1 + r.nu) * (1 - 2 * r.nu) / (r.E * (1 - r.nu));
+  const double uniaxial = -c_m * r.biot * in.dp[0][0] * 200.0;
+  const double comp = fem.steps[1].compaction.values[mid];
+  const double lam = r.E * r.nu / ((1 + r.nu) * (1 - 2 * r.nu)), mu = r.E / (2 * (1 + r.nu));
+  const double free = (lam + 2 * mu) / (2 * (lam + mu));
+  res.figures.push_back({fmt::format("centre compaction / uniaxial, in [{:.2f}, 1] (mid, half-width)", free),
+                         comp / uniaxial, 0.5 * (1 + free), 0.5 * (1 - free), Compare::absolute, "1"});
+  res.notes.push_back("surface uz of the layered case is an uplift: the stiff reservoir, weakly confined, also contracts "
+                      "horizontally and squeezes the soft overburden above its centre sideways, which thickens it");
+  Table t{"Layered against homogeneous (E = 10 GPa everywhere), FEM, above the reservoir centre",
+          {"", "homogeneous", "layered", "ratio"}, {}};
+  auto row = [&](const char* what, double a, double b) {
+    t.rows.push_back({what, fmt::format("{:.4f} m", a), fmt::format("{:.4f} m", b), fmt::format("{:.3f}", b / a)});
+  };
+  row("compaction", homogeneous.steps[1].compaction.values[mid], comp);
+  row("surface uz", homogeneous.steps[1].surface_uz.values[mid], fem.steps[1].surface_uz.values[mid]);
+  res.tables.push_back(t);
+  return res;
+}
+
+}  // namespace
+
+std::vector<validation::Case> validation_cases() {
+  return {
+      {"mdem.explicit_vs_fem",
+       "thesis 4.3: 2000 m x 200 m reservoir at 2500 m, E 10 GPa, nu 0.25, dP -2 MPa; explicit DEM cycle vs FEM, same mesh",
+       explicit_vs_fem},
+      {"mdem.geertsma_far_field",
+       "Table 2.1 setting, Geertsma displacement on sides and bottom: FEM and explicit vs Geertsma, order with mesh size",
+       geertsma_far_field},
+      {"mdem.box_size", "Table 2.1 setting, roller sides and fixed bottom: subsidence deficit vs the half-plane, 10-160 km",
+       box_size},
+      {"mdem.uniaxial", "laterally confined layer: compaction c_m alpha dP h (exact on any mesh)", uniaxial},
+      {"mdem.layered", "soft overburden over a stiff reservoir: explicit vs FEM; compaction vs the uniaxial estimate", layered},
+  };
+}
+
+}  // namespace fourd::geomech

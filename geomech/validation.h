@@ -1,0 +1,20 @@
+#pragma once
+// The geomech module's validation cases (core/validation.h), run by `fourd validate` and by
+// the tests; figures and commands quoted in docs/validation.md.
+//   mdem.explicit_vs_fem     thesis §4.3: explicit DEM cycle against the FEM on the same mesh
+//   mdem.geertsma_far_field  FEM and explicit against Geertsma with its displacement on the
+//                            sides and the bottom; convergence order with mesh size
+//   mdem.box_size            the ordinary boundaries' (roller sides, fixed bottom) deficit
+//                            against the half-plane, as the box grows
+//   mdem.uniaxial            a laterally confined layer compacts by c_m alpha dP h
+//   mdem.layered             soft overburden over a stiff reservoir: FEM and explicit agree;
+//                            the difference from the homogeneous answer
+#include <vector>
+
+#include "core/validation.h"
+
+namespace fourd::geomech {
+
+std::vector<validation::Case> validation_cases();
+
+}  // namespace fourd::geomech

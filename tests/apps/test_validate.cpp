@@ -1,0 +1,47 @@
+// `fourd validate`: case selection, the table, summary.json and the exit status.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "apps/validate.h"
+#include "core/error.h"
+#include "tests/support/scenes.h"
+
+using namespace fourd;
+using Catch::Matchers::Contains;
+
+TEST_CASE("fourd validate runs the named case, prints PASS per figure and writes summary.json", "[apps]") {
+  const auto dir = test::temp_dir("validate_one");
+  std::ostringstream out;
+  const int rc = apps::run_validation({"mdem.uniaxial"}, dir.string(), out);
+  CHECK(rc == 0);
+  CHECK_THAT(out.str(), Contains("compaction, worst column") && Contains("PASS") && Contains("1 of 1 cases passed"));
+  std::ifstream f(dir / "summary.json");
+  REQUIRE(f.good());
+  const nlohmann::json j = nlohmann::json::parse(f);
+  CHECK(j["pass"] == true);
+  REQUIRE(j["cases"].size() == 1);
+  CHECK(j["cases"][0]["name"] == "mdem.uniaxial");
+  CHECK(j["cases"][0]["figures"][0]["pass"] == true);
+  CHECK(j["cases"][0]["figures"][0]["reference"].get<double>() > 0);
+}
+
+TEST_CASE("fourd validate refuses an unknown case before writing anything, listing the known ones", "[apps]") {
+  const auto dir = test::temp_dir("validate_unknown") / "out";
+  std::ostringstream out;
+  REQUIRE_THROWS_WITH(apps::run_validation({"mdem.nope"}, dir.string(), out),
+                      Contains("no case \"mdem.nope\"") && Contains("mdem.explicit_vs_fem"));
+  CHECK_FALSE(std::filesystem::exists(dir));
+  // The command line: exit 1, and --list names every case.
+  const std::string log = (dir.parent_path() / "log.txt").string();
+  CHECK(WEXITSTATUS(std::system((std::string(FOURD_BINARY) + " validate mdem.nope > " + log + " 2>&1").c_str())) == 1);
+  CHECK(WEXITSTATUS(std::system((std::string(FOURD_BINARY) + " validate --list > " + log).c_str())) == 0);
+  std::ifstream f(log);
+  const std::string listed((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  for (const auto& c : apps::all_validation_cases()) CHECK_THAT(listed, Contains(c.name));
+}
