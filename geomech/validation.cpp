@@ -98,7 +98,10 @@ GeomechInputs section_4_3() {
 GeomechInputs table_2_1(double width, double depth, double h) {
   GeomechInputs in;
   const double xc = 0.5 * width;
-  in.grid = grid_of(width, depth, static_cast<int>(std::lround(width / 100.0)), static_cast<int>(depth / 250.0));
+  // 100 m columns (at most 401) and 250 m rows (at most 80): the figures are surface and
+  // reservoir-top profiles; large boxes need no fine grid at depth.
+  in.grid = grid_of(width, depth, std::min(401, static_cast<int>(std::lround(width / 100.0))),
+                    std::min(80, static_cast<int>(depth / 250.0)));
   in.geometry.width = width;
   in.geometry.depth = depth;
   in.geometry.layer_material = {0};
@@ -213,7 +216,7 @@ Result geertsma_far_field() {
 // Geertsma's displacement on the boundary, so that the discretisation error cancels.
 Result box_size() {
   Result res;
-  const std::vector<double> widths{10000, 20000, 40000, 80000, 160000};
+  const std::vector<double> widths{10000, 20000, 40000, 80000, 160000, 320000};
   Table t{"Surface subsidence above the centre, roller sides and fixed bottom, against the half-plane (Table 2.1 "
           "setting; box depth = width / 2)",
           {"box (km)", "clusters", "half-plane (m)", "box (m)", "deficit"}, {}};
@@ -234,7 +237,7 @@ Result box_size() {
   }
   res.tables.push_back(t);
   const std::vector<double> w_big(widths.begin() + 2, widths.end()), d_big(deficit.begin() + 2, deficit.end());
-  res.figures.push_back({"deficit decay order in box size (40-160 km)", -log_slope(w_big, d_big), 1.0, 0.15,
+  res.figures.push_back({"deficit decay order in box size (40-320 km)", -log_slope(w_big, d_big), 1.0, 0.15,
                          Compare::absolute, "1"});
   return res;
 }
@@ -326,7 +329,7 @@ std::vector<validation::Case> validation_cases() {
       {"mdem.geertsma_far_field",
        "Table 2.1 setting, Geertsma displacement on sides and bottom: FEM and explicit vs Geertsma, order with mesh size",
        geertsma_far_field},
-      {"mdem.box_size", "Table 2.1 setting, roller sides and fixed bottom: subsidence deficit vs the half-plane, 10-160 km",
+      {"mdem.box_size", "Table 2.1 setting, roller sides and fixed bottom: subsidence deficit vs the half-plane, 10-320 km",
        box_size},
       {"mdem.uniaxial", "laterally confined layer: compaction c_m alpha dP h (exact on any mesh)", uniaxial},
       {"mdem.layered", "soft overburden over a stiff reservoir: explicit vs FEM; compaction vs the uniaxial estimate", layered},
