@@ -133,6 +133,9 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
   }
   in.initial.pp_gradient = s.geomech.pp_gradient;
   in.initial.k0 = s.geomech.k0;
+  if (s.geomech.sh_eff)
+    in.initial.sh_eff = geomech::LinearStressProfile{s.geomech.stress_reference_depth, *s.geomech.sh_eff,
+                                                     s.geomech.sh_eff_gradient};
   in.bottom = s.geomech.bottom == "roller" ? geomech::Bottom::roller : geomech::Bottom::fixed;
   in.solver = s.geomech.solver == "fem" ? geomech::StaticSolver::fem : geomech::StaticSolver::explicit_dem;
   in.relax.damping = geomech::parse_damping(s.geomech.damping);

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/units.h"
+#include "geomech/geostatic.h"
 #include "geomech/mesh.h"
 #include "geomech/section_column.h"
 
@@ -86,6 +87,9 @@ const KeySpec kSchema[] = {
     {"geomech", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio of materials that give none (required unless every material has nu)."},
     {"geomech", "biot", Type::quantity, D::dimensionless, "1", 0, 1, true, false, "", "Biot coefficient alpha of materials that give none: sigma' = sigma - alpha p."},
     {"geomech", "k0", Type::quantity, D::dimensionless, "", 0, 5, true, false, "", "Initial effective stress ratio sigma'_h / sigma'_v (default nu / (1 - nu), uniaxial strain)."},
+    {"geomech", "sh_eff", Type::quantity, D::pressure, "", 0, kInf, false, false, "", "Initial horizontal effective stress sigma'_h at stress_reference_depth (instead of k0; e.g. from leak-off tests): sigma'_h(z) = sh_eff + sh_eff_gradient (z - stress_reference_depth), >= 0 over the section. The vertical stress always comes from the densities (equilibrium)."},
+    {"geomech", "sh_eff_gradient", Type::quantity, D::pressure_gradient, "0 kPa/m", -kInf, kInf, false, false, "", "Depth gradient of sh_eff."},
+    {"geomech", "stress_reference_depth", Type::quantity, D::length, "", 0, kInf, false, false, "", "Depth at which sh_eff is given (required with sh_eff)."},
     {"geomech", "pp_gradient", Type::quantity, D::pressure_gradient, "9.81 kPa/m", 0, kInf, false, true, "", "Initial pore-pressure gradient (pore pressure = gradient * z)."},
     {"geomech", "bottom", Type::string, D::dimensionless, "fixed", 0, 0, false, false, "fixed|roller", "mdem: bottom boundary, fixed (ux = uz = 0) or roller (uz = 0); the sides are rollers (ux = 0), the top is free."},
     {"geomech", "solver", Type::string, D::dimensionless, "explicit", 0, 0, false, false, "explicit|fem", "mdem: static solver, the explicit DEM cycle (1.16)-(1.21) or the sparse FEM reference on the same mesh."},
@@ -747,6 +751,31 @@ Scene parse(const std::string& path, Reader& r) {
     sc.geomech.nu = num(v, "nu");
     sc.geomech.biot = num(v, "biot", 1.0);
     if (has(v, "k0")) sc.geomech.k0 = num(v, "k0");
+    if (has(v, "sh_eff")) {
+      sc.geomech.sh_eff = num(v, "sh_eff");
+      sc.geomech.sh_eff_gradient = num(v, "sh_eff_gradient");
+      sc.geomech.stress_reference_depth = num(v, "stress_reference_depth");
+      const int line = v.at("sh_eff").line;
+      if (has(v, "k0"))
+        r.problem(line, "geomech.sh_eff", "and geomech.k0 both given: the initial horizontal stress comes from one of them");
+      if (!has(v, "stress_reference_depth"))
+        r.problem(line, "geomech.stress_reference_depth", "is missing: sh_eff needs the depth at which it is given");
+      else if (sc.depth > 0) {
+        const geomech::LinearStressProfile p{sc.geomech.stress_reference_depth, *sc.geomech.sh_eff, sc.geomech.sh_eff_gradient};
+        for (double z : {0.0, sc.depth})
+          if (p.at(z) < 0) {
+            r.problem(line, "geomech.sh_eff",
+                      fmt::format("= {:g} MPa at {:g} m with sh_eff_gradient {:g} kPa/m gives sigma'_h = {:g} MPa (tension) at "
+                                  "z = {:g} m: it must be >= 0 from 0 to the section depth {:g} m",
+                                  p.at_reference * 1e-6, p.reference_depth, p.gradient * 1e-3, p.at(z) * 1e-6, z, sc.depth));
+            break;
+          }
+      }
+    } else {
+      for (const char* key : {"sh_eff_gradient", "stress_reference_depth"})
+        if (const toml::table* gt0 = table_of("geomech", false); gt0 && gt0->get(key))
+          r.problem(line_of(*gt0->get(key)), std::string("geomech.") + key, "is given without geomech.sh_eff");
+    }
     sc.geomech.pp_gradient = num(v, "pp_gradient");
     sc.geomech.bottom = v.at("bottom").text;
     sc.geomech.solver = v.at("solver").text;
@@ -974,6 +1003,8 @@ std::string geomech_inputs(const Scene& s) {
   const Geomech& g = s.geomech;
   t += fmt::format("geo {} {:.17g} {:.17g} {:.17g} {} {:.17g}|", g.engine, g.E, g.nu, g.biot,
                    g.k0 ? fmt::format("{:.17g}", *g.k0) : "auto", g.pp_gradient);
+  if (g.sh_eff)
+    t += fmt::format("sh_eff {:.17g} {:.17g} {:.17g}|", *g.sh_eff, g.sh_eff_gradient, g.stress_reference_depth);
   if (g.engine == "mdem")
     t += fmt::format("mdem {} {} {} {:.17g} {:.17g} {:.17g}|mesh {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}|", g.bottom, g.solver,
                      g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,

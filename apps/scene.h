@@ -62,6 +62,9 @@ struct Geomech {
   double E = 0, nu = 0, biot = 1.0;  // defaults for materials without their own (E, nu: 0 = none)
   std::optional<double> k0;  // sigma'_h / sigma'_v initially; default nu / (1 - nu)
   double pp_gradient = 9810.0;  // Pa/m, hydrostatic water
+  // Alternatively sigma'_h(z) = sh_eff + sh_eff_gradient (z - stress_reference_depth), Pa, Pa/m, m.
+  std::optional<double> sh_eff;
+  double sh_eff_gradient = 0, stress_reference_depth = 0;
   std::string bottom = "fixed";      // mdem: fixed | roller (sides are rollers, top free)
   std::string solver = "explicit";   // mdem: explicit | fem
   std::string damping = "cundall";   // mdem explicit: cundall | adaptive | fire

@@ -8,7 +8,7 @@
 
 namespace fourd::geomech {
 
-void validate(const InitialStress& s) {
+void validate(const InitialStress& s, double section_depth) {
   if (!(s.gravity >= 0.0) || !std::isfinite(s.gravity))
     throw InputError(fmt::format("gravity = {} m/s^2: must be finite and >= 0", s.gravity));
   if (!(s.pp_gradient >= 0.0) || !std::isfinite(s.pp_gradient))
@@ -19,12 +19,34 @@ void validate(const InitialStress& s) {
     throw InputError(fmt::format(
         "k0 = {}: the effective horizontal-to-vertical stress ratio must be finite and > 0",
         *s.k0));
+  if (s.k0 && s.sh_eff)
+    throw InputError("k0 and sh_eff both given: the horizontal effective stress comes from one of them");
+  if (s.sh_eff) {
+    const LinearStressProfile& p = *s.sh_eff;
+    if (!std::isfinite(p.at_reference) || !std::isfinite(p.gradient) || !(p.reference_depth >= 0) ||
+        !std::isfinite(p.reference_depth))
+      throw InputError(fmt::format("sh_eff = {:g} Pa at {:g} m, gradient {:g} Pa/m: must be finite, reference depth >= 0",
+                                   p.at_reference, p.reference_depth, p.gradient));
+    if (section_depth > 0)
+      for (double z : {0.0, section_depth})
+        if (p.at(z) < 0)
+          throw InputError(fmt::format(
+              "sh_eff = {:g} MPa at {:g} m with gradient {:g} kPa/m gives sigma'_h = {:g} MPa (tension) at z = {:g} m; "
+              "the horizontal effective stress must be >= 0 over the section (0 to {:g} m): change sh_eff or "
+              "sh_eff_gradient",
+              p.at_reference * 1e-6, p.reference_depth, p.gradient * 1e-3, p.at(z) * 1e-6, z, section_depth));
+  }
+}
+
+double horizontal_effective_stress(const InitialStress& initial, double sv_eff, double nu, double z) {
+  if (initial.sh_eff) return initial.sh_eff->at(z);
+  return (initial.k0 ? *initial.k0 : nu / (1.0 - nu)) * sv_eff;
 }
 
 StepState geostatic_state(const Field& density, double nu, double biot,
                           const InitialStress& initial) {
-  validate(initial);
   const Grid2D& g = density.grid;
+  validate(initial, g.nz > 0 ? g.z(g.nz - 1) : 0.0);
   if (g.vertical != VerticalAxis::depth)
     throw InputError("geostatic density grid has a time axis: the geomech grid must be in depth");
   if (g.nx < 1 || g.nz < 1 || !(g.dz > 0.0) || !(g.dx > 0.0) || !(g.z0 >= 0.0))
@@ -44,8 +66,6 @@ StepState geostatic_state(const Field& density, double nu, double biot,
             "and > 0",
             k, i, g.x(i), g.z(k), rho));
     }
-  const double k0 = initial.k0 ? *initial.k0 : nu / (1.0 - nu);
-
   StepState s;
   s.dp = 0.0;
   s.ux = Field(g, "m");
@@ -67,7 +87,7 @@ StepState geostatic_state(const Field& density, double nu, double biot,
     for (int k = 0; k < g.nz; ++k) {
       if (k > 0) sigma_v += 0.5 * (density(k - 1, i) + density(k, i)) * initial.gravity * g.dz;
       const double pp = initial.pp_surface + initial.pp_gradient * g.z(k);
-      const double sigma_h = k0 * (sigma_v - biot * pp) + biot * pp;
+      const double sigma_h = horizontal_effective_stress(initial, sigma_v - biot * pp, nu, g.z(k)) + biot * pp;
       s.szz(k, i) = sigma_v;
       s.sxx(k, i) = sigma_h;
       s.syy(k, i) = sigma_h;

@@ -122,7 +122,7 @@ void validate_inputs(const GeomechInputs& in) {
     for (double d : in.dp[k])
       if (!std::isfinite(d)) throw InputError(fmt::format("schedule[{}].dp = {:g}: must be finite", k, d));
   }
-  validate(in.initial);
+  validate(in.initial, in.geometry.depth);
 }
 
 }  // namespace
@@ -162,8 +162,8 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
 
   // ---- Initial state: geostatic stress installed per cluster, then brought to equilibrium.
   // sigma_v = integral of rho g above the centroid (exact through the layers), pp hydrostatic,
-  // sigma_h = k0 (sigma_v - alpha pp) + alpha pp with k0 from the scene or nu / (1 - nu) of the
-  // cluster's material (uniaxial strain). On flat layers this field is already in equilibrium
+  // sigma_h = sigma'_h + alpha pp, sigma'_h = k0 (sigma_v - alpha pp) with k0 from the scene or
+  // nu / (1 - nu) of the cluster's material (uniaxial strain), or the scene's sh_eff profile. On flat layers this field is already in equilibrium
   // with the lumped gravity load; elsewhere the unbalanced force is relaxed (its displacement
   // is not reported: displacements count from step 0).
   std::vector<Voigt3> s_geo(nt);          // tension positive
@@ -173,8 +173,7 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     const MechanicalMaterial& mat = in.materials[mesh.material[e]];
     const double sv = overburden_stress(g, rho_of_material, in.initial.gravity, c[0], c[1]);
     const double pp = in.initial.pp_surface + in.initial.pp_gradient * c[1];
-    const double k0 = in.initial.k0 ? *in.initial.k0 : mat.nu / (1.0 - mat.nu);
-    const double sh = k0 * (sv - mat.biot * pp) + mat.biot * pp;
+    const double sh = horizontal_effective_stress(in.initial, sv - mat.biot * pp, mat.nu, c[1]) + mat.biot * pp;
     s_geo[e] = Voigt3(-sh, -sv, 0.0);
     syy0[e] = sh;
     pp0_tri[e] = pp;

@@ -46,6 +46,10 @@ std::vector<MalformedCase> malformed_cases() {
       {"undersampled", "sample_interval = \"4 ms\"", "sample_interval = \"20 ms\"", "survey.sample_interval = 0.02 s: must be below 0.15 / f_peak = 0.01 s"},
       {"bool_type", "[timeshift]", "[outputs]\npng = \"yes\"\n\n[timeshift]", "outputs.png = \"yes\": expected true or false"},
       {"sw_without_hydrocarbon", "dp = \"-10 MPa\"", "dp = \"-10 MPa\"\nsw = 0.6", "schedule[0].sw = 0.6: a saturation change needs the reservoir material (sand) to have fluid = \"oil\" or \"gas\""},
+      {"sh_eff_and_k0", "nu = 0.25", "nu = 0.25\nk0 = 0.5\nsh_eff = \"10 MPa\"\nstress_reference_depth = \"1000 m\"", "geomech.sh_eff and geomech.k0 both given"},
+      {"sh_eff_tension", "nu = 0.25", "nu = 0.25\nsh_eff = \"5 MPa\"\nsh_eff_gradient = \"10 kPa/m\"\nstress_reference_depth = \"1000 m\"", "geomech.sh_eff = 5 MPa at 1000 m with sh_eff_gradient 10 kPa/m gives sigma'_h = -5 MPa (tension) at z = 0 m"},
+      {"sh_eff_no_depth", "nu = 0.25", "nu = 0.25\nsh_eff = \"5 MPa\"", "geomech.stress_reference_depth is missing"},
+      {"gradient_without_sh_eff", "nu = 0.25", "nu = 0.25\nsh_eff_gradient = \"5 kPa/m\"", "geomech.sh_eff_gradient is given without geomech.sh_eff"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
 }

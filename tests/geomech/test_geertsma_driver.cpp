@@ -86,6 +86,25 @@ TEST_CASE("geostatic state starts below the surface with the first row's density
   REQUIRE_THROWS_WITH(geostatic_state(rho, 0.25, 1.0, init), Contains("k0 = 0"));
 }
 
+TEST_CASE("geostatic state takes a given horizontal effective stress profile instead of k0", "[geomech]") {
+  const Grid2D g = grid(2, 9, 0.0, 10.0, 12.5, 250.0);
+  Field rho(g, "kg/m^3", 2300.0);
+  InitialStress init;
+  init.sh_eff = LinearStressProfile{1000.0, 9e6, 6e3};  // 9 MPa at 1000 m, 6 kPa/m
+  const StepState s = geostatic_state(rho, 0.25, 0.8, init);
+  for (int k = 0; k < g.nz; ++k) {
+    const double z = g.z(k), pp = 1e4 * z;
+    CHECK(s.szz(k, 0) == Approx(2300 * 9.81 * z).epsilon(1e-14));  // vertical: the densities
+    CHECK(s.sxx(k, 0) == Approx(9e6 + 6e3 * (z - 1000) + 0.8 * pp).epsilon(1e-14));
+  }
+  using Catch::Contains;
+  init.k0 = 0.5;
+  REQUIRE_THROWS_WITH(geostatic_state(rho, 0.25, 1.0, init), Contains("k0 and sh_eff both given"));
+  init.k0.reset();
+  init.sh_eff = LinearStressProfile{1000.0, 5e6, 1e4};  // -5 MPa at the surface
+  REQUIRE_THROWS_WITH(geostatic_state(rho, 0.25, 1.0, init), Contains("(tension) at z = 0 m"));
+}
+
 TEST_CASE("run_geertsma fills every step as the initial state plus the scaled unit response",
           "[geomech]") {
   // Grid from z0 = 12.5 m (cell centres), with nodes on the reservoir's top edge at z = 2000.

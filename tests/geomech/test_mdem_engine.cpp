@@ -120,6 +120,20 @@ TEST_CASE("mdem: step 0 is in equilibrium and geostatic on flat layers", "[geome
   CHECK(s0.pp(k, i) == Approx(pp).epsilon(1e-12));
 }
 
+TEST_CASE("mdem: step 0 honours a given horizontal effective stress profile, in equilibrium", "[geomech]") {
+  GeomechInputs in = section_4_3();
+  in.solver = StaticSolver::fem;
+  in.initial.sh_eff = LinearStressProfile{2500.0, 20e6, 8e3};
+  const GeomechState st = run_engine("mdem", in);
+  // sigma_xx varies with z only, so flat layers stay balanced horizontally too.
+  CHECK(st.mesh->log.front().find("in equilibrium as installed") != std::string::npos);
+  const TriMesh& mesh = st.mesh->mesh;
+  for (std::size_t e = 0; e < mesh.triangles.size(); e += 5) {
+    const double z = mesh.centroid(e)[1];
+    CHECK(st.mesh->steps[0].cluster_sxx[e] == Approx(20e6 + 8e3 * (z - 2500) + 1e4 * z).epsilon(1e-12));
+  }
+}
+
 TEST_CASE("the Geertsma engine refuses materials that differ mechanically, naming them", "[geomech]") {
   GeomechInputs in = section_4_3();
   in.materials[0].E = 2e9;
