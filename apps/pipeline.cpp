@@ -139,6 +139,7 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
   in.bottom = s.geomech.bottom == "roller" ? geomech::Bottom::roller : geomech::Bottom::fixed;
   in.solver = s.geomech.solver == "fem" ? geomech::StaticSolver::fem : geomech::StaticSolver::explicit_dem;
   in.relax.damping = geomech::parse_damping(s.geomech.damping);
+  in.explicit_start = s.geomech.explicit_start == "previous" ? geomech::ExplicitStart::previous : geomech::ExplicitStart::fem;
   in.relax.alpha = s.geomech.damping_alpha;
   in.relax.tolerance = s.geomech.tolerance;
   in.relax.max_cycles = static_cast<long>(s.geomech.max_cycles);

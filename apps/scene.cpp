@@ -93,6 +93,7 @@ const KeySpec kSchema[] = {
     {"geomech", "pp_gradient", Type::quantity, D::pressure_gradient, "9.81 kPa/m", 0, kInf, false, true, "", "Initial pore-pressure gradient (pore pressure = gradient * z)."},
     {"geomech", "bottom", Type::string, D::dimensionless, "fixed", 0, 0, false, false, "fixed|roller", "mdem: bottom boundary, fixed (ux = uz = 0) or roller (uz = 0); the sides are rollers (ux = 0), the top is free."},
     {"geomech", "solver", Type::string, D::dimensionless, "explicit", 0, 0, false, false, "explicit|fem", "mdem: static solver, the explicit DEM cycle (1.16)-(1.21) or the sparse FEM reference on the same mesh."},
+    {"geomech", "explicit_start", Type::string, D::dimensionless, "fem", 0, 0, false, false, "fem|previous", "mdem explicit: start each step's relaxation from the FEM solution on the same mesh (fem: an intact model is then already in equilibrium and the cycle confirms it) or from the previous step's answer (previous: the cycle does all the work)."},
     {"geomech", "damping", Type::string, D::dimensionless, "cundall", 0, 0, false, false, "cundall|adaptive|fire", "mdem explicit: Cundall local damping (1.26), adaptive viscous damping (Underwood 1983) or FIRE (Bitzek et al. 2006)."},
     {"geomech", "damping_alpha", Type::quantity, D::dimensionless, "0.7", 0, 1, false, true, "", "mdem explicit: Cundall damping factor alpha (1.26)."},
     {"geomech", "tolerance", Type::quantity, D::dimensionless, "1e-7", 0, 0.01, true, false, "", "mdem explicit: convergence when the unbalanced-force ratio (residual over the load) is below this."},
@@ -780,6 +781,7 @@ Scene parse(const std::string& path, Reader& r) {
     sc.geomech.bottom = v.at("bottom").text;
     sc.geomech.solver = v.at("solver").text;
     sc.geomech.damping = v.at("damping").text;
+    sc.geomech.explicit_start = v.at("explicit_start").text;
     sc.geomech.damping_alpha = num(v, "damping_alpha");
     sc.geomech.tolerance = num(v, "tolerance");
     sc.geomech.max_cycles = num(v, "max_cycles");
@@ -1006,8 +1008,8 @@ std::string geomech_inputs(const Scene& s) {
   if (g.sh_eff)
     t += fmt::format("sh_eff {:.17g} {:.17g} {:.17g}|", *g.sh_eff, g.sh_eff_gradient, g.stress_reference_depth);
   if (g.engine == "mdem")
-    t += fmt::format("mdem {} {} {} {:.17g} {:.17g} {:.17g}|mesh {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}|", g.bottom, g.solver,
-                     g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
+    t += fmt::format("mdem {} {} {} {} {:.17g} {:.17g} {:.17g}|mesh {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}|", g.bottom,
+                     g.solver, g.explicit_start, g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
                      s.mesh.growth, s.mesh.min_angle, s.mesh.max_triangles);
   for (const auto& st : s.schedule) {
     t += fmt::format("step {} {:.17g} {}", st.name, st.dp, st.sw ? fmt::format("{:.17g}", *st.sw) : "-");

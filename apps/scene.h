@@ -67,6 +67,7 @@ struct Geomech {
   double sh_eff_gradient = 0, stress_reference_depth = 0;
   std::string bottom = "fixed";      // mdem: fixed | roller (sides are rollers, top free)
   std::string solver = "explicit";   // mdem: explicit | fem
+  std::string explicit_start = "fem"; // mdem explicit: fem | previous
   std::string damping = "cundall";   // mdem explicit: cundall | adaptive | fire
   double damping_alpha = 0.7;
   double tolerance = 1e-7;           // unbalanced-force ratio

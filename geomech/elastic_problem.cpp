@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.h"
 
 namespace fourd::geomech {
@@ -92,6 +95,26 @@ std::vector<double> gravity_load(const TriMesh& mesh, const std::vector<double>&
     for (int c = 0; c < 3; ++c) f[2 * mesh.triangles[e][c] + 1] += w;
   }
   return f;
+}
+
+std::vector<std::uint8_t> box_constraints(const TriMesh& mesh, double width, double depth, Bottom bottom,
+                                          bool both_components) {
+  const double tol = 1e-9 * std::max(width, depth);
+  std::vector<std::uint8_t> c(2 * mesh.nodes.size(), 0);
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    const double x = mesh.nodes[i][0], z = mesh.nodes[i][1];
+    const bool side = std::abs(x) < tol || std::abs(x - width) < tol, base = std::abs(z - depth) < tol;
+    if (both_components) {
+      if (side || base) c[2 * i] = c[2 * i + 1] = 1;
+      continue;
+    }
+    if (side) c[2 * i] = 1;
+    if (base) {
+      c[2 * i + 1] = 1;
+      if (bottom == Bottom::fixed) c[2 * i] = 1;
+    }
+  }
+  return c;
 }
 
 }  // namespace fourd::geomech

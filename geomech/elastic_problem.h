@@ -31,6 +31,15 @@ struct ElasticProblem {
   std::size_t n_dofs() const { return mesh ? 2 * mesh->nodes.size() : 0; }
 };
 
+// Boundary conditions of a rectangular section [0, width] x [0, depth] (z down): the top free,
+// the sides rollers (ux = 0), the bottom fixed (ux = uz = 0) or a roller (uz = 0); with
+// `both_components` every side and bottom node has both components prescribed (a known far
+// field). A node is on a side within 1e-9 of the section size (Gmsh places boundary nodes on
+// the boundary to rounding). Returns the per-dof `constrained` flags.
+enum class Bottom { fixed, roller };
+std::vector<std::uint8_t> box_constraints(const TriMesh& mesh, double width, double depth, Bottom bottom,
+                                          bool both_components = false);
+
 // Throws InputError when the sizes do not match the mesh (naming the array) or no dof is
 // constrained in x or in z (a free-floating body has no static solution).
 void validate(const ElasticProblem& p);

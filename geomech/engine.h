@@ -24,8 +24,8 @@ struct MechanicalMaterial {
   double rho = 0;        // bulk density, kg/m^3 (loads the geostatic stress)
 };
 
-enum class Bottom { fixed, roller };
 enum class StaticSolver { explicit_dem, fem };
+enum class ExplicitStart { fem, previous };
 
 struct GeomechInputs {
   Grid2D grid;                                // reporting grid (depth, cell-centred)
@@ -47,6 +47,10 @@ struct GeomechInputs {
   MeshOptions mesh;
   StaticSolver solver = StaticSolver::explicit_dem;
   RelaxOptions relax;
+  // Explicit solver only: start each step's relaxation from the FEM solution on the same mesh
+  // (fem; the intact model is then already in equilibrium, and the cycle only confirms it),
+  // or from the previous step's answer (previous; the relaxation does all the work).
+  ExplicitStart explicit_start = ExplicitStart::fem;
 };
 
 using Progress = std::function<void(long, long)>;

@@ -21,30 +21,6 @@ namespace fourd::geomech {
 
 namespace {
 
-// Rollers on the sides (ux = 0), the bottom fixed (ux = uz = 0) or a roller (uz = 0), the top
-// free; with `prescribed_far_field` both components on the sides and the bottom. A node is on
-// a side within 1e-9 of the section size (Gmsh places boundary nodes on the boundary to
-// rounding).
-std::vector<std::uint8_t> section_constraints(const TriMesh& mesh, const SectionGeometry& g, Bottom bottom,
-                                              bool prescribed_far_field) {
-  const double tol = 1e-9 * std::max(g.width, g.depth);
-  std::vector<std::uint8_t> c(2 * mesh.nodes.size(), 0);
-  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
-    const double x = mesh.nodes[i][0], z = mesh.nodes[i][1];
-    const bool side = std::abs(x) < tol || std::abs(x - g.width) < tol, base = std::abs(z - g.depth) < tol;
-    if (prescribed_far_field) {
-      if (side || base) c[2 * i] = c[2 * i + 1] = 1;
-      continue;
-    }
-    if (side) c[2 * i] = 1;
-    if (base) {
-      c[2 * i + 1] = 1;
-      if (bottom == Bottom::fixed) c[2 * i] = 1;
-    }
-  }
-  return c;
-}
-
 // The prescribed boundary displacement of schedule step k (1-based) at the constrained dofs.
 std::vector<double> boundary_values(const GeomechInputs& in, const TriMesh& mesh,
                                     const std::vector<std::uint8_t>& constrained, std::size_t k) {
@@ -61,28 +37,32 @@ std::vector<double> boundary_values(const GeomechInputs& in, const TriMesh& mesh
   return u;
 }
 
-// One static solve behind either solver; the explicit one starts from the previous answer.
+// One static solve behind either solver. The explicit one starts from the FEM solution on the
+// same mesh (ExplicitStart::fem) or from the previous step's answer.
 class StaticSolve {
  public:
-  StaticSolve(const ElasticProblem& p, const std::vector<double>& rho, const GeomechInputs& in)
-      : in_(in) {
-    if (in.solver == StaticSolver::fem) fem_ = std::make_unique<FemSolver>(p);
-    else explicit_ = std::make_unique<ExplicitSolver>(p, rho);
+  StaticSolve(const ElasticProblem& p, const std::vector<double>& rho, const GeomechInputs& in) : in_(in) {
+    if (in.solver == StaticSolver::fem || in.explicit_start == ExplicitStart::fem) fem_ = std::make_unique<FemSolver>(p);
+    if (in.solver == StaticSolver::explicit_dem) explicit_ = std::make_unique<ExplicitSolver>(p, rho);
   }
-  std::vector<double> solve(const ElasticProblem& q, const std::string& what, const std::vector<double>& start,
+  std::vector<double> solve(const ElasticProblem& q, const std::string& what, const std::vector<double>& previous,
                             std::vector<std::string>& log) {
+    std::vector<double> start = previous;
+    std::string started = previous.empty() ? "rest" : "the previous step";
     if (fem_) {
       std::vector<double> u = fem_->solve(q);
       const FemTimings& t = fem_->timings();
       log.push_back(fmt::format("{}: FEM ({}), {} free dofs, factorise {:.3g} s, solve {:.3g} s", what, t.backend,
                                 t.n_free_dofs, t.factorize_s, t.solve_s));
-      return u;
+      if (!explicit_) return u;
+      start = std::move(u);
+      started = "the FEM solution";
     }
     try {
       RelaxResult r = explicit_->relax(q, in_.relax, start);
-      log.push_back(fmt::format("{}: explicit DEM cycle, {} damping, {} cycles to unbalanced-force ratio {:.2e} "
+      log.push_back(fmt::format("{}: explicit DEM cycle from {}, {} damping, {} cycles to unbalanced-force ratio {:.2e} "
                                 "(tolerance {:.1e}), {:.3g} s; physical critical step {:.3g} s (scaled step 1)",
-                                what, damping_name(in_.relax.damping), r.cycles, r.ratio, in_.relax.tolerance,
+                                what, started, damping_name(in_.relax.damping), r.cycles, r.ratio, in_.relax.tolerance,
                                 r.seconds, r.physical_dt));
       return std::move(r.u);
     } catch (const NumericalError& e) {
@@ -157,7 +137,7 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     biot[e] = in.materials[m].biot;
   }
   const bool far_field = static_cast<bool>(in.boundary_displacement);
-  p.constrained = section_constraints(mesh, g, in.bottom, far_field);
+  p.constrained = box_constraints(mesh, g.width, g.depth, in.bottom, far_field);
   StaticSolve solver(p, rho, in);
 
   // ---- Initial state: geostatic stress installed per cluster, then brought to equilibrium.

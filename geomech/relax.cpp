@@ -163,6 +163,8 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
   f_start = f;
   res.ratio = ref > 0 ? std::sqrt(r2) / ref : 0.0;
   res.history.emplace_back(0, res.ratio);
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  if (opt.monitor) opt.monitor(0, res.ratio, elapsed(), u);
   if (ref == 0 || res.ratio < opt.tolerance) {
     res.converged = true;
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -263,15 +265,21 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
     if (!std::isfinite(res.ratio))
       throw NumericalError(fmt::format("explicit solver ({} damping): the unbalanced force became non-finite at cycle {}; "
                                        "the scaled time step is unstable (report this mesh)", damping_name(opt.damping), cycle));
-    if (cycle % opt.history_every == 0) res.history.emplace_back(cycle, res.ratio);
+    if (cycle % opt.history_every == 0) {
+      res.history.emplace_back(cycle, res.ratio);
+      if (opt.monitor) opt.monitor(cycle, res.ratio, elapsed(), u);
+    }
     if (res.ratio < opt.tolerance) {
       res.converged = true;
       break;
     }
   }
   res.cycles = cycle;
-  if (res.history.back().first != cycle) res.history.emplace_back(cycle, res.ratio);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (res.history.back().first != cycle) {
+    res.history.emplace_back(cycle, res.ratio);
+    if (opt.monitor) opt.monitor(cycle, res.ratio, elapsed(), u);
+  }
+  res.seconds = elapsed();
   if (!res.converged && opt.throw_on_failure) {
     std::string hist;
     const std::size_t stride = std::max<std::size_t>(1, res.history.size() / 12);

@@ -31,6 +31,7 @@
 // Threads: OpenMP. The cluster loop writes only its own six corner forces, and the node loop
 // reads the corner forces of its clusters through a node -> (cluster, corner) list: no
 // atomics, no races, and the same result for any thread count (sums in a fixed order).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,10 @@ struct RelaxOptions {
   long max_cycles = 2'000'000;
   int history_every = 100;   // cycles between residual-history entries
   bool throw_on_failure = true;
+  // Optional observer, called every history_every cycles and at the end with the cycle, the
+  // unbalanced-force ratio, the wall seconds since relax() began and the displacement (for
+  // benchmarks of run time against error; its own time counts in those seconds).
+  std::function<void(long cycle, double ratio, double seconds, const std::vector<double>& u)> monitor;
 };
 
 struct RelaxResult {

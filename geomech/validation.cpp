@@ -136,6 +136,7 @@ Result explicit_vs_fem() {
   in.solver = StaticSolver::fem;
   const GeomechState fem = run_engine("mdem", in);
   in.solver = StaticSolver::explicit_dem;
+  in.explicit_start = ExplicitStart::previous;  // the cycle does all the work
   const GeomechState ex = run_engine("mdem", in);
   const MeshStep& f = fem.mesh->steps[1];
   const MeshStep& e = ex.mesh->steps[1];
@@ -198,6 +199,7 @@ Result geertsma_far_field() {
   GeomechInputs in = table_2_1(width, depth, 50);
   prescribe_geertsma(in);
   in.solver = StaticSolver::explicit_dem;
+  in.explicit_start = ExplicitStart::previous;
   const GeomechState ex = run_engine("mdem", in);
   const GeomechState ref = run_engine("geertsma", in);
   res.figures.push_back({"explicit surface uz, max error / max (size 50 m)",
@@ -292,6 +294,7 @@ Result layered() {
   in.materials[1].E = 20e9;
   const GeomechState fem = run_engine("mdem", in);
   in.solver = StaticSolver::explicit_dem;
+  in.explicit_start = ExplicitStart::previous;
   const GeomechState ex = run_engine("mdem", in);
   const double scale = max_abs(fem.mesh->steps[1].node_uz);
   res.figures.push_back({"node uz, max |explicit - FEM| / max |u_FEM|",

@@ -134,6 +134,19 @@ TEST_CASE("mdem: step 0 honours a given horizontal effective stress profile, in 
   }
 }
 
+TEST_CASE("mdem: the explicit cycle started from the FEM solution of an intact model has nothing to relax", "[geomech]") {
+  GeomechInputs in = section_4_3();
+  in.solver = StaticSolver::explicit_dem;
+  in.explicit_start = ExplicitStart::fem;
+  const GeomechState st = run_engine("mdem", in);
+  const std::string& log = st.mesh->log.back();
+  INFO(log);
+  CHECK(log.find("explicit DEM cycle from the FEM solution") != std::string::npos);
+  CHECK(log.find(" 0 cycles") != std::string::npos);
+  in.solver = StaticSolver::fem;
+  CHECK(run_engine("mdem", in).mesh->steps[1].node_uz == st.mesh->steps[1].node_uz);
+}
+
 TEST_CASE("the Geertsma engine refuses materials that differ mechanically, naming them", "[geomech]") {
   GeomechInputs in = section_4_3();
   in.materials[0].E = 2e9;
