@@ -1,21 +1,57 @@
-// fourd_bench [csv_path]: throughput of FourD's kernels on this machine.
-// Default CSV path: out/bench/acoustic.csv (relative to the working directory).
+// fourd_bench [NAME...] [--out DIR]: throughput and run time against error of FourD's solvers
+// on this machine, beside the machine's limit. NAME: acoustic, mdem (default: all). CSV and
+// PNG files go to DIR (default out/bench).
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "bench/bench.h"
 
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: fourd_bench [acoustic] [mdem] [--out DIR]   (default: all, DIR = out/bench)\n"
+         "  acoustic  2D acoustic FD throughput against the memory-bandwidth limit (acoustic.csv)\n"
+         "  mdem      modified DEM: cluster updates per second at 1 and 2 threads, cycles and time to converge\n"
+         "            against cluster count per damping, run time against error, FEM time against dofs\n"
+         "            (mdem_throughput.csv, mdem_convergence.csv, mdem_time_vs_error.csv/.png, mdem_fem.csv)\n";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc > 2 || (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {
-    std::cout << "usage: fourd_bench [csv_path]   (default out/bench/acoustic.csv)\n";
-    return argc > 2 ? 2 : 0;
+  std::vector<std::string> names;
+  std::string out = "out/bench";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      usage(std::cout);
+      return 0;
+    }
+    if (a == "--out") {
+      if (i + 1 >= argc) {
+        std::cerr << "fourd_bench: --out needs a directory\n";
+        return 1;
+      }
+      out = argv[++i];
+    } else if (a == "acoustic" || a == "mdem") {
+      names.push_back(a);
+    } else {
+      std::cerr << "fourd_bench: unknown benchmark \"" << a << "\"\n";
+      usage(std::cerr);
+      return 1;
+    }
   }
-  const std::string csv = argc == 2 ? argv[1] : "out/bench/acoustic.csv";
+  if (names.empty()) names = {"acoustic", "mdem"};
   try {
-    return fourd::bench::run_acoustic(csv);
+    for (const auto& n : names) {
+      const int rc = n == "acoustic" ? fourd::bench::run_acoustic(out + "/acoustic.csv") : fourd::bench::run_mdem(out);
+      if (rc != 0) return rc;
+    }
   } catch (const std::exception& e) {
     std::cerr << "fourd_bench: " << e.what() << "\n";
     return 1;
   }
+  return 0;
 }

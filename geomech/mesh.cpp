@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 #include <gmsh.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -126,6 +127,14 @@ void ensure_gmsh_initialized() {
   initialized = true;
 }
 
+// Gmsh applies General.NumThreads (and its initialisation) through omp_set_num_threads, which
+// would leave every later OpenMP loop of the process (the explicit cycle, the sampler) on one
+// thread. Restores the caller's thread count on every exit path.
+struct OmpThreadsGuard {
+  int threads = omp_get_max_threads();
+  ~OmpThreadsGuard() { omp_set_num_threads(threads); }
+};
+
 // Removes the call's Gmsh model on every exit path.
 struct GmshModelGuard {
   GmshModelGuard() { gmsh::model::add("fourd_section"); }
@@ -160,6 +169,7 @@ struct RawMesh {
 
 RawMesh gmsh_mesh(const SectionGeometry& geometry, const MeshOptions& options) {
   std::lock_guard<std::mutex> lock(gmsh_mutex());
+  const OmpThreadsGuard threads;
   ensure_gmsh_initialized();
   gmsh::option::setNumber("General.Terminal", 0);
   gmsh::option::setNumber("General.Verbosity", 0);

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <omp.h>
 #include <thread>
 #include <vector>
 
@@ -198,6 +199,14 @@ TEST_CASE("no triangle straddles a horizon and each layer's area is the area bet
   const double exact_h1 = 3000 * 2500 + 4000 * 2600 + 3000 * 2700;
   CHECK(area_above_h0 == Approx(exact_h0).epsilon(kRounding));
   CHECK(area_above_h1 == Approx(exact_h1).epsilon(kRounding));
+}
+
+TEST_CASE("meshing leaves the caller's OpenMP thread count as it was (Gmsh sets its own)", "[geomech]") {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(3);
+  (void)mesh_section(plain_scene(), plain_options());
+  CHECK(omp_get_max_threads() == 3);
+  omp_set_num_threads(before);
 }
 
 TEST_CASE("compartment triangles add up to the reservoir polygon areas", "[geomech]") {
