@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <mutex>
 #include <string>
@@ -483,6 +484,57 @@ void validate(const SectionGeometry& geometry, const MeshOptions& options) {
         geometry.reservoir_material.size(), res.size()));
 }
 
+namespace {
+
+// Interleaves the bits of two 16-bit integers (x in the even bits): the Morton (Z-order) code.
+std::uint32_t morton(std::uint32_t x, std::uint32_t z) {
+  auto spread = [](std::uint32_t v) {
+    v &= 0xFFFF;
+    v = (v | (v << 8)) & 0x00FF00FF;
+    v = (v | (v << 4)) & 0x0F0F0F0F;
+    v = (v | (v << 2)) & 0x33333333;
+    v = (v | (v << 1)) & 0x55555555;
+    return v;
+  };
+  return spread(x) | (spread(z) << 1);
+}
+
+// Triangles in Z-order of their centroids (on a 65536 x 65536 lattice over the bounding box),
+// nodes renumbered in order of first use: neighbours in the mesh become neighbours in memory,
+// which the explicit cycle's gather of nodal displacements needs (Gmsh's numbering scatters
+// them; measured: about 2x fewer cluster updates per second on 1e5 clusters).
+void spatial_order(TriMesh& mesh, const SectionGeometry& g) {
+  const std::size_t nt = mesh.triangles.size();
+  std::vector<std::pair<std::uint32_t, std::size_t>> key(nt);
+  const double sx = 65535.0 / g.width, sz = 65535.0 / g.depth;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Point2 c = mesh.centroid(t);
+    const auto qx = static_cast<std::uint32_t>(std::clamp(c[0] * sx, 0.0, 65535.0));
+    const auto qz = static_cast<std::uint32_t>(std::clamp(c[1] * sz, 0.0, 65535.0));
+    key[t] = {morton(qx, qz), t};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<int> new_index(mesh.nodes.size(), -1);
+  std::vector<Point2> nodes;
+  nodes.reserve(mesh.nodes.size());
+  std::vector<std::array<int, 3>> triangles(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& old = mesh.triangles[key[t].second];
+    for (int m = 0; m < 3; ++m) {
+      int& ni = new_index[old[m]];
+      if (ni < 0) {
+        ni = static_cast<int>(nodes.size());
+        nodes.push_back(mesh.nodes[old[m]]);
+      }
+      triangles[t][m] = ni;
+    }
+  }
+  mesh.nodes = std::move(nodes);
+  mesh.triangles = std::move(triangles);
+}
+
+}  // namespace
+
 TriMesh mesh_section(const SectionGeometry& geometry, const MeshOptions& options) {
   validate(geometry, options);
   const double estimate = estimate_triangles(geometry, options);
@@ -521,6 +573,7 @@ TriMesh mesh_section(const SectionGeometry& geometry, const MeshOptions& options
     throw NumericalError(fmt::format(
         "mesh_section: Gmsh returned no triangles for the {} x {} m section; report the geometry",
         geometry.width, geometry.depth));
+  spatial_order(mesh, geometry);
   mesh.material.resize(n);
   mesh.compartment.assign(n, -1);
   for (std::size_t t = 0; t < n; ++t) {

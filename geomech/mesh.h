@@ -47,7 +47,9 @@ struct MeshOptions {
 
 struct TriMesh {
   std::vector<Point2> nodes;                   // (x, z), m
-  std::vector<std::array<int, 3>> triangles;   // node indices, counter-clockwise in (x, z)
+  // node indices, counter-clockwise in (x, z); mesh_section orders the triangles along a
+  // Z-order curve of their centroids and the nodes by first use (memory locality)
+  std::vector<std::array<int, 3>> triangles;
                                                // (signed area > 0, as Polygon::signed_area)
   std::vector<int> material;                   // per triangle, from SectionGeometry
   std::vector<int> compartment;                // per triangle: reservoir index, -1 outside
