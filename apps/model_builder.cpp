@@ -5,19 +5,11 @@
 #include <limits>
 #include <map>
 
+#include "apps/geomech_inputs.h"
 #include "geomech/polygon.h"
 
 namespace fourd::apps {
 
-namespace {
-
-geomech::Polygon to_polygon(const std::vector<scene::Point>& poly) {
-  geomech::Polygon p;
-  for (const auto& v : poly) p.vertices.push_back({v[0], v[1]});
-  return p;
-}
-
-}  // namespace
 
 bool polygon_vertical_extent(const std::vector<scene::Point>& poly, double x, double& top, double& bottom) {
   top = std::numeric_limits<double>::infinity();

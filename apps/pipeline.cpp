@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 
+#include "apps/geomech_inputs.h"
 #include "apps/model_builder.h"
 #include "apps/render.h"
 #include "apps/report.h"
@@ -93,64 +94,6 @@ std::function<void(long, long)> progress_callback(Progress& p) {
 }
 
 // ---------------------------------------------------------------- geomech
-geomech::Polygon to_polygon(const std::vector<scene::Point>& pts) {
-  geomech::Polygon p;
-  for (const auto& v : pts) p.vertices.push_back({v[0], v[1]});
-  return p;
-}
-
-// The scene as the engines' inputs (geomech/engine.h); materials in the scene's (name) order.
-geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
-  geomech::GeomechInputs in;
-  in.grid = reporting_grid(s);
-  std::map<std::string, int> index;
-  for (const auto& [name, m] : s.materials) {
-    index[name] = static_cast<int>(in.materials.size());
-    in.materials.push_back({name, m.E.value_or(s.geomech.E), m.nu.value_or(s.geomech.nu), m.biot.value_or(s.geomech.biot), m.rho});
-  }
-  geomech::SectionGeometry& g = in.geometry;
-  g.width = s.width;
-  g.depth = s.depth;
-  for (std::size_t l = 0; l < s.layers.size(); ++l) {
-    g.layer_material.push_back(index.at(s.layers[l].material));
-    if (l + 1 == s.layers.size()) break;  // the last layer's base is the section bottom
-    std::vector<geomech::Point2> h;
-    for (const auto& p : s.layers[l].base) h.push_back({p[0], p[1]});
-    g.horizons.push_back(h);
-  }
-  for (const auto& u : s.units) {
-    g.units.push_back(to_polygon(u.polygon));
-    g.unit_material.push_back(index.at(u.material));
-  }
-  for (const auto& r : s.reservoirs) {
-    g.reservoirs.push_back(to_polygon(r.polygon));
-    g.reservoir_material.push_back(index.at(r.material));
-    in.compartment_names.push_back(r.name);
-  }
-  for (const auto& st : s.schedule) {
-    in.dp.push_back(st.dp_by_compartment);
-    in.sw.push_back(st.sw);
-  }
-  in.initial.pp_gradient = s.geomech.pp_gradient;
-  in.initial.k0 = s.geomech.k0;
-  if (s.geomech.sh_eff)
-    in.initial.sh_eff = geomech::LinearStressProfile{s.geomech.stress_reference_depth, *s.geomech.sh_eff,
-                                                     s.geomech.sh_eff_gradient};
-  in.bottom = s.geomech.bottom == "roller" ? geomech::Bottom::roller : geomech::Bottom::fixed;
-  in.solver = s.geomech.solver == "fem" ? geomech::StaticSolver::fem : geomech::StaticSolver::explicit_dem;
-  in.relax.damping = geomech::parse_damping(s.geomech.damping);
-  in.explicit_start = s.geomech.explicit_start == "previous" ? geomech::ExplicitStart::previous : geomech::ExplicitStart::fem;
-  in.relax.alpha = s.geomech.damping_alpha;
-  in.relax.tolerance = s.geomech.tolerance;
-  in.relax.max_cycles = static_cast<long>(s.geomech.max_cycles);
-  in.mesh.size_background = s.mesh.size_background;
-  in.mesh.size_reservoir = s.mesh.size_reservoir;
-  in.mesh.growth = s.mesh.growth;
-  in.mesh.min_angle_deg = s.mesh.min_angle;
-  in.mesh.max_triangles = static_cast<std::size_t>(s.mesh.max_triangles);
-  return in;
-}
-
 void write_mesh_data(H5Writer& w, const geomech::MeshData& md) {
   const geomech::TriMesh& m = md.mesh;
   std::vector<double> nodes;

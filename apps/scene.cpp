@@ -8,6 +8,7 @@
 #include <limits>
 #include <toml++/toml.h>
 
+#include "apps/geomech_inputs.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "geomech/geostatic.h"
@@ -905,6 +906,15 @@ Scene parse(const std::string& path, Reader& r) {
     r.problem(0, "grid.dx", fmt::format("= {:g} m: must be at most width / 4 = {:g} m", sc.grid_dx, sc.width / 4));
   if (sc.depth > 0 && sc.grid_dz > sc.depth / 4)
     r.problem(0, "grid.dz", fmt::format("= {:g} m: must be at most depth / 4 = {:g} m", sc.grid_dz, sc.depth / 4));
+  // What the engine would refuse before computing (crossing or overlapping outlines, units
+  // that intersect themselves, Geertsma with differing materials), once the scene parses.
+  if (r.problems().empty()) {
+    try {
+      geomech::check_engine_inputs(sc.geomech.engine, apps::engine_inputs(sc));
+    } catch (const InputError& e) {
+      r.problem(line_of_table(root, "geomech"), "", e.what());
+    }
+  }
   return sc;
 }
 

@@ -254,9 +254,9 @@ void convergence(const fs::path& dir) {
   write_csv(dir / "mdem_time_vs_error.csv", "clusters,damping,cycle,seconds,ratio,error", trajectory);
   if (!curves.empty()) {
     curves.push_back({"FEM start (factorise + solve)", {fem_seconds_1e5, fem_seconds_1e5}, {0.0, -12.0}});
-    curves.push_back({"", {0.0, 1.0}, {-3.0, -3.0}});  // the 1e-3 target
+    curves.push_back({"target 1e-3", {0.0, 1.0}, {-3.0, -3.0}});
     render::CurveOptions o;
-    o.title = "Explicit statics, 1e5 clusters: run time against error (vs the FEM on the same mesh)";
+    o.title = "Explicit statics, 1e5 clusters: run time against error";
     o.x_label = "run time (s)";
     o.x_scale = 1.0;
     o.y_label = "log10 max |u - u_FEM| / max |u_FEM|";

@@ -14,12 +14,27 @@ namespace fourd::geomech {
 
 namespace {
 
-const std::map<std::string, EngineFn>& registry() {
-  static const std::map<std::string, EngineFn> engines{
-      {"geertsma", run_geertsma_engine},
-      {"mdem", run_mdem_engine},
+struct Engine {
+  EngineFn run;
+  std::function<void(const GeomechInputs&)> check;
+};
+
+const std::map<std::string, Engine>& registry() {
+  static const std::map<std::string, Engine> engines{
+      {"geertsma", {run_geertsma_engine, check_geertsma_inputs}},
+      {"mdem", {run_mdem_engine, check_mdem_inputs}},
   };
   return engines;
+}
+
+const Engine& find_engine(const std::string& name) {
+  auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& n : engine_names()) known += (known.empty() ? "" : "|") + n;
+    throw InputError(fmt::format("geomech engine \"{}\": unknown (known: {})", name, known));
+  }
+  return it->second;
 }
 
 }  // namespace
@@ -31,16 +46,12 @@ std::vector<std::string> engine_names() {
 }
 
 GeomechState run_engine(const std::string& name, const GeomechInputs& in, const Progress& progress) {
-  auto it = registry().find(name);
-  if (it == registry().end()) {
-    std::string known;
-    for (const auto& n : engine_names()) known += (known.empty() ? "" : "|") + n;
-    throw InputError(fmt::format("geomech engine \"{}\": unknown (known: {})", name, known));
-  }
-  return it->second(in, progress);
+  return find_engine(name).run(in, progress);
 }
 
-GeomechState run_geertsma_engine(const GeomechInputs& in, const Progress& progress) {
+void check_engine_inputs(const std::string& name, const GeomechInputs& in) { find_engine(name).check(in); }
+
+void check_geertsma_inputs(const GeomechInputs& in) {
   // Homogeneous half-plane: every material the geometry uses must share E, nu and biot.
   std::vector<int> used = in.geometry.layer_material;
   used.insert(used.end(), in.geometry.unit_material.begin(), in.geometry.unit_material.end());
@@ -59,6 +70,14 @@ GeomechState run_geertsma_engine(const GeomechInputs& in, const Progress& progre
     throw InputError(fmt::format("geomech.engine = \"geertsma\": {} reservoir compartments; the Geertsma engine "
                                  "takes one reservoir (use engine = \"mdem\" for several compartments)",
                                  in.geometry.reservoirs.size()));
+  validate(ElasticHalfPlane{first.E, first.nu, first.biot});
+  validate(in.initial, in.geometry.depth);
+  validate(in.geometry, in.mesh);  // the outlines (the mesh options are not used)
+}
+
+GeomechState run_geertsma_engine(const GeomechInputs& in, const Progress& progress) {
+  check_geertsma_inputs(in);
+  const MechanicalMaterial& first = in.materials.at(in.geometry.layer_material.at(0));  // all alike
   const Grid2D& grid = in.grid;
   Field density(grid, "kg/m^3");
   for (int k = 0; k < grid.nz; ++k)

@@ -62,8 +62,16 @@ std::vector<std::string> engine_names();
 // inputs the engine cannot take (e.g. Geertsma with materials that differ mechanically).
 GeomechState run_engine(const std::string& name, const GeomechInputs& in, const Progress& progress = {});
 
+// The checks `name` makes of its inputs before it computes anything (material ranges, the
+// geometry: simple polygons, compartments that do not overlap, horizons that do not cross;
+// Geertsma: one homogeneous medium and one reservoir), for `fourd scene check`. Throws
+// InputError as run_engine would.
+void check_engine_inputs(const std::string& name, const GeomechInputs& in);
+
 // The engines (also reachable by name).
 GeomechState run_geertsma_engine(const GeomechInputs& in, const Progress& progress);
 GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress);
+void check_geertsma_inputs(const GeomechInputs& in);
+void check_mdem_inputs(const GeomechInputs& in);
 
 }  // namespace fourd::geomech

@@ -76,7 +76,9 @@ class StaticSolve {
   std::unique_ptr<ExplicitSolver> explicit_;
 };
 
-void validate_inputs(const GeomechInputs& in) {
+}  // namespace
+
+void check_mdem_inputs(const GeomechInputs& in) {
   const std::size_t n_mat = in.materials.size();
   for (const auto& m : in.materials) {
     if (!(m.E > 0) || !std::isfinite(m.E))
@@ -103,12 +105,11 @@ void validate_inputs(const GeomechInputs& in) {
       if (!std::isfinite(d)) throw InputError(fmt::format("schedule[{}].dp = {:g}: must be finite", k, d));
   }
   validate(in.initial, in.geometry.depth);
+  validate(in.geometry, in.mesh);
 }
 
-}  // namespace
-
 GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) {
-  validate_inputs(in);
+  check_mdem_inputs(in);
   const SectionGeometry& g = in.geometry;
   MeshData md;
   md.mesh = mesh_section(g, in.mesh);

@@ -172,9 +172,9 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
   }
 
   // FIRE 2.0 parameters (Guenole et al. 2020, Table 1), dt in units of the scaled step.
-  const double fire_dt_max = 1.0, fire_dt_min = 0.02, fire_f_inc = 1.1, fire_f_dec = 0.5,
-               fire_alpha_start = 0.25, fire_f_alpha = 0.99;
-  const int fire_n_delay = 20;
+  const double fire_dt_max = opt.fire_dt_max, fire_dt_min = 0.02, fire_f_inc = 1.1, fire_f_dec = 0.5,
+               fire_alpha_start = opt.fire_alpha_start, fire_f_alpha = 0.99;
+  const int fire_n_delay = opt.fire_n_delay;
   double fire_dt = 0.5, fire_alpha = fire_alpha_start;
   int fire_n_positive = 0;
   double damping_c = 0.0;  // adaptive viscous damping (per unit mass)

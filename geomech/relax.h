@@ -50,6 +50,12 @@ struct RelaxOptions {
   long max_cycles = 2'000'000;
   int history_every = 100;   // cycles between residual-history entries
   bool throw_on_failure = true;
+  // FIRE parameters, dt in units of the scaled step (stability limit 2 / sqrt(3) = 1.15).
+  // alpha_start 0.1 and a delay of 5 steps are Bitzek et al. 2006's values; FIRE 2.0's 0.25
+  // and 20 (Guenole et al. 2020, Table 1) took 16 to 50 times more cycles on the Table 2.1
+  // depletion (1e3 to 1e5 clusters; fourd_bench mdem, docs/geomech.md).
+  double fire_alpha_start = 0.1, fire_dt_max = 1.0;
+  int fire_n_delay = 5;
   // Optional observer, called every history_every cycles and at the end with the cycle, the
   // unbalanced-force ratio, the wall seconds since relax() began and the displacement (for
   // benchmarks of run time against error; its own time counts in those seconds).

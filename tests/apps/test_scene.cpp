@@ -50,6 +50,8 @@ std::vector<MalformedCase> malformed_cases() {
       {"sh_eff_tension", "nu = 0.25", "nu = 0.25\nsh_eff = \"5 MPa\"\nsh_eff_gradient = \"10 kPa/m\"\nstress_reference_depth = \"1000 m\"", "geomech.sh_eff = 5 MPa at 1000 m with sh_eff_gradient 10 kPa/m gives sigma'_h = -5 MPa (tension) at z = 0 m"},
       {"sh_eff_no_depth", "nu = 0.25", "nu = 0.25\nsh_eff = \"5 MPa\"", "geomech.stress_reference_depth is missing"},
       {"gradient_without_sh_eff", "nu = 0.25", "nu = 0.25\nsh_eff_gradient = \"5 kPa/m\"", "geomech.sh_eff_gradient is given without geomech.sh_eff"},
+      {"geertsma_differing", "rho = \"2100 kg/m^3\"", "rho = \"2100 kg/m^3\"\nE = \"2 GPa\"", "differ mechanically, but the Geertsma engine is a homogeneous half-plane"},
+      {"self_intersecting_unit", "[reservoir]", "[[units]]\nmaterial = \"shale2\"\npolygon = [[100, 100], [900, 900], [900, 100], [100, 900]]\n\n[reservoir]", "units[0]"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
 }
@@ -89,6 +91,16 @@ TEST_CASE("malformed scenes give their documented errors", "[apps][scene]") {
     REQUIRE_THAT(joined(problems), Contains(c.expect));
     CHECK_THAT(joined(problems), Contains("scene.toml"));
   }
+}
+
+TEST_CASE("scene check refuses overlapping compartments before anything runs", "[apps][scene]") {
+  std::string text = test::small_scene_text();
+  text = test::replace_once(text, "engine = \"geertsma\"", "engine = \"mdem\"");
+  text = test::replace_once(text, "[reservoir]\nmaterial = \"sand\"\nx_left = \"1200 m\"\nx_right = \"2800 m\"",
+                            "[[reservoirs]]\nmaterial = \"sand\"\nx_left = \"2000 m\"\nx_right = \"3000 m\"\ntop = \"700 m\"\n"
+                            "bottom = \"900 m\"\n\n[[reservoirs]]\nmaterial = \"sand\"\nx_left = \"1200 m\"\nx_right = \"2800 m\"");
+  const std::string all = joined(problems_of("overlap", text));
+  CHECK_THAT(all, Contains("compartments must not overlap"));
 }
 
 TEST_CASE("scene check reports every problem at once", "[apps][scene]") {
