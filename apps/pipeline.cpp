@@ -627,8 +627,9 @@ std::string program_identity() {
 
 }  // namespace
 
-RunResult run_scene(const scene::Scene& s, const RunOptions& opt) {
-  fs::create_directories(opt.out_dir);
+namespace {
+
+RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
   Context c{s, opt.out_dir, opt.verbose, {}, {}, {}, {}, {}, {}};
   say(c, fmt::format("fourd run {} -> {}", s.path, opt.out_dir));
   const std::string program = program_identity() + "|";
@@ -692,6 +693,22 @@ RunResult run_scene(const scene::Scene& s, const RunOptions& opt) {
                        kn.centre_x * 1e-3, kn.centre_top_measured * 1e3, kn.centre_top_true * 1e3,
                        kn.centre_below_measured * 1e3, kn.centre_below_true * 1e3));
   return c.result;
+}
+
+}  // namespace
+
+RunResult run_scene(const scene::Scene& s, const RunOptions& opt) {
+  // A run that fails before its first stage is written leaves no output directory behind
+  // (stages write atomically, so a failed stage leaves nothing of itself either).
+  const bool existed = fs::exists(opt.out_dir);
+  fs::create_directories(opt.out_dir);
+  try {
+    return run_stages(s, opt);
+  } catch (...) {
+    std::error_code ec;
+    if (!existed && fs::is_empty(opt.out_dir, ec) && !ec) fs::remove(opt.out_dir, ec);
+    throw;
+  }
 }
 
 }  // namespace fourd::apps

@@ -174,3 +174,16 @@ TEST_CASE("an mdem scene with two compartments and layered stiffness runs throug
   const apps::RunResult again = apps::run_scene(scene::load(path), opt);
   CHECK(status_of(again, "geomech") == "reused");
 }
+
+TEST_CASE("an mdem mesh refused at run time leaves no output directory", "[apps][e2e]") {
+  const fs::path dir = test::temp_dir("e2e_mdem_refused");
+  std::string text = test::small_scene_text();
+  text = test::replace_once(text, "engine = \"geertsma\"", "engine = \"mdem\"");
+  text += "\n[mesh]\nmin_angle = 45\n";  // no Delaunay mesh of a real section is that good
+  const std::string path = test::write_file(dir / "refused.toml", text);
+  apps::RunOptions opt;
+  opt.out_dir = (dir / "out").string();
+  opt.verbose = false;
+  REQUIRE_THROWS_WITH(apps::run_scene(scene::load(path), opt), Catch::Contains("below min_angle_deg = 45"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+}
