@@ -774,9 +774,10 @@ Scene parse(const std::string& path, Reader& r) {
           }
       }
     } else {
-      for (const char* key : {"sh_eff_gradient", "stress_reference_depth"})
-        if (const toml::table* gt0 = table_of("geomech", false); gt0 && gt0->get(key))
-          r.problem(line_of(*gt0->get(key)), std::string("geomech.") + key, "is given without geomech.sh_eff");
+      if (const toml::table* gt0 = root.get("geomech") ? root.get("geomech")->as_table() : nullptr)
+        for (const char* key : {"sh_eff_gradient", "stress_reference_depth"})
+          if (gt0->get(key))
+            r.problem(line_of(*gt0->get(key)), std::string("geomech.") + key, "is given without geomech.sh_eff");
     }
     sc.geomech.pp_gradient = num(v, "pp_gradient");
     sc.geomech.bottom = v.at("bottom").text;

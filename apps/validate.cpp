@@ -53,7 +53,10 @@ std::string num(double v) { return fmt::format("{:.4g}", v); }
 }  // namespace
 
 int run_validation(const std::vector<std::string>& names, const std::string& out_dir, std::ostream& out) {
-  const std::vector<validation::Case> cases = select(names);
+  return run_cases(select(names), out_dir, out);
+}
+
+int run_cases(const std::vector<validation::Case>& cases, const std::string& out_dir, std::ostream& out) {
   nlohmann::json summary = nlohmann::json::object();
   summary["cases"] = nlohmann::json::array();
   int n_fail = 0, n_figures = 0;
@@ -61,7 +64,13 @@ int run_validation(const std::vector<std::string>& names, const std::string& out
     fmt::print(out, "== {}: {}\n", c.name, c.description);
     out.flush();
     const auto t0 = std::chrono::steady_clock::now();
-    const validation::Result r = c.run();
+    validation::Result r;
+    try {
+      r = c.run();
+    } catch (const std::exception& e) {  // a case that cannot finish fails, the others still run
+      r.figures.push_back({"case ran to completion", 0, 1, 0, validation::Compare::absolute, "1"});
+      r.notes.push_back(fmt::format("the case stopped: {}", e.what()));
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (const auto& t : r.tables) {
       fmt::print(out, "  {}\n", t.title);

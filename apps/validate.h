@@ -19,6 +19,10 @@ std::vector<validation::Case> all_validation_cases();
 // name, listing the known ones, before anything runs or is written.
 int run_validation(const std::vector<std::string>& names, const std::string& out_dir, std::ostream& out);
 
+// Runs the given cases as run_validation does (a case that throws fails, with the message as
+// a note, and the others still run).
+int run_cases(const std::vector<validation::Case>& cases, const std::string& out_dir, std::ostream& out);
+
 // The case list, one line each: name and description.
 void list_validation_cases(std::ostream& out);
 

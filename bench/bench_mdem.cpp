@@ -28,6 +28,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <vector>
 
 #include "apps/render.h"
@@ -76,7 +77,10 @@ double triad_bandwidth() {
 // The Table 2.1 depletion on a mesh: stiffness, box constraints, and the step's load.
 struct Setup {
   TriMesh mesh;
-  ElasticProblem p, q;
+  ElasticProblem p, q;  // p.mesh == q.mesh == &mesh: a Setup is not copied or moved
+  Setup() = default;
+  Setup(const Setup&) = delete;
+  Setup& operator=(const Setup&) = delete;
 };
 
 void fill_problem(Setup& s) {
@@ -96,7 +100,7 @@ void fill_problem(Setup& s) {
 
 // Gmsh mesh of the section with a uniform size for about n_target clusters (an equilateral
 // triangle of side h has area 0.433 h^2).
-Setup gmsh_setup(double n_target) {
+std::unique_ptr<Setup> gmsh_setup(double n_target) {
   SectionGeometry g;
   g.width = kWidth;
   g.depth = kDepth;
@@ -107,16 +111,16 @@ Setup gmsh_setup(double n_target) {
   o.size_background = o.size_reservoir = std::sqrt(kWidth * kDepth / (0.433 * n_target));
   o.growth = 1.0;
   o.max_triangles = 1e8;
-  Setup s;
-  s.mesh = mesh_section(g, o);
-  fill_problem(s);
+  auto s = std::make_unique<Setup>();
+  s->mesh = mesh_section(g, o);
+  fill_problem(*s);
   return s;
 }
 
-Setup structured_setup(int nx, int nz) {
-  Setup s;
-  s.mesh = structured_mesh(0, 0, kWidth, kDepth, nx, nz);
-  fill_problem(s);
+std::unique_ptr<Setup> structured_setup(int nx, int nz) {
+  auto s = std::make_unique<Setup>();
+  s->mesh = structured_mesh(0, 0, kWidth, kDepth, nx, nz);
+  fill_problem(*s);
   return s;
 }
 
@@ -156,11 +160,12 @@ void throughput(const fs::path& dir, double bandwidth) {
              "seconds", "Mcluster/s", "of limit");
   std::vector<std::string> rows;
   const int max_threads = omp_get_max_threads();
-  for (const auto& [nx, nz] : std::vector<std::pair<int, int>>{{100, 50}, {316, 158}, {1000, 500}}) {
-    Setup s = structured_setup(nx, nz);
+  for (const auto& [nx, nz] : std::vector<std::pair<int, int>>{{100, 50}, {316, 158}, {1000, 500}, {1414, 707}}) {
+    const std::unique_ptr<Setup> setup = structured_setup(nx, nz);
+    const Setup& s = *setup;
     const ExplicitSolver solver(s.p);
     const std::size_t nc = solver.n_clusters();
-    const long cycles = std::max<long>(50, static_cast<long>(1e8 / nc));
+    const long cycles = std::max<long>(40, static_cast<long>(1e8 / nc));
     RelaxOptions opt;
     opt.tolerance = 1e-300;  // run the fixed number of cycles
     opt.max_cycles = cycles;
@@ -196,7 +201,8 @@ void convergence(const fs::path& dir) {
   std::vector<render::Curve> curves;
   double fem_seconds_1e5 = 0;
   for (double n_target : {1e3, 1e4, 1e5}) {
-    Setup s = gmsh_setup(n_target);
+    const std::unique_ptr<Setup> setup = gmsh_setup(n_target);
+    const Setup& s = *setup;
     const std::size_t nc = s.mesh.triangles.size();
     const auto t0 = std::chrono::steady_clock::now();
     FemSolver fem(s.p);
@@ -277,7 +283,8 @@ void fem_scaling(const fs::path& dir) {
              "factorise s", "solve s", "backend");
   std::vector<std::string> rows;
   for (double n_target : {1e3, 1e4, 1e5, 1e6}) {
-    Setup s = gmsh_setup(n_target);
+    const std::unique_ptr<Setup> setup = gmsh_setup(n_target);
+    const Setup& s = *setup;
     FemSolver fem(s.p);
     fem.solve(s.q);
     const FemTimings& t = fem.timings();

@@ -72,7 +72,7 @@ void check_geertsma_inputs(const GeomechInputs& in) {
                                  in.geometry.reservoirs.size()));
   validate(ElasticHalfPlane{first.E, first.nu, first.biot});
   validate(in.initial, in.geometry.depth);
-  validate(in.geometry, in.mesh);  // the outlines (the mesh options are not used)
+  validate(in.geometry, MeshOptions{});  // the outlines; the mesh options are mdem's (defaults here)
 }
 
 GeomechState run_geertsma_engine(const GeomechInputs& in, const Progress& progress) {

@@ -47,10 +47,10 @@ struct MeshOptions {
 
 struct TriMesh {
   std::vector<Point2> nodes;                   // (x, z), m
-  // node indices, counter-clockwise in (x, z); mesh_section orders the triangles along a
-  // Z-order curve of their centroids and the nodes by first use (memory locality)
+  // Node indices, counter-clockwise in (x, z) (signed area > 0, as Polygon::signed_area).
+  // mesh_section orders the triangles along a Z-order curve of their centroids and the nodes
+  // by first use (memory locality for the explicit cycle).
   std::vector<std::array<int, 3>> triangles;
-                                               // (signed area > 0, as Polygon::signed_area)
   std::vector<int> material;                   // per triangle, from SectionGeometry
   std::vector<int> compartment;                // per triangle: reservoir index, -1 outside
 

@@ -89,6 +89,12 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
     throw InputError("explicit solver: relax() needs the mesh and constraints the solver was built with");
   if (!(opt.alpha >= 0 && opt.alpha < 1))
     throw InputError(fmt::format("explicit solver: alpha = {:g}: must be in [0, 1)", opt.alpha));
+  if (opt.damping == Damping::fire &&
+      (!(opt.fire_dt_max > 0.02 && opt.fire_dt_max <= 1.15) || !(opt.fire_alpha_start >= 0 && opt.fire_alpha_start < 1) ||
+       opt.fire_n_delay < 0))
+    throw InputError(fmt::format("explicit solver: FIRE dt_max = {:g} (in (0.02, 1.15], the scaled stability limit), "
+                                 "alpha_start = {:g} (in [0, 1)), n_delay = {} (>= 0)",
+                                 opt.fire_dt_max, opt.fire_alpha_start, opt.fire_n_delay));
   if (!(opt.tolerance > 0)) throw InputError(fmt::format("explicit solver: tolerance = {:g}: must be > 0", opt.tolerance));
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t nt = n_clusters(), nd = q.n_dofs(), nn = nd / 2;
@@ -171,11 +177,12 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
     return res;
   }
 
-  // FIRE 2.0 parameters (Guenole et al. 2020, Table 1), dt in units of the scaled step.
+  // FIRE: f_inc, f_dec, f_alpha of Bitzek et al. 2006 and the FIRE 2.0 dt_min (Guenole et al.
+  // 2020); alpha_start, delay and dt_max from the options; dt in units of the scaled step.
   const double fire_dt_max = opt.fire_dt_max, fire_dt_min = 0.02, fire_f_inc = 1.1, fire_f_dec = 0.5,
                fire_alpha_start = opt.fire_alpha_start, fire_f_alpha = 0.99;
   const int fire_n_delay = opt.fire_n_delay;
-  double fire_dt = 0.5, fire_alpha = fire_alpha_start;
+  double fire_dt = std::min(0.5, fire_dt_max), fire_alpha = fire_alpha_start;
   int fire_n_positive = 0;
   double damping_c = 0.0;  // adaptive viscous damping (per unit mass)
 

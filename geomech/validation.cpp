@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "geomech/engine.h"
 #include "geomech/geertsma.h"
 
@@ -32,24 +33,31 @@ Grid2D grid_of(double width, double depth, int nx, int nz) {
 
 Polygon rect(double x0, double x1, double z0, double z1) { return Polygon{{{x0, z0}, {x1, z0}, {x1, z1}, {x0, z1}}}; }
 
+// Maxima that propagate NaN (std::max(m, NaN) would skip it and let a figure pass).
+double nan_max(double m, double v) { return std::isnan(m) || std::isnan(v) ? NAN : std::max(m, v); }
+
 double max_abs(const std::vector<double>& a) {
   double m = 0;
-  for (double v : a) m = std::max(m, std::abs(v));
+  for (double v : a) m = nan_max(m, std::abs(v));
   return m;
 }
 
+// max |a - b|; NaN when the sizes differ (the two runs must share one mesh).
 double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return NAN;
   double m = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  for (std::size_t i = 0; i < a.size(); ++i) m = nan_max(m, std::abs(a[i] - b[i]));
   return m;
 }
 
-// max |a - b| / max |b| over the entries where b is finite (profiles are NaN off the reservoir).
+// max |a - b| / max |b| over the entries where the reference b is defined (profiles are NaN
+// off the reservoir); NaN when a is not finite where b is, or the sizes differ.
 double profile_error(const Profile& a, const Profile& b) {
+  if (a.values.size() != b.values.size()) return NAN;
   double num = 0, den = 0;
   for (std::size_t i = 0; i < b.values.size(); ++i) {
     if (!std::isfinite(b.values[i])) continue;
-    num = std::max(num, std::abs(a.values[i] - b.values[i]));
+    num = nan_max(num, std::abs(a.values[i] - b.values[i]));
     den = std::max(den, std::abs(b.values[i]));
   }
   return den > 0 ? num / den : NAN;
@@ -138,6 +146,7 @@ Result explicit_vs_fem() {
   in.solver = StaticSolver::explicit_dem;
   in.explicit_start = ExplicitStart::previous;  // the cycle does all the work
   const GeomechState ex = run_engine("mdem", in);
+  if (fem.mesh->mesh.nodes != ex.mesh->mesh.nodes) throw NumericalError("mdem.explicit_vs_fem: the two runs meshed differently");
   const MeshStep& f = fem.mesh->steps[1];
   const MeshStep& e = ex.mesh->steps[1];
   const double scale = std::max(max_abs(f.node_ux), max_abs(f.node_uz));
@@ -268,10 +277,10 @@ Result uniaxial() {
   const double c_m = (1 + nu) * (1 - 2 * nu) / (E * (1 - nu));
   const double expected = -c_m * alpha * dp * h;  // compaction uz(top) - uz(bottom) > 0 when depleting
   double worst_c = 0, worst_s = 0;
-  for (double v : st.steps[1].compaction.values) worst_c = std::max(worst_c, std::abs(v - expected));
+  for (double v : st.steps[1].compaction.values) worst_c = nan_max(worst_c, std::abs(v - expected));
   // Above the layer nothing strains (the total vertical stress is unchanged), below it the
   // bottom is fixed: the surface subsides by the compaction.
-  for (double v : st.steps[1].surface_uz.values) worst_s = std::max(worst_s, std::abs(v - expected));
+  for (double v : st.steps[1].surface_uz.values) worst_s = nan_max(worst_s, std::abs(v - expected));
   res.figures.push_back({"compaction, worst column", expected + worst_c, expected, 1e-9, Compare::relative, "m"});
   res.figures.push_back({"surface uz, worst column", expected + worst_s, expected, 1e-9, Compare::relative, "m"});
   return res;

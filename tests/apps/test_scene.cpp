@@ -51,7 +51,7 @@ std::vector<MalformedCase> malformed_cases() {
       {"sh_eff_no_depth", "nu = 0.25", "nu = 0.25\nsh_eff = \"5 MPa\"", "geomech.stress_reference_depth is missing"},
       {"gradient_without_sh_eff", "nu = 0.25", "nu = 0.25\nsh_eff_gradient = \"5 kPa/m\"", "geomech.sh_eff_gradient is given without geomech.sh_eff"},
       {"geertsma_differing", "rho = \"2100 kg/m^3\"", "rho = \"2100 kg/m^3\"\nE = \"2 GPa\"", "differ mechanically, but the Geertsma engine is a homogeneous half-plane"},
-      {"self_intersecting_unit", "[reservoir]", "[[units]]\nmaterial = \"shale2\"\npolygon = [[100, 100], [900, 900], [900, 100], [100, 900]]\n\n[reservoir]", "units[0]"},
+      {"self_intersecting_unit", "[reservoir]", "[[units]]\nmaterial = \"shale2\"\npolygon = [[100, 100], [900, 900], [900, 100], [100, 900]]\n\n[reservoir]", "units[0] polygon edges 0 (100, 100)-(900, 900) and 2 (900, 100)-(100, 900) m cross or touch"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
 }

@@ -45,3 +45,23 @@ TEST_CASE("fourd validate refuses an unknown case before writing anything, listi
   const std::string listed((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   for (const auto& c : apps::all_validation_cases()) CHECK_THAT(listed, Contains(c.name));
 }
+
+TEST_CASE("a validation case that throws fails alone: the others run and summary.json is written", "[apps]") {
+  const auto dir = test::temp_dir("validate_throw");
+  using validation::Compare;
+  const std::vector<validation::Case> cases{
+      {"t.throws", "throws", []() -> validation::Result { throw NumericalError("did not converge"); }},
+      {"t.passes", "passes", [] {
+         validation::Result r;
+         r.figures.push_back({"x", 1.0, 1.0, 0.0, Compare::absolute, "1"});
+         return r;
+       }}};
+  std::ostringstream out;
+  CHECK(apps::run_cases(cases, dir.string(), out) == 1);
+  CHECK_THAT(out.str(), Contains("the case stopped: did not converge") && Contains("1 of 2 cases passed"));
+  std::ifstream f(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  CHECK(j["pass"] == false);
+  CHECK(j["cases"][0]["pass"] == false);
+  CHECK(j["cases"][1]["pass"] == true);
+}

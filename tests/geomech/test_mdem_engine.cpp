@@ -74,7 +74,7 @@ TEST_CASE("mdem: a prescribed boundary displacement is imposed on the sides and 
   };
   const GeomechState st = run_engine("mdem", in);
   const TriMesh& mesh = st.mesh->mesh;
-  int n_side = 0, n_top = 0;
+  int n_side = 0, n_top = 0, n_top_moved = 0;
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
     const double x = mesh.nodes[i][0], z = mesh.nodes[i][1];
     if (x == 0 || x == 12000 || z == 5000) {
@@ -82,11 +82,13 @@ TEST_CASE("mdem: a prescribed boundary displacement is imposed on the sides and 
       CHECK(st.mesh->steps[1].node_ux[i] == Approx(1e-3 * x / 12000).margin(1e-15));
       CHECK(st.mesh->steps[1].node_uz[i] == Approx(2e-3 * z / 5000).margin(1e-15));
     } else if (z == 0) {
-      ++n_top;  // free: moves with the field, not prescribed
+      ++n_top;  // free: the prescribed field would give uz = 0 here; the body moves it
+      if (std::abs(st.mesh->steps[1].node_uz[i]) > 1e-6) ++n_top_moved;
     }
   }
   CHECK(n_side > 20);
   CHECK(n_top > 5);
+  CHECK(n_top_moved == n_top);
   in.boundary_displacement = [](std::size_t, double, double) { return std::array<double, 2>{NAN, 0.0}; };
   REQUIRE_THROWS_WITH(run_engine("mdem", in), Catch::Contains("prescribed boundary displacement") &&
                                                   Catch::Contains("not finite"));
