@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "apps/render.h"
 #include "core/error.h"
 #include "geomech/validation.h"
 
@@ -102,6 +104,23 @@ int run_cases(const std::vector<validation::Case>& cases, const std::string& out
                     {"pass", ok}});
     }
     for (const auto& n : r.notes) fmt::print(out, "  note: {}\n", n);
+    nlohmann::json jp = nlohmann::json::array();
+    for (const auto& p : r.plots) {
+      fs::create_directories(out_dir);
+      std::string stem = c.name + "_" + p.name;
+      std::replace(stem.begin(), stem.end(), '.', '_');
+      const fs::path png = fs::path(out_dir) / (stem + ".png");
+      std::vector<render::Curve> curves;
+      for (const auto& pc : p.curves) curves.push_back({pc.label, pc.x, pc.y});
+      render::CurveOptions o;
+      o.title = p.title;
+      o.x_label = p.x_label;
+      o.y_label = p.y_label;
+      o.x_scale = 1.0;
+      render::curves_png(png.string(), curves, o);
+      fmt::print(out, "  plot: {}\n", png.string());
+      jp.push_back(png.filename().string());
+    }
     const bool ok = r.pass();
     if (!ok) ++n_fail;
     fmt::print(out, "  {} ({:.1f} s)\n\n", ok ? "PASS" : "FAIL", seconds);
@@ -113,7 +132,8 @@ int run_cases(const std::vector<validation::Case>& cases, const std::string& out
                                 {"seconds", seconds},
                                 {"figures", jf},
                                 {"tables", jt},
-                                {"notes", r.notes}});
+                                {"notes", r.notes},
+                                {"plots", jp}});
   }
   summary["pass"] = n_fail == 0;
   fs::create_directories(out_dir);

@@ -30,9 +30,22 @@ struct Table {
   std::vector<std::vector<std::string>> rows;
 };
 
+// A line plot a case asks for (apps renders it to DIR/<case>_<name>.png with axes and a
+// legend). x and y in the plotted units.
+struct Plot {
+  std::string name;  // file-name part, [a-z0-9_]
+  std::string title, x_label, y_label;
+  struct Curve {
+    std::string label;
+    std::vector<double> x, y;
+  };
+  std::vector<Curve> curves;
+};
+
 struct Result {
   std::vector<Figure> figures;
   std::vector<Table> tables;
+  std::vector<Plot> plots;
   std::vector<std::string> notes;  // what was run (mesh sizes, solver logs)
   bool pass() const;               // every figure passes, and there is at least one
 };

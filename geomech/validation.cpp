@@ -198,6 +198,21 @@ Result geertsma_far_field() {
   t.rows.push_back({"fitted order", "", fmt::format("{:.2f}", p_surf), fmt::format("{:.2f}", p_mid),
                     fmt::format("{:.2f}", log_slope(sizes, e_top))});
   res.tables.push_back(t);
+  validation::Plot plot{"convergence", "FEM against Geertsma (far field prescribed): error against element size",
+                        "log10 size_reservoir (m)", "log10 error / max", {}};
+  std::vector<double> lh;
+  for (double h : sizes) lh.push_back(std::log10(h));
+  auto logs = [](const std::vector<double>& v) {
+    std::vector<double> o;
+    for (double e : v) o.push_back(std::log10(e));
+    return o;
+  };
+  plot.curves.push_back({"surface uz, max", lh, logs(e_surf)});
+  plot.curves.push_back({"reservoir-top uz at the centre", lh, logs(e_mid)});
+  plot.curves.push_back({"reservoir-top uz, max (corners)", lh, logs(e_top)});
+  plot.curves.push_back({"slope 2", {lh.front(), lh.back()},
+                         {std::log10(e_surf.back()) + 2 * (lh.front() - lh.back()), std::log10(e_surf.back())}});
+  res.plots.push_back(plot);
   // Issue 6, point 6b: within 1 % (error max over the profile / max of the profile).
   res.figures.push_back({"FEM surface uz, max error / max (size 50 m)", e_surf[2], 0, 0.01, Compare::at_most, "1"});
   res.figures.push_back({"FEM reservoir-top uz, max error / max (size 50 m)", e_top[2], 0, 0.01, Compare::at_most, "1"});
@@ -247,6 +262,16 @@ Result box_size() {
                       fmt::format("{:.4f}", uf), fmt::format("{:.4f}", ub), fmt::format("{:.1f} %", 100 * deficit.back())});
   }
   res.tables.push_back(t);
+  validation::Plot plot{"deficit", "Roller sides, fixed bottom: subsidence deficit against the half-plane",
+                        "log10 box width (km)", "log10 deficit", {}};
+  std::vector<double> lw, ld;
+  for (std::size_t i = 0; i < widths.size(); ++i) {
+    lw.push_back(std::log10(widths[i] / 1000));
+    ld.push_back(std::log10(deficit[i]));
+  }
+  plot.curves.push_back({"measured", lw, ld});
+  plot.curves.push_back({"slope -1", {lw[2], lw.back()}, {ld[2], ld[2] - (lw.back() - lw[2])}});
+  res.plots.push_back(plot);
   const std::vector<double> w_big(widths.begin() + 2, widths.end()), d_big(deficit.begin() + 2, deficit.end());
   res.figures.push_back({"deficit decay order in box size (40-320 km)", -log_slope(w_big, d_big), 1.0, 0.15,
                          Compare::absolute, "1"});
@@ -328,6 +353,21 @@ Result layered() {
   row("compaction", homogeneous.steps[1].compaction.values[mid], comp);
   row("surface uz", homogeneous.steps[1].surface_uz.values[mid], fem.steps[1].surface_uz.values[mid]);
   res.tables.push_back(t);
+  validation::Plot plot{"profiles", "Soft rock around a stiff reservoir against the homogeneous section (FEM)", "x (km)",
+                        "displacement (mm, down positive)", {}};
+  auto curve = [](const char* label, const Profile& p) {
+    validation::Plot::Curve c{label, {}, {}};
+    for (std::size_t i = 0; i < p.values.size(); ++i) {
+      c.x.push_back((p.x0 + p.dx * static_cast<double>(i)) * 1e-3);
+      c.y.push_back(p.values[i] * 1e3);
+    }
+    return c;
+  };
+  plot.curves.push_back(curve("surface uz, homogeneous", homogeneous.steps[1].surface_uz));
+  plot.curves.push_back(curve("surface uz, layered", fem.steps[1].surface_uz));
+  plot.curves.push_back(curve("compaction, homogeneous", homogeneous.steps[1].compaction));
+  plot.curves.push_back(curve("compaction, layered", fem.steps[1].compaction));
+  res.plots.push_back(plot);
   return res;
 }
 

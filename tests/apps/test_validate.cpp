@@ -54,6 +54,7 @@ TEST_CASE("a validation case that throws fails alone: the others run and summary
       {"t.passes", "passes", [] {
          validation::Result r;
          r.figures.push_back({"x", 1.0, 1.0, 0.0, Compare::absolute, "1"});
+         r.plots.push_back({"line", "a line", "x", "y", {{"y = 2 x", {0.0, 1.0}, {0.0, 2.0}}}});
          return r;
        }}};
   std::ostringstream out;
@@ -64,4 +65,6 @@ TEST_CASE("a validation case that throws fails alone: the others run and summary
   CHECK(j["pass"] == false);
   CHECK(j["cases"][0]["pass"] == false);
   CHECK(j["cases"][1]["pass"] == true);
+  CHECK(j["cases"][1]["plots"][0] == "t_passes_line.png");
+  CHECK(std::filesystem::file_size(dir / "t_passes_line.png") > 1000);
 }
