@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <unistd.h>
 #include <memory>
 
 #include "core/error.h"
@@ -106,6 +107,24 @@ void check_mdem_inputs(const GeomechInputs& in) {
   }
   validate(in.initial, in.geometry.depth);
   validate(in.geometry, in.mesh);
+  // Memory, before meshing. Measured peak resident memory (fourd_bench problem, 1.14e6
+  // triangles): 2385 MB with the FEM (CHOLMOD factor, its fill growing as n log n), 950 MB for
+  // the explicit solver alone, i.e. about 2.1 and 0.83 kB per triangle; per schedule step the
+  // engine keeps about 60 B per triangle (nodal displacements, cluster stresses).
+  const double n_tri = estimate_triangles(in.geometry, in.mesh);
+  const bool fem = in.solver == StaticSolver::fem || in.explicit_start == ExplicitStart::fem;
+  const double per_triangle = (fem ? 2.1e3 * std::max(1.0, 1.0 + 0.1 * std::log10(n_tri / 1.14e6)) : 0.83e3) +
+                              60.0 * static_cast<double>(in.dp.size() + 1);
+  const double need = n_tri * per_triangle;
+  const double have = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (have > 0 && need > 0.8 * have)
+    throw InputError(fmt::format(
+        "mdem engine: the mesh (about {:.3g} triangles for mesh.size_reservoir = {:g} m, size_background = {:g} m, "
+        "growth = {:g}) needs about {:.1f} GB with the {} solver, more than 80 % of this machine's {:.1f} GB: use "
+        "coarser sizes (memory scales as 1 / size^2){}",
+        n_tri, in.mesh.size_reservoir, in.mesh.size_background, in.mesh.growth, need / 1e9,
+        fem ? "FEM" : "explicit", have / 1e9,
+        fem ? ", or solver = \"explicit\" with explicit_start = \"previous\" (about 0.4 of the memory)" : ""));
 }
 
 GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) {

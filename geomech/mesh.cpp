@@ -69,6 +69,8 @@ std::vector<Point2> section_polyline(const std::vector<Point2>& horizon, double 
   return out;
 }
 
+}  // namespace
+
 // Estimated triangle count: the integral of 1 / (equilateral area sqrt(3)/4 h^2) over the
 // section. The area within distance d of the reservoirs is taken as Steiner's formula for
 // convex outlines, A(d) = A_res + P d + n_res pi d^2 (P the summed perimeters), capped at the
@@ -114,6 +116,8 @@ double estimate_triangles(const SectionGeometry& g, const MeshOptions& o) {
   count += per_area * std::max(0.0, section_area - zone_area(d_end)) / (hb * hb);
   return count;
 }
+
+namespace {
 
 // Gmsh keeps one global state: initialise once, serialise every call.
 std::mutex& gmsh_mutex() {

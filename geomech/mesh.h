@@ -77,6 +77,11 @@ MeshQuality mesh_quality(const TriMesh& mesh);
 // rule.
 void validate(const SectionGeometry& geometry, const MeshOptions& options);
 
+// Estimated triangle count of mesh_section for these sizes (the integral of one equilateral
+// triangle of the local size per area; within 25 % of Gmsh's count on the scenes tried, within
+// a factor 2 by test). Used to refuse meshes before they are made.
+double estimate_triangles(const SectionGeometry& geometry, const MeshOptions& options);
+
 // Meshes the section. Each triangle's material is the one at its centroid by the override
 // rule above; compartment likewise. Throws InputError for bad geometry or options, for an
 // estimated triangle count above options.max_triangles, and for a mesh whose smallest angle

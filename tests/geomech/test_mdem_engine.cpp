@@ -149,6 +149,15 @@ TEST_CASE("mdem: the explicit cycle started from the FEM solution of an intact m
   CHECK(run_engine("mdem", in).mesh->steps[1].node_uz == st.mesh->steps[1].node_uz);
 }
 
+TEST_CASE("mdem: a mesh that needs more memory than the machine has is refused before meshing", "[geomech]") {
+  GeomechInputs in = section_4_3();
+  in.mesh.size_reservoir = in.mesh.size_background = 0.1;  // ~1.4e10 triangles, ~30 TB with the FEM
+  in.mesh.max_triangles = 100'000'000'000;
+  REQUIRE_THROWS_WITH(run_engine("mdem", in), Catch::Contains("GB with the FEM solver, more than 80 %") &&
+                                                  Catch::Contains("use coarser sizes"));
+  REQUIRE_THROWS_WITH(check_engine_inputs("mdem", in), Catch::Contains("more than 80 %"));
+}
+
 TEST_CASE("the Geertsma engine refuses materials that differ mechanically, naming them", "[geomech]") {
   GeomechInputs in = section_4_3();
   in.materials[0].E = 2e9;
