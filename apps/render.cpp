@@ -107,11 +107,26 @@ double nice_step_at_least(double raw) {
 
 double next_nice_step(double step) { return nice_step_at_least(step * 1.0001); }
 
+// A range narrower than 1e-9 of its magnitude (a constant curve or field up to rounding) widened
+// to +/- 5 % of its centre (or +/- 0.5 about 0): tick steps then stay far above the doubles'
+// resolution at that magnitude.
+void widen_if_flat(double& lo, double& hi) {
+  const double scale = std::max(std::abs(lo), std::abs(hi));
+  if (hi - lo > 1e-9 * scale) return;
+  const double centre = 0.5 * (lo + hi);
+  const double half = centre != 0 ? 0.05 * std::abs(centre) : 0.5;
+  lo = centre - half;
+  hi = centre + half;
+}
+
 std::vector<double> ticks_with_step(double lo, double hi, double step) {
   std::vector<double> ticks;
   const double eps = 1e-9 * step;
   const double first = std::ceil((lo - eps) / step);
   const double last = std::floor((hi + eps) / step);
+  // Guard: a step below the doubles' resolution of lo and hi would never advance n (callers
+  // widen flat ranges first, widen_if_flat); more than 1e4 ticks is never what an axis wants.
+  if (!(last - first < 1e4)) return ticks;
   for (double n = first; n <= last; n += 1) {
     const double v = n * step;
     ticks.push_back(std::abs(v) < eps ? 0.0 : v);
@@ -339,11 +354,8 @@ Limits colour_limits(const std::vector<T>& data, ColourMap map, const LimitOptio
     }
     if (opt.vmin) lim.lo = *opt.vmin;
     if (opt.vmax) lim.hi = *opt.vmax;
-    if (!(lim.hi > lim.lo)) {  // constant field (or inverted limits): widen around it
-      const double half = lim.lo != 0 ? 0.05 * std::abs(lim.lo) : 0.5;
-      const double centre = 0.5 * (lim.lo + lim.hi);
-      lim = {centre - half, centre + half};
-    }
+    if (lim.hi < lim.lo) std::swap(lim.lo, lim.hi);
+    widen_if_flat(lim.lo, lim.hi);  // constant field (to rounding): widen around it
     return lim;
   }
   double half_range = 0;
@@ -894,13 +906,9 @@ void curves_png(const std::string& path, const std::vector<Curve>& curves,
         "cannot plot {}: the {} curve(s) have no finite (x, y) point; nothing to draw", path,
         curves.size()));
   }
-  if (x_max == x_min) {
-    const double half = x_min != 0 ? 0.05 * std::abs(x_min) : 0.5;
-    x_min -= half;
-    x_max += half;
-  }
-  const double y_pad = y_max > y_min ? 0.05 * (y_max - y_min)
-                                     : (y_min != 0 ? 0.05 * std::abs(y_min) : 0.5);
+  widen_if_flat(x_min, x_max);
+  widen_if_flat(y_min, y_max);
+  const double y_pad = 0.05 * (y_max - y_min);
   y_min -= y_pad;
   y_max += y_pad;
 

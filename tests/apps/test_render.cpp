@@ -323,6 +323,21 @@ TEST_CASE("curves are drawn in distinct colours", "[render]") {
          two_curves_in_column(data->x + 3 * data->width / 4)));
 }
 
+TEST_CASE("a curve or field constant up to rounding is drawn (it once looped forever on its ticks)", "[render]") {
+  // Two compaction values equal but for the last bit: the y range is 1e-17 at 0.127.
+  const double y = 0.1268, y2 = std::nextafter(y, 1.0);
+  const std::string path = temp_png("flat_curve.png");
+  curves_png(path, {Curve{"flat", {1500, 2500}, {y, y2}}}, CurveOptions{});
+  CHECK(fs::file_size(path) > 1000);
+  Field f = linear_in_x(4, 4);
+  for (std::size_t i = 0; i < f.data.size(); ++i) f.data[i] = i % 2 ? y : y2;
+  const std::string fpath = temp_png("flat_field.png");
+  field_png(fpath, f, ImageOptions{});
+  CHECK(fs::file_size(fpath) > 1000);
+  // The tick guard: a step below the doubles' resolution at 1e17 gives no ticks, not a hang.
+  CHECK(nice_ticks(1e17, 1e17 + 64, 5).size() <= 5);
+}
+
 TEST_CASE("writing into a missing directory throws naming the path", "[render]") {
   const std::string path = "/nonexistent_fourd_dir/sub/figure.png";
   ImageOptions opt;
