@@ -176,6 +176,11 @@ class Reader {
       problems_.push_back(fmt::format("{}: {}", file_, key.empty() ? what : key + " " + what));
   }
   std::vector<std::string>& problems() { return problems_; }
+  // Line of a key given in the file ("survey.record_length"), 0 when it was defaulted.
+  int line(const std::string& key) const {
+    const auto it = key_lines_.find(key);
+    return it == key_lines_.end() ? 0 : it->second;
+  }
   const std::string& file() const { return file_; }
 
   // Reads the keys of `t` against the schema of `table`; `prefix` is the key path shown.
@@ -195,6 +200,7 @@ class Reader {
       }
       Value v;
       v.line = line_of(node);
+      key_lines_[prefix + "." + key] = v.line;
       if (parse_value(*spec, node, prefix + "." + key, v)) {
         v.present = true;
         out[key] = v;
@@ -277,6 +283,10 @@ class Reader {
       }
     } else {
       problem(line_of(n), key, fmt::format("= {}: expected {}", node_text(n), type_text(s)));
+      return false;
+    }
+    if (!std::isfinite(out)) {  // TOML's nan and inf, or "inf m"
+      problem(line_of(n), key, fmt::format("= {}: must be a finite number", node_text(n)));
       return false;
     }
     return true;
@@ -413,6 +423,7 @@ class Reader {
   }
 
   std::string file_;
+  std::map<std::string, int> key_lines_;
   std::vector<std::string> problems_;
 };
 
@@ -426,6 +437,94 @@ double polygon_area(const std::vector<Point>& p) {
     a += u[0] * w[1] - w[0] * u[1];
   }
   return 0.5 * a;
+}
+
+// Checks between keys of a scene whose keys are each valid: the reporting grid, the seismic
+// model and the survey against the reservoirs, the time-shift window against the record.
+void cross_checks(const Scene& sc, Reader& r) {
+  struct Extent {
+    double x0, x1, z0, z1;
+  };
+  std::vector<Extent> ext;
+  for (const auto& res : sc.reservoirs) {
+    Extent e{kInf, -kInf, kInf, -kInf};
+    for (const Point& p : res.polygon) {
+      e.x0 = std::min(e.x0, p[0]);
+      e.x1 = std::max(e.x1, p[0]);
+      e.z0 = std::min(e.z0, p[1]);
+      e.z1 = std::max(e.z1, p[1]);
+    }
+    ext.push_back(e);
+  }
+  // Reporting grid: each compartment spans at least two columns and two rows, so that it
+  // has nodes inside and its compaction profile has points.
+  for (std::size_t i = 0; i < ext.size(); ++i) {
+    const std::string name = sc.reservoirs[i].name;
+    if (sc.grid_dx > 0.5 * (ext[i].x1 - ext[i].x0))
+      r.problem(r.line("grid.dx"), "grid.dx", fmt::format("= {:g} m: reservoir {} is {:g} m wide; the reporting grid needs dx <= {:g} m "
+                                          "(two columns across it)", sc.grid_dx, name, ext[i].x1 - ext[i].x0,
+                                          0.5 * (ext[i].x1 - ext[i].x0)));
+    if (sc.grid_dz > 0.5 * (ext[i].z1 - ext[i].z0))
+      r.problem(r.line("grid.dz"), "grid.dz", fmt::format("= {:g} m: reservoir {} is {:g} m thick; the reporting grid needs dz <= {:g} m "
+                                          "(two rows through it)", sc.grid_dz, name, ext[i].z1 - ext[i].z0,
+                                          0.5 * (ext[i].z1 - ext[i].z0)));
+  }
+  if (!sc.outputs.seismic) return;
+  const Survey& sv = sc.survey;
+  const double model_depth = sc.seismic_grid.depth > 0 ? sc.seismic_grid.depth : sc.depth;
+  double deepest = 0, narrowest = kInf;
+  std::size_t i_deep = 0, i_narrow = 0;
+  for (std::size_t i = 0; i < ext.size(); ++i) {
+    if (ext[i].z1 > deepest) deepest = ext[i].z1, i_deep = i;
+    if (ext[i].x1 - ext[i].x0 < narrowest) narrowest = ext[i].x1 - ext[i].x0, i_narrow = i;
+  }
+  if (!ext.empty() && model_depth < deepest)
+    r.problem(r.line("seismic_grid.depth"), "seismic_grid.depth",
+              fmt::format("= {:g} m: the velocity model stops above the base of reservoir {} at {:g} m; use at least "
+                          "{:g} m", model_depth, sc.reservoirs[i_deep].name, deepest, deepest));
+  if (sv.trace_spacing > 0.25 * sc.width)
+    r.problem(r.line("survey.trace_spacing"), "survey.trace_spacing", fmt::format("= {:g} m: must be at most width / 4 = {:g} m (four traces "
+                                                     "across the section)", sv.trace_spacing, 0.25 * sc.width));
+  else if (!ext.empty() && sv.trace_spacing > 0.5 * narrowest)
+    r.problem(r.line("survey.trace_spacing"), "survey.trace_spacing",
+              fmt::format("= {:g} m: reservoir {} is {:g} m wide; at most {:g} m puts two traces over it",
+                          sv.trace_spacing, sc.reservoirs[i_narrow].name, narrowest, 0.5 * narrowest));
+  const double n_samples = sv.record_length / sv.sample_interval;
+  if (n_samples < 16)
+    r.problem(r.line("survey.record_length"), "survey.record_length",
+              fmt::format("= {:g} s with sample_interval = {:g} s gives {:.0f} samples: need at least 16", sv.record_length,
+                          sv.sample_interval, std::floor(n_samples)));
+  // Two-way vertical time to the deepest reservoir's base above its centre, plus the wavelet
+  // (a Ricker of peak f lasts about 1.5 / f on each side of its peak).
+  if (!ext.empty() && sv.f_peak > 0) {
+    const double xc = 0.5 * (ext[i_deep].x0 + ext[i_deep].x1);
+    const geomech::GeomechInputs in = apps::engine_inputs(sc);
+    double twt = 0;
+    const int n = 2000;
+    const double dz = deepest / n;
+    for (int k = 0; k < n; ++k) {
+      const int m = geomech::classify(in.geometry, xc, (k + 0.5) * dz).material;
+      twt += 2 * dz / sc.materials.at(in.materials.at(m).name).vp;
+    }
+    const double needed = twt + 1.5 / sv.f_peak;
+    if (sv.record_length < needed)
+      r.problem(r.line("survey.record_length"), "survey.record_length",
+                fmt::format("= {:g} s ends before the reflection from the base of reservoir {} (two-way time {:.3g} s "
+                            "at x = {:g} m, plus 1.5 / f_peak for the wavelet): use at least {:.3g} s",
+                            sv.record_length, sc.reservoirs[i_deep].name, twt, xc, needed));
+  }
+  if (!sc.outputs.timeshift) return;
+  const Timeshift& ts = sc.timeshift;
+  if (ts.window > sv.record_length)
+    r.problem(r.line("timeshift.window"), "timeshift.window", fmt::format("= {:g} s: longer than survey.record_length = {:g} s", ts.window,
+                                                 sv.record_length));
+  if (ts.window < 4 * sv.sample_interval)
+    r.problem(r.line("timeshift.window"), "timeshift.window", fmt::format("= {:g} s: needs at least 4 samples of {:g} s", ts.window,
+                                                 sv.sample_interval));
+  if (!(ts.max_shift < 0.5 * ts.window))
+    r.problem(r.line("timeshift.max_shift"), "timeshift.max_shift",
+              fmt::format("= {:g} s: must be below half the correlation window ({:g} s); a lag that large correlates "
+                          "a window with a different part of the trace", ts.max_shift, 0.5 * ts.window));
 }
 
 Scene parse(const std::string& path, Reader& r) {
@@ -603,7 +702,7 @@ Scene parse(const std::string& path, Reader& r) {
           }
         }
         if (l.base.empty()) r.problem(v.at("base").line, prefix + ".base", "= []: needs at least one point");
-      } else if (i + 1 < arr.size()) {
+      } else if (i + 1 < arr.size() && !arr[i].as_table()->get("base")) {  // (a bad base is reported already)
         r.problem(line_of(arr[i]), prefix + ".base", "is missing: only the last layer may omit its base");
       } else {
         l.base = {{0.0, sc.depth}};
@@ -907,6 +1006,7 @@ Scene parse(const std::string& path, Reader& r) {
     r.problem(0, "grid.dx", fmt::format("= {:g} m: must be at most width / 4 = {:g} m", sc.grid_dx, sc.width / 4));
   if (sc.depth > 0 && sc.grid_dz > sc.depth / 4)
     r.problem(0, "grid.dz", fmt::format("= {:g} m: must be at most depth / 4 = {:g} m", sc.grid_dz, sc.depth / 4));
+  if (r.problems().empty()) cross_checks(sc, r);
   // What the engine would refuse before computing (crossing or overlapping outlines, units
   // that intersect themselves, Geertsma with differing materials), once the scene parses.
   if (r.problems().empty()) {

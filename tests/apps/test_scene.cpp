@@ -52,6 +52,16 @@ std::vector<MalformedCase> malformed_cases() {
       {"gradient_without_sh_eff", "nu = 0.25", "nu = 0.25\nsh_eff_gradient = \"5 kPa/m\"", "geomech.sh_eff_gradient is given without geomech.sh_eff"},
       {"geertsma_differing", "rho = \"2100 kg/m^3\"", "rho = \"2100 kg/m^3\"\nE = \"2 GPa\"", "differ mechanically, but the Geertsma engine is a homogeneous half-plane"},
       {"self_intersecting_unit", "[reservoir]", "[[units]]\nmaterial = \"shale2\"\npolygon = [[100, 100], [900, 900], [900, 100], [100, 900]]\n\n[reservoir]", "units[0] polygon edges 0 (100, 100)-(900, 900) and 2 (900, 100)-(100, 900) m cross or touch"},
+      {"record_too_short_for_sampling", "record_length = \"1.6 s\"", "record_length = \"2 ms\"", "survey.record_length = 0.002 s with sample_interval = 0.004 s gives 0 samples: need at least 16"},
+      {"record_ends_above_reservoir", "record_length = \"1.6 s\"", "record_length = \"0.7 s\"", "survey.record_length = 0.7 s ends before the reflection from the base of reservoir"},
+      {"traces_wider_than_section", "trace_spacing = \"50 m\"", "trace_spacing = \"5 km\"", "survey.trace_spacing = 5000 m: must be at most width / 4 = 1000 m"},
+      {"traces_miss_reservoir", "trace_spacing = \"50 m\"", "trace_spacing = \"1 km\"", "survey.trace_spacing = 1000 m: reservoir reservoir_0 is 1600 m wide; at most 800 m"},
+      {"model_above_reservoir", "depth = \"1.4 km\"", "depth = \"700 m\"", "seismic_grid.depth = 700 m: the velocity model stops above the base of reservoir reservoir_0 at 1100 m"},
+      {"max_shift_beyond_window", "max_shift = \"30 ms\"", "max_shift = \"500 ms\"", "timeshift.max_shift = 0.5 s: must be below half the correlation window (0.04 s)"},
+      {"huge_window", "window = \"80 ms\"", "window = \"1e9 s\"", "timeshift.window = 1e+09 s: longer than survey.record_length = 1.6 s"},
+      {"nan_vertex", "base = \"500 m\"", "base = [[0, 500], [2000, nan], [4000, 500]]", "layers[0].base[1] = nan: must be a finite number"},
+      {"inf_value", "r_factor = 5", "r_factor = inf", "= inf: must be a finite number"},
+      {"grid_coarser_than_reservoir", "dz = \"25 m\"", "dz = \"200 m\"", "grid.dz = 200 m: reservoir reservoir_0 is 300 m thick; the reporting grid needs dz <= 150 m"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
 }
