@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(fourd LANGUAGES C CXX)
+project(fourd VERSION 0.7.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -63,6 +63,7 @@ target_compile_definitions(fourd_apps PUBLIC FOURD_SOURCE_DIR="${CMAKE_CURRENT_S
 
 add_executable(fourd apps/main.cpp)
 target_link_libraries(fourd PRIVATE fourd_apps CLI11::CLI11)
+target_compile_definitions(fourd PRIVATE FOURD_VERSION="${PROJECT_VERSION}")
 
 enable_testing()
 include(CTest)

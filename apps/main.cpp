@@ -47,6 +47,8 @@ int cmd_timeshift(const std::string& base_path, const std::string& monitor_path,
                   double window, double max_shift) {
   const Section base = seismic::read_segy(base_path);
   const Section monitor = seismic::read_segy(monitor_path);
+  for (const auto& [sec, name] : {std::pair{&base, &base_path}, std::pair{&monitor, &monitor_path}})
+    for (const std::string& w : seismic::section_warnings(*sec, *name)) fmt::print(stderr, "warning: {}\n", w);
   seismic::TimeshiftOptions opt;
   opt.window = window;
   opt.max_shift = max_shift;
@@ -102,6 +104,7 @@ int main(int argc, char** argv) {
   CLI::App app{"FourD: 4D seismic forward modelling of producing reservoirs.\n"
                "geomech -> rockphys -> seismic -> 4D attributes -> pictures and report."};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("fourd ") + FOURD_VERSION);
 
   std::string scene_path, out;
   bool quiet = false;
@@ -148,7 +151,13 @@ int main(int argc, char** argv) {
   val->add_flag("--list", val_list, "List the cases");
   val->add_option("--out", val_out, "Where summary.json goes (default out/validate)");
 
-  CLI11_PARSE(app, argc, argv);
+  // Usage errors exit 1 (docs/cli.md), not CLI11's own codes; --help and --version exit 0.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 1;
+  }
   try {
     if (run->parsed()) return cmd_run(scene_path, out, quiet);
     if (check->parsed()) return cmd_check(scene_path);

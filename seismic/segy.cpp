@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <segyio/segy.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -254,12 +256,66 @@ Section read_segy(const std::string& path) {
 
   Section s(g, units);
   std::vector<float> samples(n_samples);
+  // The format code is checked against the data, on the raw words of the first 200 traces.
+  // An IBM float is normalised: the first hex digit of its fraction (bits 20-23) is non-zero
+  // for every non-zero value, while IEEE words have those bits (the low exponent bit and the
+  // top three mantissa bits) zero in about 1 word in 16. So: declared IBM with more than 1 % of
+  // the non-zero words unnormalised is IEEE data (no IBM writer leaves them); declared IEEE
+  // with none unnormalised among >= 4000 non-zero words of >= 100 distinct values is IBM data
+  // (for IEEE data with random mantissas that has probability (15/16)^4000 ~ 1e-112).
+  long n_words = 0, n_unnormalised = 0;
+  std::vector<std::uint32_t> distinct;
   for (int j = 0; j < n_traces; ++j) {
     check(segy_readtrace(file.fp, j, samples.data(), trace0, trace_bsize), path, "trace read");
+    if (j < 200) {
+      const auto* bytes = reinterpret_cast<const unsigned char*>(samples.data());
+      for (int n = 0; n < n_samples; ++n) {
+        const unsigned char* b = bytes + 4 * n;
+        const std::uint32_t w = (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | b[3];
+        if ((w & 0x7FFFFFFFu) == 0) continue;
+        ++n_words;
+        n_unnormalised += ((w >> 20) & 0xFu) == 0;
+        if (distinct.size() < 100 && std::find(distinct.begin(), distinct.end(), w) == distinct.end()) distinct.push_back(w);
+      }
+    }
     check(segy_to_native(format, n_samples, samples.data()), path, "sample conversion");
     for (int n = 0; n < n_samples; ++n) s(n, j) = samples[n];
   }
+  const bool ibm_looks_ieee = format == ibm_format && n_words >= 100 && n_unnormalised > 0.01 * n_words;
+  const bool ieee_looks_ibm = format == ieee_format && n_words >= 4000 && n_unnormalised == 0 && distinct.size() >= 100;
+  if (ibm_looks_ieee || ieee_looks_ibm)
+    throw InputError(fmt::format(
+        "{}: the binary header says sample format {} ({}), but the samples are {}: {} of {} non-zero words of the "
+        "first traces have a zero first fraction digit (IBM floats never do, IEEE floats in about 1 of 16); the "
+        "format code (bytes 3225-3226) is wrong; correct it to {}",
+        path, format, format == ieee_format ? "IEEE float" : "IBM float",
+        format == ieee_format ? "IBM floats" : "IEEE floats", n_unnormalised, n_words,
+        format == ieee_format ? ibm_format : ieee_format));
+  for (std::size_t i = 0; i < s.data.size(); ++i)
+    if (!std::isfinite(s.data[i]))
+      throw InputError(fmt::format("{}: trace {} sample {} (t = {} s) is {}: SEG-Y samples must be finite", path,
+                                   i % g.nx + 1, i / g.nx + 1, g.z0 + static_cast<double>(i / g.nx) * g.dz, s.data[i]));
   return s;
+}
+
+std::vector<std::string> section_warnings(const Section& s, const std::string& name) {
+  std::vector<std::string> out;
+  const Grid2D& g = s.grid;
+  int n_zero = 0, first = -1;
+  for (int j = 0; j < g.nx; ++j) {
+    bool zero = true;
+    for (int n = 0; n < g.nz && zero; ++n) zero = s(n, j) == 0.0f;
+    if (zero) {
+      ++n_zero;
+      if (first < 0) first = j + 1;
+    }
+  }
+  if (n_zero == g.nx)
+    out.push_back(fmt::format("{}: every trace is all zero: nothing to measure, the time shifts will be NaN", name));
+  else if (n_zero > 0)
+    out.push_back(fmt::format("{}: {} of {} traces are all zero (the first is trace {}): their time shifts will be NaN",
+                              name, n_zero, g.nx, first));
+  return out;
 }
 
 }  // namespace fourd::seismic

@@ -17,6 +17,7 @@
 // 32 bits, then -100, -10 or 1.
 // Files are written to path + ".tmp" and renamed when complete (CONVENTIONS.md).
 #include <string>
+#include <vector>
 
 #include "core/grid.h"
 
@@ -31,6 +32,13 @@ void write_segy(const std::string& path, const Section& s);
 // of the first two traces (dx = 1 for a single trace), t0 from the delay recording time,
 // dt from the sample interval, units from FourD's textual header ("1" otherwise). Irregular
 // trace spacing is an InputError (a Section's x axis is regular); errors name the file.
+// Samples must be finite (an inf or NaN is an InputError naming the trace, sample and time),
+// and the format code must agree with the data (IBM floats are normalised, IEEE words are not
+// in about 1 of 16; segy.cpp states the test): a mismatch is refused naming the right code.
 Section read_segy(const std::string& path);
+
+// Legal but odd content, one line each, e.g. "base.sgy: 12 of 201 traces are all zero: their
+// time shift is undefined (NaN)". `name` labels the section in the messages.
+std::vector<std::string> section_warnings(const Section& s, const std::string& name);
 
 }  // namespace fourd::seismic

@@ -178,6 +178,27 @@ Field timeshift_xcorr(const Section& base, const Section& monitor, const Timeshi
     throw InputError("timeshift_xcorr: a section's data does not match its grid size");
   if (!(g.dz > 0))
     throw InputError(fmt::format("timeshift_xcorr: sample interval {} s must be > 0", g.dz));
+  if (std::abs(g.z0 - monitor.grid.z0) > 0.5 * g.dz)
+    throw InputError(fmt::format("timeshift_xcorr: base starts at t0 = {} s, monitor at {} s: the sample times must "
+                                 "match", g.z0, monitor.grid.z0));
+  if (std::abs(g.x0 - monitor.grid.x0) > 0.5 * std::abs(g.dx) || std::abs(g.dx - monitor.grid.dx) * g.nx > 0.5 * std::abs(g.dx))
+    throw InputError(fmt::format("timeshift_xcorr: base traces at x0 = {} m, dx = {} m, monitor at x0 = {} m, dx = {} m: "
+                                 "each monitor trace must lie within half a trace spacing of its base trace",
+                                 g.x0, g.dx, monitor.grid.x0, monitor.grid.dx));
+  for (const Section* s : {&base, &monitor})
+    for (std::size_t i = 0; i < s->data.size(); ++i)
+      if (!std::isfinite(s->data[i]))
+        throw InputError(fmt::format("timeshift_xcorr: the {} section has a non-finite sample ({}) in trace {} at t = {} s",
+                                     s == &base ? "base" : "monitor", s->data[i], i % g.nx + 1,
+                                     g.z0 + static_cast<double>(i / g.nx) * g.dz));
+  const double trace_length = g.nz * g.dz;
+  if (!(o.window > 0 && o.window <= trace_length))
+    throw InputError(fmt::format("timeshift_xcorr: window = {:g} s (--window, timeshift.window) must be in (0, {:g}] s, "
+                                 "the trace length ({} samples of {:g} s)", o.window, trace_length, g.nz, g.dz));
+  if (!(o.max_shift > 0 && o.max_shift < 0.5 * o.window))
+    throw InputError(fmt::format("timeshift_xcorr: max_shift = {:g} s (--max-shift, timeshift.max_shift) must be in (0, "
+                                 "{:g}) s, half the window: a larger lag correlates the window with another part of the trace",
+                                 o.max_shift, 0.5 * o.window));
   const int half_window = static_cast<int>(std::lround(0.5 * o.window / g.dz));
   if (!(o.window > 0) || half_window < 1)
     throw InputError(fmt::format("timeshift_xcorr: window = {} s must span at least 3 samples "

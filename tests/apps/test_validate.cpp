@@ -68,3 +68,19 @@ TEST_CASE("a validation case that throws fails alone: the others run and summary
   CHECK(j["cases"][1]["plots"][0] == "t_passes_line.png");
   CHECK(std::filesystem::file_size(dir / "t_passes_line.png") > 1000);
 }
+
+TEST_CASE("command-line usage errors exit 1, --help and --version 0", "[apps]") {
+  const auto dir = test::temp_dir("cli_exit");
+  const std::string log = (dir / "log.txt").string();
+  auto rc = [&](const std::string& args) {
+    return WEXITSTATUS(std::system((std::string(FOURD_BINARY) + " " + args + " > " + log + " 2>&1").c_str()));
+  };
+  CHECK(rc("bogus") == 1);                                  // unknown subcommand (CLI11: 106)
+  CHECK(rc("run") == 1);                                    // missing SCENE
+  CHECK(rc("timeshift a.sgy b.sgy --out x --window abc") == 1);  // not a number (CLI11: 104)
+  CHECK(rc("--help") == 0);
+  CHECK(rc("--version") == 0);
+  std::ifstream f(log);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Contains("fourd 0."));
+}

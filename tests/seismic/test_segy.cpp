@@ -154,3 +154,44 @@ TEST_CASE("a truncated SEG-Y file is rejected naming the file", "[seismic]") {
   fs::resize_file(path, 3600 + 240 + 100);
   REQUIRE_THROWS_WITH(read_segy(path), Catch::Contains(path));
 }
+
+namespace {
+
+// Overwrites bytes of a file at an offset.
+void patch(const std::string& path, std::streamoff offset, const std::vector<unsigned char>& bytes) {
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(offset);
+  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace
+
+TEST_CASE("an infinite SEG-Y sample is refused naming the trace, sample and time", "[seismic]") {
+  TempDir dir;
+  const std::string path = (dir.path / "inf.sgy").string();
+  write_segy(path, test_section());
+  // Trace 2, sample 4: 3600 B of file headers, a 240 B header and 50 samples per trace.
+  patch(path, 3600 + (240 + 50 * 4) + 240 + 3 * 4, {0x7F, 0x80, 0x00, 0x00});  // IEEE +inf, big-endian
+  REQUIRE_THROWS_WITH(read_segy(path), Catch::Contains(path) && Catch::Contains("trace 2 sample 4 (t = 0.012 s) is inf"));
+}
+
+TEST_CASE("a wrong sample-format code is detected from the data and the right one named", "[seismic]") {
+  TempDir dir;
+  const std::string path = (dir.path / "format.sgy").string();
+  write_segy(path, test_section());
+  REQUIRE_NOTHROW(read_segy(path));
+  patch(path, 3224, {0x00, 0x01});  // claim IBM float; the samples are IEEE
+  REQUIRE_THROWS_WITH(read_segy(path), Catch::Contains("sample format 1 (IBM float)") &&
+                                           Catch::Contains("the format code (bytes 3225-3226) is wrong; correct it to 5"));
+}
+
+TEST_CASE("all-zero traces are reported as a warning saying what the output lacks", "[seismic]") {
+  Section s = test_section();
+  CHECK(section_warnings(s, "base.sgy").empty());
+  for (int n = 0; n < s.grid.nz; ++n) s(n, 2) = s(n, 5) = 0.0f;
+  const auto w = section_warnings(s, "base.sgy");
+  REQUIRE(w.size() == 1);
+  CHECK_THAT(w[0], Catch::Contains("base.sgy: 2 of 7 traces are all zero (the first is trace 3): their time shifts will be NaN"));
+  std::fill(s.data.begin(), s.data.end(), 0.0f);
+  CHECK_THAT(section_warnings(s, "m.sgy")[0], Catch::Contains("every trace is all zero"));
+}

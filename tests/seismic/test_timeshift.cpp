@@ -1,6 +1,7 @@
 // Time shifts by windowed cross-correlation (seismic/timeshift.h) on analytic Ricker traces
 // shifted by known fractions of a sample.
 #include <catch2/catch.hpp>
+#include <limits>
 #include <cmath>
 #include <functional>
 
@@ -146,4 +147,36 @@ TEST_CASE("windows whose waveforms differ by more than a shift are filled and no
   TimeshiftOptions bad;
   bad.min_correlation = 1.5;
   REQUIRE_THROWS_WITH(timeshift_xcorr(base, monitor, bad), Catch::Matchers::Contains("min_correlation = 1.5"));
+}
+
+TEST_CASE("a window longer than the traces or a search beyond half the window is refused before any work", "[seismic]") {
+  const auto none = [](double) { return 0.0; };
+  const Section short_traces = ricker_section(2, 5, {0.008}, none);  // 5 samples, 0.02 s
+  TimeshiftOptions o;
+  REQUIRE_THROWS_WITH(timeshift_xcorr(short_traces, short_traces, o),
+                      Catch::Contains("window = 0.1 s") && Catch::Contains("the trace length (5 samples"));
+  const Section base = ricker_section(2, 200, {0.2}, none);
+  o.window = 1e9;  // once an unbounded allocation
+  REQUIRE_THROWS_WITH(timeshift_xcorr(base, base, o), Catch::Contains("must be in (0, 0.8] s"));
+  o.window = 0.08;
+  o.max_shift = 0.5;  // reported 260 ms against a true 0.68 ms
+  REQUIRE_THROWS_WITH(timeshift_xcorr(base, base, o), Catch::Contains("max_shift = 0.5 s") && Catch::Contains("half the window"));
+  o.max_shift = 1e9;
+  REQUIRE_THROWS_WITH(timeshift_xcorr(base, base, o), Catch::Contains("max_shift = 1e+09 s"));
+}
+
+TEST_CASE("monitor traces away from their base traces, or a non-finite sample, are refused naming them", "[seismic]") {
+  const auto none = [](double) { return 0.0; };
+  const Section base = ricker_section(3, 200, {0.2}, none);
+  Section moved = base;
+  moved.grid.x0 = 1000;  // 1 km away
+  REQUIRE_THROWS_WITH(timeshift_xcorr(base, moved, TimeshiftOptions{}),
+                      Catch::Contains("monitor at x0 = 1000 m") && Catch::Contains("within half a trace spacing"));
+  Section late = base;
+  late.grid.z0 = 0.1;
+  REQUIRE_THROWS_WITH(timeshift_xcorr(base, late, TimeshiftOptions{}), Catch::Contains("monitor at 0.1 s"));
+  Section bad = base;
+  bad(17, 1) = std::numeric_limits<float>::infinity();
+  REQUIRE_THROWS_WITH(timeshift_xcorr(base, bad, TimeshiftOptions{}),
+                      Catch::Contains("monitor section has a non-finite sample (inf) in trace 2 at t = 0.068 s"));
 }
