@@ -9,8 +9,10 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "apps/geomech_inputs.h"
+#include "apps/manifest.h"
 #include "apps/model_builder.h"
 #include "apps/render.h"
 #include "apps/report.h"
@@ -44,6 +46,7 @@ struct Context {
   std::optional<std::vector<Section>> sections;
   std::optional<std::vector<Field>> timeshift, timeshift_true;  // index k-1 for step k
   std::string file(const std::string& name) const { return (fs::path(dir) / name).string(); }
+  std::set<std::string> produced;  // file names the stages of this run vouch for (manifests)
   std::size_t n_steps() const { return s.schedule.size() + 1; }
 };
 
@@ -55,31 +58,42 @@ void say(const Context& c, const std::string& line) {
   std::fflush(stdout);  // keep the stage lines in order with the progress lines on stderr
 }
 
-// Runs, reuses or skips one stage, records and prints the decision.
+// Runs, reuses or skips one stage, records and prints the decision. `files`: the names (in the
+// output directory) the stage must produce; run() may return more it wrote. Reuse needs the
+// stage's manifest to vouch for every file (apps/manifest.h). On reuse the stage produces
+// `files` only (a file its manifest lists beyond them, e.g. a SEG-Y since turned off, is left
+// to remove_foreign_outputs), unless `listed_by_run` (the render stage, whose figures are
+// known only once it has run): then every file its manifest lists.
 template <typename Run>
 void stage(Context& c, const std::string& name, const std::string& hash, const std::vector<std::string>& files,
-           bool needed, const std::string& skip_why, Run run) {
+           bool needed, const std::string& skip_why, Run run, bool listed_by_run = false) {
   StageReport rep;
   rep.name = name;
   const auto t0 = Clock::now();
   if (!needed) {
     rep.status = "skipped";
     rep.why = skip_why;
+    remove_manifest(c.dir, name);
   } else {
-    bool all_exist = true;
-    for (const auto& f : files) all_exist = all_exist && fs::exists(f);
-    const std::string old = files.empty() ? "" : read_root_attribute(files.front(), "input_hash");
-    if (all_exist && old == hash) {
+    const std::string problem = reuse_problem(c.dir, name, hash, files);
+    if (problem.empty()) {
       rep.status = "reused";
-      rep.why = fmt::format("inputs unchanged (hash {})", hash);
+      rep.why = fmt::format("inputs unchanged (hash {}), {} files verified", hash, read_manifest(c.dir, name)->files.size());
     } else {
       rep.status = "ran";
-      rep.why = !fs::exists(files.front()) ? "no previous output"
-                : old.empty()              ? "previous output has no input hash"
-                : old != hash              ? fmt::format("inputs changed (hash {} -> {})", old, hash)
-                                           : "an output file was missing";
-      run();
+      rep.why = problem;
+      remove_manifest(c.dir, name);
+      std::vector<std::string> written = files;
+      for (const std::string& extra : run())
+        if (std::find(written.begin(), written.end(), extra) == written.end()) written.push_back(extra);
+      write_manifest(c.dir, name, hash, written);
     }
+    const std::optional<Manifest> m = read_manifest(c.dir, name);
+    if (!m) throw InputError(fmt::format("{}: the {} stage's manifest cannot be read back", c.dir, name));
+    if (rep.status == "ran" || listed_by_run)
+      for (const ManifestEntry& e : m->files) c.produced.insert(e.name);
+    else
+      c.produced.insert(files.begin(), files.end());
   }
   rep.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   say(c, fmt::format("  {:<11} {:<7} {:>7.2f} s  {}", rep.name, rep.status, rep.seconds, rep.why));
@@ -118,17 +132,20 @@ void write_mesh_data(H5Writer& w, const geomech::MeshData& md) {
   }
 }
 
-void write_vtu_files(const Context& c, const geomech::MeshData& md) {
+std::vector<std::string> write_vtu_files(const Context& c, const geomech::MeshData& md) {
+  std::vector<std::string> names;
   for (std::size_t k = 0; k < md.steps.size(); ++k) {
     const geomech::MeshStep& ms = md.steps[k];
     std::vector<double> u;
     for (std::size_t i = 0; i < ms.node_ux.size(); ++i) u.insert(u.end(), {ms.node_ux[i], ms.node_uz[i]});
-    geomech::write_vtu(c.file(fmt::format("mesh_step_{}.vtu", k)), md.mesh, {{"displacement", 2, u}},
+    names.push_back(fmt::format("mesh_step_{}.vtu", k));
+    geomech::write_vtu(c.file(names.back()), md.mesh, {{"displacement", 2, u}},
                        {{"sxx", 1, ms.cluster_sxx}, {"szz", 1, ms.cluster_szz}, {"sxz", 1, ms.cluster_sxz}});
   }
+  return names;
 }
 
-void run_geomech(Context& c, const std::string& hash) {
+std::vector<std::string> run_geomech(Context& c, const std::string& hash) {
   const scene::Scene& s = c.s;
   const geomech::GeomechInputs in = engine_inputs(s);
   Progress prog(fmt::format("geomech: {} engine", s.geomech.engine), 1, c.verbose);
@@ -168,11 +185,13 @@ void run_geomech(Context& c, const std::string& hash) {
     w.write(g + "/reservoir_top_uz", st.reservoir_top_uz);
     if (!st.crack_density.data.empty()) w.write(g + "/crack_density", st.crack_density);
   }
+  std::vector<std::string> vtu;
   if (c.geo->mesh) {
     write_mesh_data(w, *c.geo->mesh);
-    write_vtu_files(c, *c.geo->mesh);
+    vtu = write_vtu_files(c, *c.geo->mesh);
   }
   w.commit();
+  return vtu;
 }
 
 void load_geomech(Context& c) {
@@ -629,6 +648,22 @@ std::string program_identity() {
 
 namespace {
 
+// Output files in the directory that no stage of this run vouches for (left by another scene,
+// or by options since turned off) are removed, so that the directory holds this scene's
+// outputs only; other files (not FourD's kinds) are left alone.
+void remove_foreign_outputs(Context& c) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(c.dir, ec)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string name = entry.path().filename().string(), ext = entry.path().extension().string();
+    const bool ours = ext == ".h5" || ext == ".sgy" || ext == ".png" || ext == ".vtu" || ext == ".html" || name == "render.hash";
+    if (ours && !c.produced.count(name)) {
+      fs::remove(entry.path(), ec);
+      say(c, fmt::format("  removed {}: not an output of this scene", name));
+    }
+  }
+}
+
 RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
   Context c{s, opt.out_dir, opt.verbose, {}, {}, {}, {}, {}, {}};
   say(c, fmt::format("fourd run {} -> {}", s.path, opt.out_dir));
@@ -640,45 +675,38 @@ RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
   const std::string hrender = hash_hex(program + scene::attributes_inputs(s) + fmt::format("render v1 {} {} {} {}",
       s.outputs.seismic, s.outputs.timeshift, s.outputs.png, s.outputs.report));
 
-  stage(c, "geomech", hg, {c.file("geomech.h5")}, true, "", [&] { run_geomech(c, hg); });
-  stage(c, "rockphys", hr, {c.file("rockphys.h5")}, true, "", [&] { run_rockphys(c, hr); });
-  std::vector<std::string> seis_files{c.file("seismic.h5")};
+  using Names = std::vector<std::string>;
+  Names geo_files{"geomech.h5"};
+  if (s.geomech.engine == "mdem")
+    for (std::size_t k = 0; k < c.n_steps(); ++k) geo_files.push_back(fmt::format("mesh_step_{}.vtu", k));
+  stage(c, "geomech", hg, geo_files, true, "", [&] { return run_geomech(c, hg); });
+  stage(c, "rockphys", hr, {"rockphys.h5"}, true, "", [&] { run_rockphys(c, hr); return Names{}; });
+  Names seis_files{"seismic.h5"};
   if (s.outputs.segy)
-    for (std::size_t k = 0; k < c.n_steps(); ++k) seis_files.push_back(c.file(segy_name("zero_offset", k)));
-  stage(c, "seismic", hs, seis_files, s.outputs.seismic, "outputs.seismic = false", [&] { run_seismic(c, hs); });
-  std::vector<std::string> attr_files{c.file("attributes.h5")};
+    for (std::size_t k = 0; k < c.n_steps(); ++k) seis_files.push_back(segy_name("zero_offset", k));
+  stage(c, "seismic", hs, seis_files, s.outputs.seismic, "outputs.seismic = false", [&] { run_seismic(c, hs); return Names{}; });
+  Names attr_files{"attributes.h5"};
   if (s.outputs.segy)
-    for (std::size_t k = 1; k < c.n_steps(); ++k) attr_files.push_back(c.file(segy_name("timeshift", k)));
-  stage(c, "attributes", ha, attr_files, s.outputs.timeshift, "outputs.timeshift = false", [&] { run_attributes(c, ha); });
+    for (std::size_t k = 1; k < c.n_steps(); ++k) attr_files.push_back(segy_name("timeshift", k));
+  stage(c, "attributes", ha, attr_files, s.outputs.timeshift, "outputs.timeshift = false",
+        [&] { run_attributes(c, ha); return Names{}; });
 
-  // Render and report: reused when the render hash file matches.
-  const std::string render_hash_file = c.file("render.hash");
-  std::string old_render;
-  if (fs::exists(render_hash_file)) std::getline(std::ifstream(render_hash_file), old_render);
-  const bool report_exists = !s.outputs.report || fs::exists(c.file("report.html"));
-  const bool render_reuse = old_render == hrender && report_exists;
-  StageReport rep{"render", "", "", 0};
-  const auto t0 = Clock::now();
+  // Render and report: a stage like the others, whose file list is known once it has run.
   key_numbers(c);
-  if (!s.outputs.png) {
-    rep.status = "skipped";
-    rep.why = "outputs.png = false";
-  } else if (render_reuse) {
-    rep.status = "reused";
-    rep.why = fmt::format("inputs unchanged (hash {})", hrender);
-  } else {
-    rep.status = "ran";
-    rep.why = old_render.empty() ? "no previous output" : old_render != hrender ? "inputs changed" : "report.html was missing";
+  const auto t0 = Clock::now();
+  StageReport rep{"render", "", "", 0};
+  stage(c, "render", hrender, s.outputs.report ? Names{"report.html"} : Names{}, s.outputs.png, "outputs.png = false", [&] {
     const std::vector<Figure> figs = render_all(c);
+    Names names;
+    for (const Figure& f : figs) names.push_back(f.file);
+    rep.status = "ran";
     rep.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    c.result.stages.push_back(rep);
+    c.result.stages.push_back(rep);  // the report lists the render stage too
     if (s.outputs.report) write_report(c.file("report.html"), s, c.result, figs);
     c.result.stages.pop_back();
-    std::ofstream(render_hash_file) << hrender << "\n";
-  }
-  rep.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  say(c, fmt::format("  {:<11} {:<7} {:>7.2f} s  {}", rep.name, rep.status, rep.seconds, rep.why));
-  c.result.stages.push_back(rep);
+    return names;
+  }, true);
+  remove_foreign_outputs(c);
   if (s.outputs.report) c.result.report_path = c.file("report.html");
   const KeyNumbers& kn = c.result.numbers;
   say(c, fmt::format("max subsidence {:.4g} m, max compaction {:.4g} m", kn.max_subsidence, kn.max_compaction));

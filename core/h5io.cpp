@@ -34,7 +34,14 @@ void ensure_groups(H5::H5File& file, const std::string& path) {
   std::size_t pos = 1;
   while ((pos = path.find('/', pos)) != std::string::npos) {
     const std::string group = path.substr(0, pos);
-    if (!file.nameExists(group)) file.createGroup(group);
+    if (!file.nameExists(group)) {
+      const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+      H5Pset_obj_track_times(gcpl, false);
+      const hid_t g = H5Gcreate2(file.getId(), group.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+      H5Pclose(gcpl);
+      if (g < 0) throw InputError(fmt::format("cannot create HDF5 group {}", group));
+      H5Gclose(g);
+    }
     ++pos;
   }
 }
@@ -58,6 +65,14 @@ void string_attr(H5::H5Object& obj, const std::string& name, const std::string& 
   attr.write(type, value);
 }
 
+// Objects without modification times, so that a rerun writes bitwise the same file (the stage
+// cache's checksums, reproducible outputs): HDF5 stamps datasets and groups by default.
+H5::DSetCreatPropList untimed_dataset() {
+  H5::DSetCreatPropList p;
+  H5Pset_obj_track_times(p.getId(), false);
+  return p;
+}
+
 void number_attr(H5::H5Object& obj, const std::string& name, double value) {
   H5::Attribute attr = obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE,
                                            H5::DataSpace(H5S_SCALAR));
@@ -69,7 +84,7 @@ void write_grid_field(H5::H5File& file, const std::string& path, const Field2D<T
                       const H5::PredType& type) {
   ensure_groups(file, path);
   hsize_t dims[2] = {static_cast<hsize_t>(f.grid.nz), static_cast<hsize_t>(f.grid.nx)};
-  H5::DataSet ds = file.createDataSet(path, type, H5::DataSpace(2, dims));
+  H5::DataSet ds = file.createDataSet(path, type, H5::DataSpace(2, dims), untimed_dataset());
   ds.write(f.data.data(), type);
   number_attr(ds, "x0", f.grid.x0);
   number_attr(ds, "dx", f.grid.dx);
@@ -103,7 +118,7 @@ void write_plain_array(H5::H5File& file, const std::string& path, const std::vec
   }
   ensure_groups(file, path);
   const hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
-  H5::DataSet ds = file.createDataSet(path, type, H5::DataSpace(cols == 0 ? 1 : 2, dims));
+  H5::DataSet ds = file.createDataSet(path, type, H5::DataSpace(cols == 0 ? 1 : 2, dims), untimed_dataset());
   if (!data.empty()) ds.write(data.data(), type);
   string_attr(ds, "units", units);
 }
@@ -142,7 +157,7 @@ void H5Writer::write(const std::string& path, const Profile& profile) {
   return guarded(tmp_path_, path, [&] {
   ensure_groups(*file_, path);
   hsize_t dims[1] = {profile.values.size()};
-  H5::DataSet ds = file_->createDataSet(path, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims));
+  H5::DataSet ds = file_->createDataSet(path, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims), untimed_dataset());
   ds.write(profile.values.data(), H5::PredType::NATIVE_DOUBLE);
   number_attr(ds, "x0", profile.x0);
   number_attr(ds, "dx", profile.dx);

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
+#include "apps/manifest.h"
 #include "apps/pipeline.h"
 #include "apps/scene.h"
 #include "core/h5io.h"
@@ -186,4 +188,62 @@ TEST_CASE("an mdem mesh refused at run time leaves no output directory", "[apps]
   opt.verbose = false;
   REQUIRE_THROWS_WITH(apps::run_scene(scene::load(path), opt), Catch::Contains("below min_angle_deg = 45"));
   CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("the stage cache reruns a stage whose file was deleted, truncated or altered, and drops foreign outputs", "[apps][e2e]") {
+  const fs::path dir = test::temp_dir("e2e_cache");
+  const std::string path = test::write_file(dir / "small.toml", test::small_scene_text());
+  const fs::path out = dir / "out";
+  apps::RunOptions opt;
+  opt.out_dir = out.string();
+  opt.verbose = false;
+  apps::run_scene(scene::load(path), opt);
+  struct Damage {
+    const char* file;
+    const char* stage;
+    const char* how;
+  };
+  for (const Damage& d : {Damage{"geomech.h5", "geomech", "flip"}, Damage{"zero_offset_step_0.sgy", "seismic", "truncate"},
+                          Damage{"attributes.h5", "attributes", "nan"}, Damage{"subsidence.png", "render", "delete"},
+                          Damage{"report.html", "render", "flip"}, Damage{"rockphys.h5", "rockphys", "header"}}) {
+    INFO(d.file << " " << d.how);
+    const fs::path f = out / d.file;
+    const std::string original = apps::file_checksum(f.string());
+    const auto size = fs::file_size(f);
+    if (std::string(d.how) == "delete") {
+      fs::remove(f);
+    } else if (std::string(d.how) == "truncate") {
+      fs::resize_file(f, size / 2);
+    } else {
+      std::fstream s(f, std::ios::in | std::ios::out | std::ios::binary);
+      // flip: a byte in the middle; nan: a float NaN pattern near the end (data); header: the
+      // HDF5 superblock signature, so that the file no longer opens.
+      const std::streamoff at = std::string(d.how) == "header" ? 1 : std::string(d.how) == "nan" ? size - 4096 : size / 2;
+      s.seekp(at);
+      const char bytes[4] = {'\x7f', '\xc0', '\x00', '\x00'};
+      s.write(bytes, std::string(d.how) == "flip" ? 1 : 4);
+    }
+    const std::string damaged = fs::exists(f) ? apps::file_checksum(f.string()) : "";
+    const apps::RunResult r = apps::run_scene(scene::load(path), opt);
+    CHECK(status_of(r, d.stage) == "ran");
+    REQUIRE(fs::exists(f));
+    if (std::string(d.file) == "report.html")  // it quotes the stages' run times
+      CHECK(apps::file_checksum(f.string()) != damaged);
+    else
+      CHECK(apps::file_checksum(f.string()) == original);  // the rerun is bitwise the same
+  }
+  // An undamaged directory is reused whole.
+  const apps::RunResult again = apps::run_scene(scene::load(path), opt);
+  for (const char* st : {"geomech", "rockphys", "seismic", "attributes", "render"}) CHECK(status_of(again, st) == "reused");
+  // Outputs the scene does not produce (another scene's, or an option turned off) are removed;
+  // files of other kinds are left alone.
+  test::write_file(out / "timeshift_step_7.png", "not ours");
+  test::write_file(out / "notes.txt", "the user's");
+  std::string text = test::small_scene_text() + "\n[outputs]\nsegy = false\n";
+  const std::string no_segy = test::write_file(dir / "no_segy.toml", text);
+  apps::run_scene(scene::load(no_segy), opt);
+  CHECK_FALSE(fs::exists(out / "timeshift_step_7.png"));
+  CHECK_FALSE(fs::exists(out / "zero_offset_step_0.sgy"));
+  CHECK(fs::exists(out / "notes.txt"));
+  CHECK(fs::exists(out / "seismic.h5"));
 }

@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 #include "core/error.h"
 #include "core/h5io.h"
@@ -180,4 +183,21 @@ TEST_CASE("h5_has answers false for a path below a missing group", "[core][h5io]
   CHECK(h5_has(path, "/mesh/nodes"));
   CHECK_FALSE(h5_has(path, "/mesh/absent"));
   CHECK_FALSE(h5_has(path, "/step_3/crack_density"));
+}
+
+TEST_CASE("the same content written a second later is bitwise the same file (no HDF5 time stamps)", "[core][h5io]") {
+  const auto dir = std::filesystem::temp_directory_path() / "fourd_test_h5io_times";
+  std::filesystem::create_directories(dir);
+  Field f(Grid2D{3, 2, 12.5, 25.0, 5.0, 10.0, VerticalAxis::depth}, "Pa");
+  auto write = [&](const std::string& name) {
+    H5Writer w((dir / name).string());
+    w.write("/step_1/sxx", f);
+    w.write_array("/mesh/nodes", std::vector<double>{1, 2, 3, 4}, 2, 2, "m");
+    w.commit();
+    std::ifstream in(dir / name, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string a = write("a.h5");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // object times have 1 s resolution
+  CHECK(write("b.h5") == a);
 }
