@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "apps/estimate.h"
 #include "apps/geomech_inputs.h"
 #include "apps/manifest.h"
 #include "apps/model_builder.h"
@@ -726,6 +727,18 @@ RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
 }  // namespace
 
 RunResult run_scene(const scene::Scene& s, const RunOptions& opt) {
+  // Memory before work: refused up front, nothing written.
+  const RunEstimate est = estimate_run(s);
+  if (const std::string p = memory_problem(est, physical_memory_bytes()); !p.empty())
+    throw InputError(fmt::format("{}: {}", s.path, p));
+  if (opt.verbose) {
+    std::string parts;
+    for (const auto& st : est.stages) parts += fmt::format("{}{} {}", parts.empty() ? "" : ", ", st.stage, format_bytes(st.bytes));
+    fmt::print("estimate: {} of memory ({}){}\n", format_bytes(est.peak_bytes), parts,
+               est.fd_cell_updates > 0 ? fmt::format("; FD {:.2g} cell updates, {} steps per model", est.fd_cell_updates,
+                                                     est.fd_steps)
+                                       : "");
+  }
   // A run that fails before its first stage is written leaves no output directory behind
   // (stages write atomically, so a failed stage leaves nothing of itself either).
   const bool existed = fs::exists(opt.out_dir);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <toml++/toml.h>
 
+#include "apps/estimate.h"
 #include "apps/geomech_inputs.h"
 #include "core/error.h"
 #include "core/units.h"
@@ -1015,6 +1016,9 @@ Scene parse(const std::string& path, Reader& r) {
     } catch (const InputError& e) {
       r.problem(line_of_table(root, "geomech"), "", e.what());
     }
+    if (r.problems().empty())
+      if (const std::string p = apps::memory_problem(apps::estimate_run(sc), apps::physical_memory_bytes()); !p.empty())
+        r.problem(0, "", p);
   }
   return sc;
 }

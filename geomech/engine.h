@@ -72,6 +72,9 @@ void check_engine_inputs(const std::string& name, const GeomechInputs& in);
 GeomechState run_geertsma_engine(const GeomechInputs& in, const Progress& progress);
 GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress);
 void check_geertsma_inputs(const GeomechInputs& in);
+// Estimated peak memory of the mdem engine for these inputs, bytes (measured per-triangle
+// footprints of the FEM and the explicit solver; mdem_engine.cpp).
+double mdem_memory_bytes(const GeomechInputs& in);
 void check_mdem_inputs(const GeomechInputs& in);
 
 }  // namespace fourd::geomech

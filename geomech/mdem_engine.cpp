@@ -79,6 +79,18 @@ class StaticSolve {
 
 }  // namespace
 
+double mdem_memory_bytes(const GeomechInputs& in) {
+  // Measured peak resident memory (fourd_bench problem, 1.14e6 triangles): 2385 MB with the
+  // FEM (CHOLMOD factor, its fill growing as n log n), 950 MB for the explicit solver alone,
+  // i.e. about 2.1 and 0.83 kB per triangle; per schedule step the engine keeps about 60 B per
+  // triangle (nodal displacements, cluster stresses) and 14 doubles per reporting-grid node.
+  const double n_tri = estimate_triangles(in.geometry, in.mesh);
+  const bool fem = in.solver == StaticSolver::fem || in.explicit_start == ExplicitStart::fem;
+  const double steps = static_cast<double>(in.dp.size() + 1);
+  const double per_triangle = (fem ? 2.1e3 * std::max(1.0, 1.0 + 0.1 * std::log10(n_tri / 1.14e6)) : 0.83e3) + 60.0 * steps;
+  return n_tri * per_triangle + 14.0 * 8.0 * static_cast<double>(in.grid.size()) * steps;
+}
+
 void check_mdem_inputs(const GeomechInputs& in) {
   const std::size_t n_mat = in.materials.size();
   for (const auto& m : in.materials) {
@@ -107,15 +119,9 @@ void check_mdem_inputs(const GeomechInputs& in) {
   }
   validate(in.initial, in.geometry.depth);
   validate(in.geometry, in.mesh);
-  // Memory, before meshing. Measured peak resident memory (fourd_bench problem, 1.14e6
-  // triangles): 2385 MB with the FEM (CHOLMOD factor, its fill growing as n log n), 950 MB for
-  // the explicit solver alone, i.e. about 2.1 and 0.83 kB per triangle; per schedule step the
-  // engine keeps about 60 B per triangle (nodal displacements, cluster stresses).
   const double n_tri = estimate_triangles(in.geometry, in.mesh);
   const bool fem = in.solver == StaticSolver::fem || in.explicit_start == ExplicitStart::fem;
-  const double per_triangle = (fem ? 2.1e3 * std::max(1.0, 1.0 + 0.1 * std::log10(n_tri / 1.14e6)) : 0.83e3) +
-                              60.0 * static_cast<double>(in.dp.size() + 1);
-  const double need = n_tri * per_triangle;
+  const double need = mdem_memory_bytes(in);
   const double have = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
   if (have > 0 && need > 0.8 * have)
     throw InputError(fmt::format(

@@ -62,6 +62,7 @@ std::vector<MalformedCase> malformed_cases() {
       {"nan_vertex", "base = \"500 m\"", "base = [[0, 500], [2000, nan], [4000, 500]]", "layers[0].base[1] = nan: must be a finite number"},
       {"inf_value", "r_factor = 5", "r_factor = inf", "= inf: must be a finite number"},
       {"grid_coarser_than_reservoir", "dz = \"25 m\"", "dz = \"200 m\"", "grid.dz = 200 m: reservoir reservoir_0 is 300 m thick; the reporting grid needs dz <= 150 m"},
+      {"memory_bomb", "dx = \"10 m\"", "dx = \"0.01 m\"", "of memory, more than 80 % of this machine's"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
 }

@@ -1,0 +1,82 @@
+#include "apps/estimate.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "apps/geomech_inputs.h"
+#include "apps/model_builder.h"
+#include "geomech/engine.h"
+
+namespace fourd::apps {
+
+std::string format_bytes(double b) {
+  if (b >= 1e9) return fmt::format("{:.1f} GB", b / 1e9);
+  if (b >= 1e6) return fmt::format("{:.1f} MB", b / 1e6);
+  return fmt::format("{:.0f} kB", b / 1e3);
+}
+
+double physical_memory_bytes() {
+  return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+}
+
+RunEstimate estimate_run(const scene::Scene& s) {
+  RunEstimate e;
+  const double n_models = static_cast<double>(s.schedule.size() + 1);
+  const Grid2D rep = reporting_grid(s);
+  const double n_rep = static_cast<double>(rep.size());
+  if (s.geomech.engine == "mdem") {
+    const geomech::GeomechInputs in = engine_inputs(s);
+    e.stages.push_back({"geomech", geomech::mdem_memory_bytes(in),
+                        fmt::format("about {:.3g} clusters", geomech::estimate_triangles(in.geometry, in.mesh))});
+  } else {
+    e.stages.push_back({"geomech", 14 * 8 * n_rep * (n_models + 1), fmt::format("{} x {} reporting grid", rep.nx, rep.nz)});
+  }
+  const Grid2D sg = seismic_grid(s);
+  const double n_seis = static_cast<double>(sg.size());
+  bool hudson = false;
+  double vmax = 0;
+  for (const auto& [n, m] : s.materials) {
+    hudson = hudson || m.crack_model == "hudson";
+    vmax = std::max(vmax, m.vp);
+  }
+  e.stages.push_back({"rockphys", 8 * n_seis * ((hudson ? 7 : 3) * n_models + 5),
+                      fmt::format("{} x {} seismic grid, {} models", sg.nx, sg.nz, s.schedule.size() + 1)});
+  if (s.outputs.seismic) {
+    const int n_pml = 20;
+    const double cells = static_cast<double>(sg.nx + 2 * n_pml) * (sg.nz + (s.survey.free_surface ? 1 : 2) * n_pml);
+    // acoustic_fd.h: dt = 0.9 dx / (v sqrt(2) sum|c|) with the 4th-order stencil sum 7/6, at
+    // half the fastest velocity (exploding reflector), at most the sample interval.
+    const double dt = std::min(0.9 * sg.dx / (0.5 * std::max(vmax, 1.0) * std::sqrt(2.0) * (7.0 / 6.0)), s.survey.sample_interval);
+    e.fd_steps = static_cast<long>(std::ceil((s.survey.record_length + 1.5 / s.survey.f_peak) / dt));
+    const double traces = std::floor(s.width / s.survey.trace_spacing);
+    const double samples = std::ceil(s.survey.record_length / s.survey.sample_interval);
+    e.fd_cell_updates = cells * static_cast<double>(e.fd_steps) * n_models;
+    e.stages.push_back({"seismic", 4 * cells * 8 + 4 * traces * static_cast<double>(e.fd_steps) + 4 * traces * samples * n_models,
+                        fmt::format("FD {:.2g} cell updates ({} models x {} steps of {:.3g} ms on {:.3g} cells)",
+                                    e.fd_cell_updates, s.schedule.size() + 1, e.fd_steps, dt * 1e3, cells)});
+    if (s.outputs.timeshift)
+      e.stages.push_back({"attributes", 2 * 8 * traces * samples * (n_models - 1), "time shifts per trace sample"});
+  }
+  if (s.outputs.png) e.stages.push_back({"render", 4 * 1500 * 1000, "image buffers"});
+  for (const auto& st : e.stages) e.peak_bytes += st.bytes;
+  return e;
+}
+
+std::string memory_problem(const RunEstimate& e, double memory_bytes) {
+  if (!(memory_bytes > 0) || e.peak_bytes <= 0.8 * memory_bytes) return "";
+  const auto big = std::max_element(e.stages.begin(), e.stages.end(),
+                                    [](const StageEstimate& a, const StageEstimate& b) { return a.bytes < b.bytes; });
+  const char* keys = big->stage == "geomech"    ? "mesh.size_reservoir, mesh.size_background (mdem) or grid.dx, grid.dz"
+                     : big->stage == "rockphys" ? "seismic_grid.dx (memory scales as 1 / dx^2) or seismic_grid.depth"
+                     : big->stage == "seismic"  ? "seismic_grid.dx, survey.record_length or survey.trace_spacing"
+                                                : "survey.record_length, survey.trace_spacing";
+  return fmt::format("the run needs about {} of memory, more than 80 % of this machine's {}; the largest part is the {} "
+                     "stage ({}, {}): change {}",
+                     format_bytes(e.peak_bytes), format_bytes(memory_bytes), big->stage, format_bytes(big->bytes),
+                     big->detail, keys);
+}
+
+}  // namespace fourd::apps
