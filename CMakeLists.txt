@@ -80,6 +80,17 @@ foreach(tag core geomech rockphys seismic apps render)
 endforeach()
 add_test(NAME untagged COMMAND fourd_tests "~[core]~[geomech]~[rockphys]~[seismic]~[apps]~[render]")
 
+# libFuzzer harnesses (clang only; bench/fuzz.sh configures a separate build with the
+# sanitizer flags and runs them). Not part of the default build or CI.
+option(FOURD_FUZZ "Build the libFuzzer harnesses fuzz/fuzz_*.cpp" OFF)
+if(FOURD_FUZZ)
+  foreach(f scene segy)
+    add_executable(fuzz_${f} fuzz/fuzz_${f}.cpp)
+    target_link_libraries(fuzz_${f} PRIVATE fourd_apps)
+    target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
+
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
 if(bench_srcs)
   add_executable(fourd_bench bench/main.cpp ${bench_srcs})

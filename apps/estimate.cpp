@@ -13,6 +13,7 @@
 namespace fourd::apps {
 
 std::string format_bytes(double b) {
+  if (b >= 1e12) return fmt::format("{:.3g} TB", b / 1e12);
   if (b >= 1e9) return fmt::format("{:.1f} GB", b / 1e9);
   if (b >= 1e6) return fmt::format("{:.1f} MB", b / 1e6);
   return fmt::format("{:.0f} kB", b / 1e3);
@@ -50,12 +51,12 @@ RunEstimate estimate_run(const scene::Scene& s) {
     // acoustic_fd.h: dt = 0.9 dx / (v sqrt(2) sum|c|) with the 4th-order stencil sum 7/6, at
     // half the fastest velocity (exploding reflector), at most the sample interval.
     const double dt = std::min(0.9 * sg.dx / (0.5 * std::max(vmax, 1.0) * std::sqrt(2.0) * (7.0 / 6.0)), s.survey.sample_interval);
-    e.fd_steps = static_cast<long>(std::ceil((s.survey.record_length + 1.5 / s.survey.f_peak) / dt));
+    e.fd_steps = std::ceil((s.survey.record_length + 1.5 / s.survey.f_peak) / dt);
     const double traces = std::floor(s.width / s.survey.trace_spacing);
     const double samples = std::ceil(s.survey.record_length / s.survey.sample_interval);
-    e.fd_cell_updates = cells * static_cast<double>(e.fd_steps) * n_models;
-    e.stages.push_back({"seismic", 4 * cells * 8 + 4 * traces * static_cast<double>(e.fd_steps) + 4 * traces * samples * n_models,
-                        fmt::format("FD {:.2g} cell updates ({} models x {} steps of {:.3g} ms on {:.3g} cells)",
+    e.fd_cell_updates = cells * e.fd_steps * n_models;
+    e.stages.push_back({"seismic", 4 * cells * 8 + 4 * traces * e.fd_steps + 4 * traces * samples * n_models,
+                        fmt::format("FD {:.2g} cell updates ({} models x {:.3g} steps of {:.3g} ms on {:.3g} cells)",
                                     e.fd_cell_updates, s.schedule.size() + 1, e.fd_steps, dt * 1e3, cells)});
     if (s.outputs.timeshift)
       e.stages.push_back({"attributes", 2 * 8 * traces * samples * (n_models - 1), "time shifts per trace sample"});

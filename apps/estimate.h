@@ -19,7 +19,7 @@ struct RunEstimate {
   std::vector<StageEstimate> stages;
   double peak_bytes = 0;        // sum of the stages' (they are kept to the render stage)
   double fd_cell_updates = 0;   // all FD steps of all models, cells including absorbing layers
-  long fd_steps = 0;            // per model
+  double fd_steps = 0;          // per model (a double: absurd inputs must not overflow it)
 };
 
 // Counts, for the scene's sizes (doubles 8 B, FD floats 4 B):

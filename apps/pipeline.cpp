@@ -735,7 +735,7 @@ RunResult run_scene(const scene::Scene& s, const RunOptions& opt) {
     std::string parts;
     for (const auto& st : est.stages) parts += fmt::format("{}{} {}", parts.empty() ? "" : ", ", st.stage, format_bytes(st.bytes));
     fmt::print("estimate: {} of memory ({}){}\n", format_bytes(est.peak_bytes), parts,
-               est.fd_cell_updates > 0 ? fmt::format("; FD {:.2g} cell updates, {} steps per model", est.fd_cell_updates,
+               est.fd_cell_updates > 0 ? fmt::format("; FD {:.2g} cell updates, {:.0f} steps per model", est.fd_cell_updates,
                                                      est.fd_steps)
                                        : "");
   }

@@ -43,9 +43,9 @@ const KeySpec kSchema[] = {
     {"section", "depth", Type::quantity, D::length, nullptr, 0, kInf, true, true, "", "Depth of the section (z from 0, the free surface, down to depth)."},
     {"grid", "dx", Type::quantity, D::length, "50 m", 0, kInf, true, true, "", "Reporting-grid spacing in x (geomech output, cell-centred)."},
     {"grid", "dz", Type::quantity, D::length, "25 m", 0, kInf, true, true, "", "Reporting-grid spacing in z."},
-    {"materials.*", "vp", Type::quantity, D::velocity, nullptr, 0, kInf, true, true, "", "Baseline P-wave velocity."},
-    {"materials.*", "vs", Type::quantity, D::velocity, nullptr, 0, kInf, false, true, "", "Baseline S-wave velocity (below vp / sqrt(4/3) so that K > 0)."},
-    {"materials.*", "rho", Type::quantity, D::density, nullptr, 0, kInf, true, true, "", "Baseline bulk density (also loads the geostatic stress)."},
+    {"materials.*", "vp", Type::quantity, D::velocity, nullptr, 0, 20000, true, false, "", "Baseline P-wave velocity (rocks and fluids: below 20 km/s)."},
+    {"materials.*", "vs", Type::quantity, D::velocity, nullptr, 0, 20000, false, false, "", "Baseline S-wave velocity (below vp / sqrt(4/3) so that K > 0)."},
+    {"materials.*", "rho", Type::quantity, D::density, nullptr, 0, 25000, true, false, "", "Baseline bulk density (also loads the geostatic stress; below 25000 kg/m^3, beyond any rock)."},
     {"materials.*", "r_factor", Type::quantity, D::dimensionless, "5", 0, 100, false, false, "", "Hatchell-Bourne R: dV/V = -R eps_zz (1.102), for stress_model r_factor (auto: outside the reservoir)."},
     {"materials.*", "stress_model", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|hertz_mindlin|macbeth|r_factor|walton_anisotropic|none", "Stress dependence: auto = hertz_mindlin in the reservoir and r_factor outside; hertz_mindlin: K, mu ~ sigma'_m^(1/3) (1.97)-(1.98); macbeth: M ~ 1 / (1 + E exp(-sigma'_m / P)) (MacBeth 2004); r_factor: V (1 - R eps_zz); walton_anisotropic: VTI frame stiffness of a sphere pack under the strain change (Walton 1987; needs K_min, G_min, porosity); none."},
     {"materials.*", "G_min", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Grain shear modulus (walton_anisotropic)."},
@@ -528,11 +528,11 @@ void cross_checks(const Scene& sc, Reader& r) {
                           "a window with a different part of the trace", ts.max_shift, 0.5 * ts.window));
 }
 
-Scene parse(const std::string& path, Reader& r) {
+Scene parse(const std::string& path, Reader& r, const std::string* text = nullptr) {
   Scene sc;
   sc.path = path;
   toml::table root;
-  {
+  if (!text) {
     std::ifstream probe(path);
     if (!probe.good()) {
       r.problem(0, "", "cannot open the scene file (missing or unreadable)");
@@ -540,7 +540,7 @@ Scene parse(const std::string& path, Reader& r) {
     }
   }
   try {
-    root = toml::parse_file(path);
+    root = text ? toml::parse(*text, path) : toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     const int line = static_cast<int>(e.source().begin.line);
     if (e.source().path == nullptr && line == 0) {
@@ -575,7 +575,14 @@ Scene parse(const std::string& path, Reader& r) {
   auto values = [&](const std::string& name, bool required) {
     static const toml::table empty;
     const toml::table* t = table_of(name, required);
-    if (!t && required) return Values{};
+    if (!t && required) {
+      // The missing table is reported; its keys take their defaults (so that later checks
+      // read values, not absent entries) without a "missing" line per key.
+      const std::size_t n = r.problems().size();
+      Values v = r.read(empty, name, name, 0);
+      r.problems().resize(n);
+      return v;
+    }
     return r.read(t ? *t : empty, name, name, t ? line_of(*t) : 0);
   };
   auto num = [](const Values& v, const char* k, double fallback = 0.0) {
@@ -1036,6 +1043,12 @@ double horizon_depth(const std::vector<Point>& horizon, double x) { return horiz
 std::vector<std::string> check(const std::string& path) {
   Reader r(path);
   parse(path, r);
+  return r.problems();
+}
+
+std::vector<std::string> check_text(const std::string& text, const std::string& name) {
+  Reader r(name);
+  parse(name, r, &text);
   return r.problems();
 }
 

@@ -137,6 +137,8 @@ struct Scene {
 Scene load(const std::string& path);
 // Every problem of the scene at once (empty when valid).
 std::vector<std::string> check(const std::string& path);
+// The same for scene text held in memory (`name` labels the messages); for the fuzzer and tools.
+std::vector<std::string> check_text(const std::string& text, const std::string& name);
 // Markdown reference of every key (docs/scene.md is this output).
 std::string reference_markdown();
 

@@ -191,6 +191,7 @@ Section read_segy(const std::string& path) {
     throw InputError(fmt::format("{}: cannot open SEG-Y file ({})", path, std::strerror(errno)));
   char text[SEGY_TEXT_HEADER_SIZE + 1];
   check(segy_read_textheader(file.fp, text), path, "textual header read");
+  text[SEGY_TEXT_HEADER_SIZE] = '\0';  // segyio does not terminate it (found by fuzz_segy)
   char bin[SEGY_BINARY_HEADER_SIZE];
   check(segy_binheader(file.fp, bin), path, "binary header read");
   const int format = segy_format(bin);
@@ -244,7 +245,7 @@ Section read_segy(const std::string& path) {
                                  g.x0));
 
   std::string units = "1";
-  const std::string header_text(text);
+  const std::string header_text(text, strnlen(text, SEGY_TEXT_HEADER_SIZE));
   const std::size_t at = header_text.find(units_tag);
   if (header_text.find("FourD") != std::string::npos && at != std::string::npos) {
     const std::size_t begin = at + std::strlen(units_tag);

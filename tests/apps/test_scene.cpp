@@ -37,7 +37,7 @@ std::vector<MalformedCase> malformed_cases() {
       {"wrong_dimension", "width = \"4 km\"", "width = \"4 MPa\"", "section.width = \"4 MPa\": \"4 MPa\": unit \"MPa\" is a pressure, expected a length"},
       {"missing_material", "material = \"sand\"", "material = \"sandstone\"", "reservoir.material = \"sandstone\": no such material (defined: deep, sand, shale, shale2)"},
       {"reservoir_outside", "x_right = \"2800 m\"", "x_right = \"4800 m\"", "reservoir.polygon[1] = [4800, 800] m: must lie inside the section"},
-      {"negative_density", "rho = \"2100 kg/m^3\"", "rho = \"-2100 kg/m^3\"", "materials.shale.rho = \"-2100 kg/m^3\": must be in (0, inf) kg/m^3"},
+      {"negative_density", "rho = \"2100 kg/m^3\"", "rho = \"-2100 kg/m^3\"", "materials.shale.rho = \"-2100 kg/m^3\": must be in (0, 25000] kg/m^3"},
       {"syntax", "[geomech]", "[geomech", "TOML syntax error"},
       {"unknown_table", "[timeshift]", "[timeshifts]", "timeshifts is not a known table"},
       {"missing_required", "E = \"5 GPa\"\n", "", "geomech.E is missing: materials deep, sand, shale, shale2 give no E; set it there or here"},
@@ -62,6 +62,7 @@ std::vector<MalformedCase> malformed_cases() {
       {"nan_vertex", "base = \"500 m\"", "base = [[0, 500], [2000, nan], [4000, 500]]", "layers[0].base[1] = nan: must be a finite number"},
       {"inf_value", "r_factor = 5", "r_factor = inf", "= inf: must be a finite number"},
       {"grid_coarser_than_reservoir", "dz = \"25 m\"", "dz = \"200 m\"", "grid.dz = 200 m: reservoir reservoir_0 is 300 m thick; the reporting grid needs dz <= 150 m"},
+      {"absurd_velocity", "vp = \"2000 m/s\"", "vp = \"400011111111111111111111111111111111111111111111111111111 m/s\"", "must be in (0, 20000] m/s"},  // fuzz_scene: it overflowed the FD step count
       {"memory_bomb", "dx = \"10 m\"", "dx = \"0.01 m\"", "of memory, more than 80 % of this machine's"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
@@ -163,4 +164,18 @@ TEST_CASE("docs/scene.md is the generated scene reference", "[apps][scene]") {
   REQUIRE(f.good());
   const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   CHECK(text == scene::reference_markdown());  // regenerate with: build/fourd scene doc > docs/scene.md
+}
+
+TEST_CASE("scene text in memory is checked as a file would be (the fuzzer's entry)", "[apps][scene]") {
+  CHECK(scene::check_text(test::small_scene_text(), "mem.toml").empty());
+  const auto problems = scene::check_text("[section\nwidth = 3", "mem.toml");
+  REQUIRE(problems.size() == 1);
+  CHECK_THAT(problems[0], Contains("mem.toml:1") && Contains("TOML syntax error"));
+}
+
+TEST_CASE("an empty scene lists the missing tables instead of failing inside the parser (found by fuzz_scene)", "[apps][scene]") {
+  const auto problems = scene::check_text("", "empty.toml");
+  const std::string all = joined(problems);
+  CHECK_THAT(all, Contains("[section] is missing") && Contains("[geomech] is missing") && Contains("[[schedule]] is missing"));
+  CHECK(scene::check_text("[section]\nwidth = \"4 km\"\ndepth = \"2 km\"\n", "partial.toml").size() >= 4);
 }
