@@ -2,6 +2,8 @@
 #include <segyio/segy.h>
 
 #include <catch2/catch.hpp>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -194,4 +196,51 @@ TEST_CASE("all-zero traces are reported as a warning saying what the output lack
   CHECK_THAT(w[0], Catch::Contains("base.sgy: 2 of 7 traces are all zero (the first is trace 3): their time shifts will be NaN"));
   std::fill(s.data.begin(), s.data.end(), 0.0f);
   CHECK_THAT(section_warnings(s, "m.sgy")[0], Catch::Contains("every trace is all zero"));
+}
+
+namespace {
+
+// IBM System/360 single precision, big-endian: sign, 7-bit base-16 exponent biased by 64,
+// 24-bit fraction in [1/16, 1) (normalised).
+std::array<unsigned char, 4> ibm_bytes(float v) {
+  std::uint32_t w = 0;
+  if (v != 0.0f) {
+    const std::uint32_t sign = v < 0 ? 0x80000000u : 0u;
+    double a = std::abs(static_cast<double>(v));
+    int e = 0;
+    while (a >= 1.0) a /= 16.0, ++e;
+    while (a < 1.0 / 16.0) a *= 16.0, --e;
+    const auto frac = static_cast<std::uint32_t>(std::lround(a * 16777216.0)) & 0xFFFFFFu;
+    w = sign | (static_cast<std::uint32_t>(e + 64) << 24) | frac;
+  }
+  return {static_cast<unsigned char>(w >> 24), static_cast<unsigned char>(w >> 16), static_cast<unsigned char>(w >> 8),
+          static_cast<unsigned char>(w)};
+}
+
+}  // namespace
+
+TEST_CASE("IBM samples under an IEEE format code are detected; with the right code they read back", "[seismic]") {
+  TempDir dir;
+  const std::string path = (dir.path / "ibm.sgy").string();
+  Grid2D g;
+  g.vertical = VerticalAxis::time;
+  g.nx = 20;
+  g.nz = 250;
+  g.x0 = 0;
+  g.dx = 25;
+  g.dz = 0.004;
+  Section s(g, "1");
+  for (int n = 0; n < g.nz; ++n)
+    for (int j = 0; j < g.nx; ++j) s(n, j) = static_cast<float>(std::sin(0.21 * n + 0.7 * j) * 1e3 + 0.5);
+  write_segy(path, s);
+  for (int j = 0; j < g.nx; ++j)
+    for (int n = 0; n < g.nz; ++n) {
+      const auto b = ibm_bytes(s(n, j));
+      patch(path, 3600 + static_cast<std::streamoff>(j) * (240 + 4 * g.nz) + 240 + 4 * n, {b[0], b[1], b[2], b[3]});
+    }
+  REQUIRE_THROWS_WITH(read_segy(path), Catch::Contains("sample format 5 (IEEE float), but the samples are IBM floats") &&
+                                           Catch::Contains("correct it to 1"));
+  patch(path, 3224, {0x00, 0x01});
+  const Section back = read_segy(path);
+  for (std::size_t i = 0; i < s.data.size(); ++i) CHECK(back.data[i] == Approx(s.data[i]).epsilon(1e-6));
 }
