@@ -63,9 +63,27 @@ void write_manifest(const std::string& dir, const std::string& stage, const std:
   text << "fourd-manifest v1 " << input_hash << "\n";
   for (const std::string& n : names) {
     const std::string file = (fs::path(dir) / n).string();
+    if (!fs::is_regular_file(file))
+      throw InputError(fmt::format("{}: the {} stage did not write {} (report this scene)", dir, stage, n));
     text << fs::file_size(file) << " " << file_checksum(file) << " " << n << "\n";
   }
   const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text.str();
+    if (!out) throw InputError(fmt::format("{}: cannot write the stage manifest", tmp.string()));
+  }
+  fs::rename(tmp, path);
+}
+
+void restrict_manifest(const std::string& dir, const std::string& stage, const std::vector<std::string>& names) {
+  const std::optional<Manifest> m = read_manifest(dir, stage);
+  if (!m) return;
+  std::ostringstream text;
+  text << "fourd-manifest v1 " << m->input_hash << "\n";
+  for (const ManifestEntry& e : m->files)
+    if (std::find(names.begin(), names.end(), e.name) != names.end()) text << e.size << " " << e.checksum << " " << e.name << "\n";
+  const fs::path path = manifest_path(dir, stage), tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp);
     out << text.str();

@@ -36,6 +36,8 @@ std::optional<Manifest> read_manifest(const std::string& dir, const std::string&
 void write_manifest(const std::string& dir, const std::string& stage, const std::string& input_hash,
                     const std::vector<std::string>& names);
 void remove_manifest(const std::string& dir, const std::string& stage);
+// Rewrites the stage's manifest keeping only the entries named (their records unchanged).
+void restrict_manifest(const std::string& dir, const std::string& stage, const std::vector<std::string>& names);
 
 // Why the stage cannot be reused ("" when it can): no manifest, inputs changed, a required
 // file not in it, a listed file missing, resized or changed.

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <regex>
 #include <set>
 
 #include "apps/estimate.h"
@@ -84,6 +85,7 @@ void stage(Context& c, const std::string& name, const std::string& hash, const s
       rep.status = "ran";
       rep.why = problem;
       remove_manifest(c.dir, name);
+      for (const std::string& f : files) fs::remove(c.file(f));  // the run must write each anew
       std::vector<std::string> written = files;
       for (const std::string& extra : run())
         if (std::find(written.begin(), written.end(), extra) == written.end()) written.push_back(extra);
@@ -94,7 +96,12 @@ void stage(Context& c, const std::string& name, const std::string& hash, const s
     if (rep.status == "ran" || listed_by_run)
       for (const ManifestEntry& e : m->files) c.produced.insert(e.name);
     else
+    {
       c.produced.insert(files.begin(), files.end());
+      // The manifest keeps vouching only for what this scene produces (a SEG-Y since turned off
+      // is removed as foreign and must not be missed on the next run).
+      if (m->files.size() > files.size()) restrict_manifest(c.dir, name, files);
+    }
   }
   rep.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   say(c, fmt::format("  {:<11} {:<7} {:>7.2f} s  {}", rep.name, rep.status, rep.seconds, rep.why));
@@ -649,25 +656,49 @@ std::string program_identity() {
 
 namespace {
 
-// Output files in the directory that no stage of this run vouches for (left by another scene,
-// or by options since turned off) are removed, so that the directory holds this scene's
-// outputs only; other files (not FourD's kinds) are left alone.
-void remove_foreign_outputs(Context& c) {
+// FourD's own output names (the stage files, the SEG-Y, VTU and figure names the stages write).
+bool fourd_output_name(const std::string& name) {
+  static const std::regex pattern(
+      "(geomech|rockphys|seismic|attributes)\\.h5|report\\.html|render\\.hash|"
+      "(zero_offset|timeshift)_step_[0-9]+\\.sgy|mesh_step_[0-9]+\\.vtu|"
+      "(vp_base|subsidence|compaction|mesh_quality|mesh_material)\\.png|"
+      "(dvp|dsigma_zz_eff|mesh_dszz|section|timeshift|timeshift_true|timeshift_trace|timeshift_overburden)_step_[0-9]+\\.png");
+  return std::regex_match(name, pattern);
+}
+
+// Outputs that no stage of this run vouches for, left by another scene or by options since
+// turned off, are removed, so that the directory holds this scene's outputs only. Only in a
+// FourD output directory (one that had DIR/.fourd before this run), and only files that an
+// earlier manifest listed or that carry FourD's own output names: a user's base.sgy or
+// figures elsewhere in the folder are left alone. Removals are reported (also with --quiet).
+void remove_foreign_outputs(Context& c, const std::set<std::string>& listed_before) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(c.dir, ec)) {
     if (!entry.is_regular_file()) continue;
-    const std::string name = entry.path().filename().string(), ext = entry.path().extension().string();
-    const bool ours = ext == ".h5" || ext == ".sgy" || ext == ".png" || ext == ".vtu" || ext == ".html" || name == "render.hash";
-    if (ours && !c.produced.count(name)) {
-      fs::remove(entry.path(), ec);
-      say(c, fmt::format("  removed {}: not an output of this scene", name));
-    }
+    const std::string name = entry.path().filename().string();
+    if (c.produced.count(name) || !(listed_before.count(name) || fourd_output_name(name))) continue;
+    std::error_code rm;
+    fs::remove(entry.path(), rm);
+    if (rm) fmt::print(stderr, "warning: {}: could not remove {} ({}), which this scene does not produce\n", c.dir, name, rm.message());
+    else fmt::print(stderr, "removed {}: not an output of this scene\n", (fs::path(c.dir) / name).string());
   }
+}
+
+// Every file name the manifests in DIR/.fourd list (empty when DIR is not a FourD output yet).
+std::set<std::string> listed_in_manifests(const std::string& dir, bool& is_fourd_dir) {
+  std::set<std::string> names;
+  is_fourd_dir = fs::is_directory(fs::path(dir) / ".fourd");
+  for (const char* st : {"geomech", "rockphys", "seismic", "attributes", "render"})
+    if (const auto m = read_manifest(dir, st))
+      for (const auto& e : m->files) names.insert(e.name);
+  return names;
 }
 
 RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
   Context c{s, opt.out_dir, opt.verbose, {}, {}, {}, {}, {}, {}};
   say(c, fmt::format("fourd run {} -> {}", s.path, opt.out_dir));
+  bool fourd_dir = false;
+  const std::set<std::string> listed_before = listed_in_manifests(c.dir, fourd_dir);
   const std::string program = program_identity() + "|";
   const std::string hg = hash_hex(program + scene::geomech_inputs(s));
   const std::string hr = hash_hex(program + scene::rockphys_inputs(s));
@@ -707,7 +738,7 @@ RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
     c.result.stages.pop_back();
     return names;
   }, true);
-  remove_foreign_outputs(c);
+  if (fourd_dir) remove_foreign_outputs(c, listed_before);
   if (s.outputs.report) c.result.report_path = c.file("report.html");
   const KeyNumbers& kn = c.result.numbers;
   say(c, fmt::format("max subsidence {:.4g} m, max compaction {:.4g} m", kn.max_subsidence, kn.max_compaction));

@@ -127,8 +127,9 @@ std::vector<double> ticks_with_step(double lo, double hi, double step) {
   // Guard: a step below the doubles' resolution of lo and hi would never advance n (callers
   // widen flat ranges first, widen_if_flat); more than 1e4 ticks is never what an axis wants.
   if (!(last - first < 1e4)) return ticks;
-  for (double n = first; n <= last; n += 1) {
-    const double v = n * step;
+  const long count = static_cast<long>(last - first) + 1;
+  for (long i = 0; i < count; ++i) {  // an integer count: first + i may not advance a double
+    const double v = (first + static_cast<double>(i)) * step;
     ticks.push_back(std::abs(v) < eps ? 0.0 : v);
   }
   return ticks;
@@ -857,6 +858,7 @@ std::vector<double> nice_ticks(double lo, double hi, int max_count) {
   }
   if (lo > hi) std::swap(lo, hi);
   if (lo == hi) return {lo};
+  widen_if_flat(lo, hi);
   double step = nice_step_at_least((hi - lo) / max_count);
   while (ticks_with_step(lo, hi, step).size() > static_cast<std::size_t>(max_count)) {
     step = next_nice_step(step);

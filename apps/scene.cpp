@@ -446,6 +446,16 @@ void cross_checks(const Scene& sc, Reader& r) {
   struct Extent {
     double x0, x1, z0, z1;
   };
+  // Grid sizes: at most 1e7 cells along an axis (beyond it the counts overflow and nothing
+  // would fit in memory anyway; the memory estimate refuses long before).
+  const double model_depth0 = sc.seismic_grid.depth > 0 ? sc.seismic_grid.depth : sc.depth;
+  for (const auto& [key, n] : std::vector<std::pair<const char*, double>>{
+           {"grid.dx", sc.width / sc.grid_dx}, {"grid.dz", sc.depth / sc.grid_dz},
+           {"seismic_grid.dx", std::max(sc.width, model_depth0) / sc.seismic_grid.dx}})
+    if (!(n <= 1e7)) {
+      r.problem(r.line(key), key, fmt::format("gives {:.3g} cells along the section: at most 1e7", n));
+      return;
+    }
   std::vector<Extent> ext;
   for (const auto& res : sc.reservoirs) {
     Extent e{kInf, -kInf, kInf, -kInf};
@@ -522,6 +532,10 @@ void cross_checks(const Scene& sc, Reader& r) {
   if (ts.window < 4 * sv.sample_interval)
     r.problem(r.line("timeshift.window"), "timeshift.window", fmt::format("= {:g} s: needs at least 4 samples of {:g} s", ts.window,
                                                  sv.sample_interval));
+  if (std::lround(ts.max_shift / sv.sample_interval) < 2)
+    r.problem(r.line("timeshift.max_shift"), "timeshift.max_shift",
+              fmt::format("= {:g} s: must be at least two samples of {:g} s (>= {:g} s)", ts.max_shift, sv.sample_interval,
+                          2 * sv.sample_interval));
   if (!(ts.max_shift < 0.5 * ts.window))
     r.problem(r.line("timeshift.max_shift"), "timeshift.max_shift",
               fmt::format("= {:g} s: must be below half the correlation window ({:g} s); a lag that large correlates "
@@ -1117,7 +1131,8 @@ std::string reference_markdown() {
       "  and at most half the narrowest reservoir's width; `record_length` holds at least 16 samples and the\n"
       "  reflection from the deepest reservoir's base (vertical two-way time above its centre plus\n"
       "  `1.5 / f_peak`); with time shifts: `4 sample_interval <= timeshift.window <= record_length` and\n"
-      "  `max_shift < window / 2`.\n"
+      "  `2 sample_interval <= max_shift < window / 2`.\n"
+      "- at most 1e7 cells along an axis of the reporting and the seismic grid.\n"
       "- every number is finite (`nan`, `inf` are refused where they stand); the outlines are simple polygons,\n"
       "  compartments do not overlap (the engine's own input checks run);\n"
       "  the estimated memory of the run (apps/estimate.h) is below 80 % of the machine's.\n"

@@ -27,6 +27,6 @@ for t in scene segy; do
     -artifact_prefix=out/fuzz/$t- -print_final_stats=1 2> out/fuzz/$t.log
   rc=$?
   set -e
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb|cov:" out/fuzz/$t.log | tail -3
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb|cov:" out/fuzz/$t.log | tail -3 || true
   echo "   exit $rc; corpus $(ls out/fuzz/$t | wc -l) inputs; findings: $(ls out/fuzz/$t-* 2>/dev/null | wc -l) (out/fuzz/$t.log)"
 done

@@ -266,6 +266,7 @@ Section read_segy(const std::string& path) {
   // (for IEEE data with random mantissas that has probability (15/16)^4000 ~ 1e-112).
   long n_words = 0, n_unnormalised = 0;
   std::vector<std::uint32_t> distinct;
+  std::vector<int> ieee_exponents;  // distinct IEEE exponent fields (bits 23-30) seen
   for (int j = 0; j < n_traces; ++j) {
     check(segy_readtrace(file.fp, j, samples.data(), trace0, trace_bsize), path, "trace read");
     if (j < 200) {
@@ -277,13 +278,19 @@ Section read_segy(const std::string& path) {
         ++n_words;
         n_unnormalised += ((w >> 20) & 0xFu) == 0;
         if (distinct.size() < 100 && std::find(distinct.begin(), distinct.end(), w) == distinct.end()) distinct.push_back(w);
+        const int ex = static_cast<int>((w >> 23) & 0xFFu);
+        if (ieee_exponents.size() < 8 && std::find(ieee_exponents.begin(), ieee_exponents.end(), ex) == ieee_exponents.end())
+          ieee_exponents.push_back(ex);
       }
     }
     check(segy_to_native(format, n_samples, samples.data()), path, "sample conversion");
     for (int n = 0; n < n_samples; ++n) s(n, j) = samples[n];
   }
   const bool ibm_looks_ieee = format == ibm_format && n_words >= 100 && n_unnormalised > 0.01 * n_words;
-  const bool ieee_looks_ibm = format == ieee_format && n_words >= 4000 && n_unnormalised == 0 && distinct.size() >= 100;
+  // (IEEE data confined to one octave of odd exponent never has those bits zero: the words must
+  // span at least 4 IEEE exponents, i.e. octaves, for the absence to mean IBM.)
+  const bool ieee_looks_ibm = format == ieee_format && n_words >= 4000 && n_unnormalised == 0 && distinct.size() >= 100 &&
+                              ieee_exponents.size() >= 4;
   if (ibm_looks_ieee || ieee_looks_ibm)
     throw InputError(fmt::format(
         "{}: the binary header says sample format {} ({}), but the samples are {}: {} of {} non-zero words of the "

@@ -239,11 +239,18 @@ TEST_CASE("the stage cache reruns a stage whose file was deleted, truncated or a
   // files of other kinds are left alone.
   test::write_file(out / "timeshift_step_7.png", "not ours");
   test::write_file(out / "notes.txt", "the user's");
+  test::write_file(out / "base.sgy", "the user's SEG-Y");  // not a FourD output name, never listed
   std::string text = test::small_scene_text() + "\n[outputs]\nsegy = false\n";
   const std::string no_segy = test::write_file(dir / "no_segy.toml", text);
   apps::run_scene(scene::load(no_segy), opt);
   CHECK_FALSE(fs::exists(out / "timeshift_step_7.png"));
   CHECK_FALSE(fs::exists(out / "zero_offset_step_0.sgy"));
   CHECK(fs::exists(out / "notes.txt"));
+  CHECK(fs::exists(out / "base.sgy"));
   CHECK(fs::exists(out / "seismic.h5"));
+  // The seismic stage was reused, and its manifest no longer counts the removed SEG-Y: the
+  // next run reuses it again rather than rerunning the FD for a file it need not write.
+  const apps::RunResult third = apps::run_scene(scene::load(no_segy), opt);
+  CHECK(status_of(third, "seismic") == "reused");
+  CHECK(status_of(third, "attributes") == "reused");
 }

@@ -336,6 +336,7 @@ TEST_CASE("a curve or field constant up to rounding is drawn (it once looped for
   CHECK(fs::file_size(fpath) > 1000);
   // The tick guard: a step below the doubles' resolution at 1e17 gives no ticks, not a hang.
   CHECK(nice_ticks(1e17, 1e17 + 64, 5).size() <= 5);
+  CHECK(nice_ticks(1e17, std::nextafter(1e17, 2e17), 5).size() <= 5);  // first tick beyond 2^53 steps
 }
 
 TEST_CASE("writing into a missing directory throws naming the path", "[render]") {

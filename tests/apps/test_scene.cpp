@@ -63,6 +63,8 @@ std::vector<MalformedCase> malformed_cases() {
       {"inf_value", "r_factor = 5", "r_factor = inf", "= inf: must be a finite number"},
       {"grid_coarser_than_reservoir", "dz = \"25 m\"", "dz = \"200 m\"", "grid.dz = 200 m: reservoir reservoir_0 is 300 m thick; the reporting grid needs dz <= 150 m"},
       {"absurd_velocity", "vp = \"2000 m/s\"", "vp = \"400011111111111111111111111111111111111111111111111111111 m/s\"", "must be in (0, 20000] m/s"},  // fuzz_scene: it overflowed the FD step count
+      {"grid_count_overflow", "dx = \"10 m\"", "dx = \"1e-300 m\"", "seismic_grid.dx gives 4e+303 cells along the section: at most 1e7"},
+      {"max_shift_one_sample", "max_shift = \"30 ms\"", "max_shift = \"4 ms\"", "timeshift.max_shift = 0.004 s: must be at least two samples of 0.004 s"},
       {"memory_bomb", "dx = \"10 m\"", "dx = \"0.01 m\"", "of memory, more than 80 % of this machine's"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
