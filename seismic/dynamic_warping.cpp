@@ -1,0 +1,79 @@
+#include "seismic/dynamic_warping.h"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <limits>
+
+#include "core/error.h"
+
+namespace fourd::seismic {
+
+std::vector<double> alignment_errors(const std::vector<float>& base, const std::vector<float>& monitor, int max_lag) {
+  const int n = static_cast<int>(base.size()), nl = 2 * max_lag + 1;
+  std::vector<double> e(static_cast<std::size_t>(n) * nl);
+  for (int i = 0; i < n; ++i)
+    for (int l = -max_lag; l <= max_lag; ++l) {
+      const int j = i + l;
+      const double m = j >= 0 && j < static_cast<int>(monitor.size()) ? monitor[j] : 0.0;
+      const double d = base[i] - m;
+      e[static_cast<std::size_t>(i) * nl + (l + max_lag)] = d * d;
+    }
+  return e;
+}
+
+std::vector<int> dynamic_warp(const std::vector<float>& base, const std::vector<float>& monitor, const WarpOptions& o) {
+  if (base.empty() || base.size() != monitor.size())
+    throw InputError(fmt::format("dynamic_warp: base has {} samples, monitor {}: they must match and be > 0",
+                                 base.size(), monitor.size()));
+  if (o.max_lag < 1) throw InputError(fmt::format("dynamic_warp: max_lag = {}: must be >= 1 sample", o.max_lag));
+  if (o.strain_step < 1) throw InputError(fmt::format("dynamic_warp: strain_step = {}: must be >= 1", o.strain_step));
+  const int n = static_cast<int>(base.size()), L = o.max_lag, nl = 2 * L + 1, b = o.strain_step;
+  const std::vector<double> e = alignment_errors(base, monitor, L);
+  auto at = [nl](int i, int li) { return static_cast<std::size_t>(i) * nl + li; };
+  // C: running sums of e along i per lag; d: accumulated errors; from: 0 stay, -1 / +1 the lag
+  // index the path came from (at i - b).
+  std::vector<double> C(e.size()), d(e.size());
+  std::vector<std::int8_t> from(e.size(), 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i)
+    for (int li = 0; li < nl; ++li) {
+      C[at(i, li)] = e[at(i, li)] + (i > 0 ? C[at(i - 1, li)] : 0.0);
+      if (i < b) {
+        d[at(i, li)] = C[at(i, li)];
+        continue;
+      }
+      double best = d[at(i - 1, li)] + e[at(i, li)];
+      std::int8_t f = 0;
+      const double run = C[at(i, li)] - C[at(i - b, li)];  // lag li held over samples i-b+1..i
+      for (int s : {-1, 1}) {
+        const int lj = li + s;
+        if (lj < 0 || lj >= nl) continue;
+        const double c = d[at(i - b, lj)] + run;
+        if (c < best) best = c, f = static_cast<std::int8_t>(s);
+      }
+      d[at(i, li)] = best;
+      from[at(i, li)] = f;
+    }
+  // Backtrack from the best end lag.
+  int li = 0;
+  double best = inf;
+  for (int k = 0; k < nl; ++k)
+    if (d[at(n - 1, k)] < best) best = d[at(n - 1, k)], li = k;
+  std::vector<int> u(n);
+  int i = n - 1;
+  while (i >= 0) {
+    const std::int8_t f = i < b ? 0 : from[at(i, li)];
+    if (f == 0) {
+      u[i] = li - L;
+      --i;
+    } else {
+      for (int k = 0; k < b && i - k >= 0; ++k) u[i - k] = li - L;
+      i -= b;
+      li += f;
+    }
+  }
+  return u;
+}
+
+}  // namespace fourd::seismic

@@ -1,0 +1,72 @@
+// Dynamic warping (seismic/dynamic_warping.h, Hale 2013) on traces whose exact whole-sample
+// shifts are known: the warp that aligns them exactly is the unique zero-error path.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "core/error.h"
+#include "seismic/dynamic_warping.h"
+
+using namespace fourd;
+using namespace fourd::seismic;
+
+namespace {
+
+std::vector<float> noise(int n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  std::vector<float> v(n);
+  for (float& x : v) x = g(gen);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("dynamic warping recovers a constant whole-sample delay", "[seismic]") {
+  const int n = 300, shift = 3;
+  const std::vector<float> base = noise(n, 1);
+  std::vector<float> monitor = noise(n, 2);  // the first samples are whatever arrives before
+  for (int i = 0; i + shift < n; ++i) monitor[i + shift] = base[i];
+  const std::vector<int> u = dynamic_warp(base, monitor, WarpOptions{8, 1});
+  for (int i = 0; i + shift < n; ++i) CHECK(u[i] == shift);
+}
+
+TEST_CASE("dynamic warping follows a shift growing with time within the strain limit", "[seismic]") {
+  // u grows by one sample every 25 samples (strain 0.04 <= 1 / b for b = 4), from -2 to 9.
+  const int n = 300, b = 4;
+  std::vector<int> truth(n);
+  for (int i = 0; i < n; ++i) truth[i] = -2 + i / 25;
+  const std::vector<float> base = noise(n, 3);
+  std::vector<float> monitor = noise(n, 4);  // samples the warp skips keep their noise
+  for (int i = 0; i < n; ++i)
+    if (i + truth[i] >= 0 && i + truth[i] < n) monitor[i + truth[i]] = base[i];
+  const std::vector<int> u = dynamic_warp(base, monitor, WarpOptions{12, b});
+  int wrong = 0;
+  for (int i = 2; i < n - 12; ++i) wrong += u[i] != truth[i];
+  CHECK(wrong == 0);
+}
+
+TEST_CASE("dynamic-warping shifts never change faster than the strain limit, even on noise", "[seismic]") {
+  const int n = 400;
+  for (int b : {1, 3, 7}) {
+    const std::vector<int> u = dynamic_warp(noise(n, 5), noise(n, 6), WarpOptions{10, b});
+    int last_change = -1000;
+    for (int i = 1; i < n; ++i) {
+      REQUIRE(std::abs(u[i] - u[i - 1]) <= 1);
+      if (u[i] != u[i - 1]) {
+        CHECK(i - last_change >= b);
+        last_change = i;
+      }
+      CHECK(std::abs(u[i]) <= 10);
+    }
+  }
+}
+
+TEST_CASE("dynamic warping refuses traces of different length and bad limits", "[seismic]") {
+  using Catch::Contains;
+  REQUIRE_THROWS_WITH(dynamic_warp(noise(10, 1), noise(11, 1), WarpOptions{}), Contains("base has 10 samples, monitor 11"));
+  REQUIRE_THROWS_WITH(dynamic_warp(noise(10, 1), noise(10, 1), WarpOptions{0, 1}), Contains("max_lag = 0"));
+  REQUIRE_THROWS_WITH(dynamic_warp(noise(10, 1), noise(10, 1), WarpOptions{3, 0}), Contains("strain_step = 0"));
+}
