@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -22,14 +24,20 @@ std::vector<double> alignment_errors(const std::vector<float>& base, const std::
   return e;
 }
 
-std::vector<int> dynamic_warp(const std::vector<float>& base, const std::vector<float>& monitor, const WarpOptions& o) {
+namespace {
+
+void check(const std::vector<float>& base, const std::vector<float>& monitor, const WarpOptions& o) {
   if (base.empty() || base.size() != monitor.size())
     throw InputError(fmt::format("dynamic_warp: base has {} samples, monitor {}: they must match and be > 0",
                                  base.size(), monitor.size()));
   if (o.max_lag < 1) throw InputError(fmt::format("dynamic_warp: max_lag = {}: must be >= 1 sample", o.max_lag));
   if (o.strain_step < 1) throw InputError(fmt::format("dynamic_warp: strain_step = {}: must be >= 1", o.strain_step));
-  const int n = static_cast<int>(base.size()), L = o.max_lag, nl = 2 * L + 1, b = o.strain_step;
-  const std::vector<double> e = alignment_errors(base, monitor, L);
+  if (o.smoothing < 0) throw InputError(fmt::format("dynamic_warp: smoothing = {}: must be >= 0", o.smoothing));
+}
+
+// The strain-limited accumulation and backtracking on errors e (n x (2 L + 1)).
+std::vector<int> warp_errors(const std::vector<double>& e, int n, int L, int b) {
+  const int nl = 2 * L + 1;
   auto at = [nl](int i, int li) { return static_cast<std::size_t>(i) * nl + li; };
   // C: running sums of e along i per lag; d: accumulated errors; from: 0 stay, -1 / +1 the lag
   // index the path came from (at i - b).
@@ -74,6 +82,53 @@ std::vector<int> dynamic_warp(const std::vector<float>& base, const std::vector<
     }
   }
   return u;
+}
+
+// e smoothed along i with a triangle window of half-width w (weights w + 1 - |k|, normalised
+// by the weights inside the trace).
+std::vector<double> smooth_errors(const std::vector<double>& e, int n, int nl, int w) {
+  if (w == 0) return e;
+  std::vector<double> out(e.size(), 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int li = 0; li < nl; ++li) {
+      double sum = 0, wsum = 0;
+      for (int k = -w; k <= w; ++k) {
+        const int j = i + k;
+        if (j < 0 || j >= n) continue;
+        const double wt = w + 1 - std::abs(k);
+        sum += wt * e[static_cast<std::size_t>(j) * nl + li];
+        wsum += wt;
+      }
+      out[static_cast<std::size_t>(i) * nl + li] = sum / wsum;
+    }
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> dynamic_warp(const std::vector<float>& base, const std::vector<float>& monitor, const WarpOptions& o) {
+  check(base, monitor, o);
+  const int n = static_cast<int>(base.size());
+  return warp_errors(alignment_errors(base, monitor, o.max_lag), n, o.max_lag, o.strain_step);
+}
+
+std::vector<double> dynamic_warp_shifts(const std::vector<float>& base, const std::vector<float>& monitor,
+                                        const WarpOptions& o) {
+  check(base, monitor, o);
+  const int n = static_cast<int>(base.size()), L = o.max_lag, nl = 2 * L + 1;
+  const std::vector<double> e = smooth_errors(alignment_errors(base, monitor, L), n, nl, o.smoothing);
+  const std::vector<int> u = warp_errors(e, n, L, o.strain_step);
+  std::vector<double> out(n);
+  for (int i = 0; i < n; ++i) {
+    const int li = u[i] + L;
+    out[i] = u[i];
+    if (li == 0 || li == nl - 1) continue;
+    const double em = e[static_cast<std::size_t>(i) * nl + li - 1], e0 = e[static_cast<std::size_t>(i) * nl + li],
+                 ep = e[static_cast<std::size_t>(i) * nl + li + 1];
+    const double curvature = em - 2 * e0 + ep;
+    if (curvature > 0) out[i] += std::clamp(0.5 * (em - ep) / curvature, -0.5, 0.5);
+  }
+  return out;
 }
 
 }  // namespace fourd::seismic

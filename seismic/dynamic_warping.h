@@ -24,6 +24,9 @@ namespace fourd::seismic {
 struct WarpOptions {
   int max_lag = 10;     // samples, >= 1
   int strain_step = 1;  // b >= 1: |du/di| <= 1/b
+  // dynamic_warp_shifts only: half-width (samples) of the triangle window that smooths the
+  // alignment errors along time before warping and refining, >= 0 (0: none).
+  int smoothing = 0;
 };
 
 // Alignment errors e[i * n_lags + (l + max_lag)] for i < n, |l| <= max_lag.
@@ -33,5 +36,16 @@ std::vector<double> alignment_errors(const std::vector<float>& base, const std::
 // zero length, max_lag < 1 or strain_step < 1.
 std::vector<int> dynamic_warp(const std::vector<float>& base, const std::vector<float>& monitor,
                               const WarpOptions& options);
+
+// Sub-sample shifts (samples): the alignment errors smoothed along time with a triangle window
+// of half-width options.smoothing (Hale's smoothing of errors, which also averages out noise),
+// warped as above, then at each sample the parabola through the smoothed errors at the path's
+// lag and its two neighbours gives the fractional part (clamped to +/- 0.5; at the lag range's
+// ends the whole-sample lag is kept). The vertex is exact for errors quadratic in the lag; for
+// 1 - cos(2 pi (l - u) / T) it is off by 0.003 (T = 12.5 samples) to 0.02 samples (T = 5) at
+// a 0.4-sample offset. Measured on a 20 Hz Ricker reflectivity trace at 4 ms with a 2.4-sample
+// delay (smoothing 10): worst 0.042, mean -0.006 samples (tests/seismic/test_dynamic_warping).
+std::vector<double> dynamic_warp_shifts(const std::vector<float>& base, const std::vector<float>& monitor,
+                                        const WarpOptions& options);
 
 }  // namespace fourd::seismic

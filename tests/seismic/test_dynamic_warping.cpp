@@ -2,12 +2,15 @@
 // shifts are known: the warp that aligns them exactly is the unique zero-error path.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 #include <vector>
 
 #include "core/error.h"
 #include "seismic/dynamic_warping.h"
+#include "seismic/wavelet.h"
 
 using namespace fourd;
 using namespace fourd::seismic;
@@ -69,4 +72,49 @@ TEST_CASE("dynamic warping refuses traces of different length and bad limits", "
   REQUIRE_THROWS_WITH(dynamic_warp(noise(10, 1), noise(11, 1), WarpOptions{}), Contains("base has 10 samples, monitor 11"));
   REQUIRE_THROWS_WITH(dynamic_warp(noise(10, 1), noise(10, 1), WarpOptions{0, 1}), Contains("max_lag = 0"));
   REQUIRE_THROWS_WITH(dynamic_warp(noise(10, 1), noise(10, 1), WarpOptions{3, 0}), Contains("strain_step = 0"));
+}
+
+namespace {
+
+// A 20 Hz Ricker reflectivity trace sampled at 4 ms (period 12.5 samples): events every 3
+// samples with random amplitudes, evaluated analytically at t - delay.
+std::vector<float> ricker_trace(int n, double delay_samples, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> amp(-1.0, 1.0);
+  const double dt = 0.004;
+  std::vector<double> r;
+  for (int k = 0; k < n / 3; ++k) r.push_back(amp(gen));
+  std::vector<float> v(n, 0.0f);
+  for (int i = 0; i < n; ++i) {
+    double s = 0;
+    for (std::size_t k = 0; k < r.size(); ++k) s += r[k] * ricker((i - delay_samples - 3.0 * k) * dt, 20.0);
+    v[i] = static_cast<float>(s);
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("smoothed dynamic warping refines a fractional delay well below the whole-sample error", "[seismic]") {
+  // The whole-sample warp is off by 0.4 samples everywhere. The parabola through the smoothed
+  // errors is exact only for errors quadratic in the lag; for 1 - cos(2 pi (l - u) / T) its
+  // vertex is off by 0.003 (T = 12.5) to 0.02 samples (T = 5, the Ricker's upper band edge),
+  // and the finite window makes the errors slightly asymmetric (measured worst 0.042, mean
+  // below 0.01). Required: at least 5 times better than whole samples at every interior
+  // sample (< 0.08), and unbiased on average to 0.02.
+  const int n = 400;
+  const std::vector<float> base = ricker_trace(n, 0.0, 7), monitor = ricker_trace(n, 2.4, 7);
+  WarpOptions o{6, 4, 10};
+  const std::vector<double> u = dynamic_warp_shifts(base, monitor, o);
+  double worst = 0, mean = 0;
+  for (int i = 30; i < n - 30; ++i) {
+    worst = std::max(worst, std::abs(u[i] - 2.4));
+    mean += (u[i] - 2.4) / (n - 60);
+  }
+  CAPTURE(worst, mean);
+  CHECK(worst < 0.08);
+  CHECK(std::abs(mean) < 0.02);
+  // Whole-sample warping alone cannot do better than the nearest sample.
+  const std::vector<int> w = dynamic_warp(base, monitor, o);
+  CHECK(std::abs(w[n / 2] - 2.4) >= 0.4 - 1e-12);
 }
