@@ -66,8 +66,8 @@ std::vector<int> warp_errors(const std::vector<double>& e, int n, int L, int b) 
   // Backtrack from the best end lag.
   int li = 0;
   double best = inf;
-  for (int k = 0; k < nl; ++k)
-    if (d[at(n - 1, k)] < best) best = d[at(n - 1, k)], li = k;
+  for (int k = 0; k < nl; ++k)  // ties (silent trace ends): the lag nearest zero
+    if (d[at(n - 1, k)] < best || (d[at(n - 1, k)] == best && std::abs(k - L) < std::abs(li - L))) best = d[at(n - 1, k)], li = k;
   std::vector<int> u(n);
   int i = n - 1;
   while (i >= 0) {
@@ -127,6 +127,44 @@ std::vector<double> dynamic_warp_shifts(const std::vector<float>& base, const st
                  ep = e[static_cast<std::size_t>(i) * nl + li + 1];
     const double curvature = em - 2 * e0 + ep;
     if (curvature > 0) out[i] += std::clamp(0.5 * (em - ep) / curvature, -0.5, 0.5);
+  }
+  return out;
+}
+
+Field timeshift_dw(const Section& base, const Section& monitor, const DwSectionOptions& o) {
+  const Grid2D& g = base.grid;
+  if (g.nx != monitor.grid.nx || g.nz != monitor.grid.nz || std::abs(g.dz - monitor.grid.dz) > 1e-9 * g.dz)
+    throw InputError(fmt::format("timeshift_dw: base has {} traces of {} samples at {:g} s, monitor {} of {} at {:g} s: "
+                                 "they must match", g.nx, g.nz, g.dz, monitor.grid.nx, monitor.grid.nz, monitor.grid.dz));
+  if (!(g.dz > 0)) throw InputError(fmt::format("timeshift_dw: sample interval {:g} s must be > 0", g.dz));
+  if (!(o.max_shift >= g.dz && o.max_shift < 0.5 * g.nz * g.dz))
+    throw InputError(fmt::format("timeshift_dw: max_shift = {:g} s (--max-shift) must be in [{:g}, {:g}) s: one sample to "
+                                 "half the trace", o.max_shift, g.dz, 0.5 * g.nz * g.dz));
+  if (!(o.max_strain > 0 && o.max_strain <= 1))
+    throw InputError(fmt::format("timeshift_dw: max_strain = {:g} must be in (0, 1]", o.max_strain));
+  if (!(o.smoothing >= 0 && o.smoothing <= g.nz * g.dz))
+    throw InputError(fmt::format("timeshift_dw: smoothing = {:g} s must be in [0, {:g}] s (the trace length)", o.smoothing,
+                                 g.nz * g.dz));
+  for (const Section* s : {&base, &monitor})
+    for (std::size_t i = 0; i < s->data.size(); ++i)
+      if (!std::isfinite(s->data[i]))
+        throw InputError(fmt::format("timeshift_dw: the {} section has a non-finite sample ({}) in trace {} at t = {} s",
+                                     s == &base ? "base" : "monitor", s->data[i], i % g.nx + 1,
+                                     g.z0 + static_cast<double>(i / g.nx) * g.dz));
+  WarpOptions w;
+  w.max_lag = static_cast<int>(std::lround(o.max_shift / g.dz));
+  w.strain_step = static_cast<int>(std::ceil(1.0 / o.max_strain - 1e-9));
+  w.smoothing = static_cast<int>(std::lround(o.smoothing / g.dz));
+  Field out(g, "s", 0.0);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int j = 0; j < g.nx; ++j) {
+    std::vector<float> b(g.nz), m(g.nz);
+    for (int s = 0; s < g.nz; ++s) {
+      b[s] = base(s, j);
+      m[s] = monitor(s, j);
+    }
+    const std::vector<double> u = dynamic_warp_shifts(b, m, w);
+    for (int s = 0; s < g.nz; ++s) out(s, j) = u[s] * g.dz;
   }
   return out;
 }

@@ -12,12 +12,14 @@
 //                              d[i-b][l-1] + sum_{k=1}^{b-1} e[i-k][l],
 //                              d[i-b][l+1] + sum_{k=1}^{b-1} e[i-k][l] ),
 //     with d[i][l] = sum_{k<=i} e[k][l] for i < b (no lag change yet possible);
-//   backtracking from the smallest d[n-1][l], choosing at each step the predecessor that gave
+//   backtracking from the smallest d[n-1][l] (ties: the lag nearest zero), choosing at each step the predecessor that gave
 //   the minimum (ties: the unchanged lag), so the shifts cannot jump a cycle: they change by
 //   at most one sample per b samples.
 // Samples of the monitor outside the trace count as zero (the error there is base[i]^2).
 // Cost O(n (2 max_lag + 1)) time and memory per trace.
 #include <vector>
+
+#include "core/grid.h"
 
 namespace fourd::seismic {
 
@@ -47,5 +49,15 @@ std::vector<int> dynamic_warp(const std::vector<float>& base, const std::vector<
 // delay (smoothing 10): worst 0.042, mean -0.006 samples (tests/seismic/test_dynamic_warping).
 std::vector<double> dynamic_warp_shifts(const std::vector<float>& base, const std::vector<float>& monitor,
                                         const WarpOptions& options);
+
+// A section pair: dynamic_warp_shifts trace by trace (OpenMP over traces), in seconds.
+struct DwSectionOptions {
+  double max_shift = 0.02;   // s, |dt| <= max_shift, at least one sample
+  double max_strain = 0.25;  // |d(dt)/dt| <= max_strain, in (0, 1]: strain_step = ceil(1 / max_strain)
+  double smoothing = 0.05;   // s, half-width of the error-smoothing window, >= 0
+};
+// base, monitor: time sections of the same geometry (as timeshift_xcorr checks). Returns dt (s)
+// on the base grid, units "s". Throws InputError naming a bad option with its range.
+Field timeshift_dw(const Section& base, const Section& monitor, const DwSectionOptions& options);
 
 }  // namespace fourd::seismic

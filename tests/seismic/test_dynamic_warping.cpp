@@ -118,3 +118,25 @@ TEST_CASE("smoothed dynamic warping refines a fractional delay well below the wh
   const std::vector<int> w = dynamic_warp(base, monitor, o);
   CHECK(std::abs(w[n / 2] - 2.4) >= 0.4 - 1e-12);
 }
+
+TEST_CASE("timeshift_dw measures a section's delay in seconds and refuses bad options", "[seismic]") {
+  const int n = 300, nx = 3;
+  Grid2D g;
+  g.vertical = VerticalAxis::time;
+  g.nx = nx;
+  g.nz = n;
+  g.dx = 25;
+  g.dz = 0.004;
+  Section base(g, "1"), monitor(g, "1");
+  const std::vector<float> b = ricker_trace(n, 0.0, 11), m = ricker_trace(n, 2.4, 11);
+  for (int s = 0; s < n; ++s)
+    for (int j = 0; j < nx; ++j) base(s, j) = b[s], monitor(s, j) = m[s];
+  const Field dt = timeshift_dw(base, monitor, DwSectionOptions{0.02, 0.25, 0.04});
+  CHECK(dt.units == "s");
+  for (int j = 0; j < nx; ++j) CHECK(dt(n / 2, j) == Approx(2.4 * 0.004).margin(0.08 * 0.004));
+  using Catch::Contains;
+  REQUIRE_THROWS_WITH(timeshift_dw(base, monitor, DwSectionOptions{0.001, 0.25, 0.04}), Contains("max_shift = 0.001 s"));
+  REQUIRE_THROWS_WITH(timeshift_dw(base, monitor, DwSectionOptions{0.02, 0.0, 0.04}), Contains("max_strain = 0"));
+  monitor(5, 1) = NAN;
+  REQUIRE_THROWS_WITH(timeshift_dw(base, monitor, DwSectionOptions{}), Contains("monitor section has a non-finite sample"));
+}
