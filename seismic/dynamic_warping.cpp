@@ -115,8 +115,14 @@ std::vector<int> dynamic_warp(const std::vector<float>& base, const std::vector<
 std::vector<double> dynamic_warp_shifts(const std::vector<float>& base, const std::vector<float>& monitor,
                                         const WarpOptions& o) {
   check(base, monitor, o);
-  const int n = static_cast<int>(base.size()), L = o.max_lag, nl = 2 * L + 1;
-  const std::vector<double> e = smooth_errors(alignment_errors(base, monitor, L), n, nl, o.smoothing);
+  return dynamic_warp_shifts_from_errors(alignment_errors(base, monitor, o.max_lag), static_cast<int>(base.size()), o);
+}
+
+std::vector<double> dynamic_warp_shifts_from_errors(std::vector<double> errors, int n, const WarpOptions& o) {
+  const int L = o.max_lag, nl = 2 * L + 1;
+  if (n < 1 || errors.size() != static_cast<std::size_t>(n) * nl)
+    throw InputError(fmt::format("dynamic_warp: {} alignment errors for {} samples and {} lags", errors.size(), n, nl));
+  const std::vector<double> e = smooth_errors(errors, n, nl, o.smoothing);
   const std::vector<int> u = warp_errors(e, n, L, o.strain_step);
   std::vector<double> out(n);
   for (int i = 0; i < n; ++i) {
@@ -142,6 +148,8 @@ Field timeshift_dw(const Section& base, const Section& monitor, const DwSectionO
                                  "half the trace", o.max_shift, g.dz, 0.5 * g.nz * g.dz));
   if (!(o.max_strain > 0 && o.max_strain <= 1))
     throw InputError(fmt::format("timeshift_dw: max_strain = {:g} must be in (0, 1]", o.max_strain));
+  if (o.lateral_smoothing < 0 || o.lateral_smoothing > g.nx)
+    throw InputError(fmt::format("timeshift_dw: lateral_smoothing = {} traces must be in [0, {}]", o.lateral_smoothing, g.nx));
   if (!(o.smoothing >= 0 && o.smoothing <= g.nz * g.dz))
     throw InputError(fmt::format("timeshift_dw: smoothing = {:g} s must be in [0, {:g}] s (the trace length)", o.smoothing,
                                  g.nz * g.dz));
@@ -158,12 +166,24 @@ Field timeshift_dw(const Section& base, const Section& monitor, const DwSectionO
   Field out(g, "s", 0.0);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int j = 0; j < g.nx; ++j) {
+    // Errors of trace j, averaged with its neighbours' (triangle weights, normalised inside
+    // the section), recomputed per trace: O(nz lags) memory, not O(nx nz lags).
+    const int nl = 2 * w.max_lag + 1, ws = o.lateral_smoothing;
+    std::vector<double> e(static_cast<std::size_t>(g.nz) * nl, 0.0);
     std::vector<float> b(g.nz), m(g.nz);
-    for (int s = 0; s < g.nz; ++s) {
-      b[s] = base(s, j);
-      m[s] = monitor(s, j);
+    double wsum = 0;
+    for (int k = std::max(0, j - ws); k <= std::min(g.nx - 1, j + ws); ++k) {
+      for (int s = 0; s < g.nz; ++s) {
+        b[s] = base(s, k);
+        m[s] = monitor(s, k);
+      }
+      const double wt = ws + 1 - std::abs(k - j);
+      const std::vector<double> ek = alignment_errors(b, m, w.max_lag);
+      for (std::size_t q = 0; q < e.size(); ++q) e[q] += wt * ek[q];
+      wsum += wt;
     }
-    const std::vector<double> u = dynamic_warp_shifts(b, m, w);
+    for (double& v : e) v /= wsum;
+    const std::vector<double> u = dynamic_warp_shifts_from_errors(std::move(e), g.nz, w);
     for (int s = 0; s < g.nz; ++s) out(s, j) = u[s] * g.dz;
   }
   return out;

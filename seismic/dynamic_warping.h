@@ -49,12 +49,18 @@ std::vector<int> dynamic_warp(const std::vector<float>& base, const std::vector<
 // delay (smoothing 10): worst 0.042, mean -0.006 samples (tests/seismic/test_dynamic_warping).
 std::vector<double> dynamic_warp_shifts(const std::vector<float>& base, const std::vector<float>& monitor,
                                         const WarpOptions& options);
+// The same from given alignment errors (n x (2 max_lag + 1), as alignment_errors lays them out).
+std::vector<double> dynamic_warp_shifts_from_errors(std::vector<double> errors, int n, const WarpOptions& options);
 
 // A section pair: dynamic_warp_shifts trace by trace (OpenMP over traces), in seconds.
 struct DwSectionOptions {
   double max_shift = 0.02;   // s, |dt| <= max_shift, at least one sample
   double max_strain = 0.25;  // |d(dt)/dt| <= max_strain, in (0, 1]: strain_step = ceil(1 / max_strain)
   double smoothing = 0.05;   // s, half-width of the error-smoothing window, >= 0
+  // Half-width in traces of a triangle window that averages the alignment errors of
+  // neighbouring trace pairs before each trace is warped (Hale 2013's smoothing across
+  // traces), >= 0: noise in the errors averages out, the shifts stay laterally coherent.
+  int lateral_smoothing = 0;
 };
 // base, monitor: time sections of the same geometry (as timeshift_xcorr checks). Returns dt (s)
 // on the base grid, units "s". Throws InputError naming a bad option with its range.

@@ -140,3 +140,39 @@ TEST_CASE("timeshift_dw measures a section's delay in seconds and refuses bad op
   monitor(5, 1) = NAN;
   REQUIRE_THROWS_WITH(timeshift_dw(base, monitor, DwSectionOptions{}), Contains("monitor section has a non-finite sample"));
 }
+
+TEST_CASE("averaging the alignment errors across traces steadies noisy shifts", "[seismic]") {
+  // Nine traces with the same 2.4-sample delay and independent noise (RMS 0.7 of the signal's)
+  // on base and monitor. Averaging nine independent error fields lowers the noise in the
+  // errors roughly threefold, so the shift error must fall clearly: required below 0.6 of the
+  // single-trace RMS error.
+  const int n = 400, nx = 9;
+  Grid2D g;
+  g.vertical = VerticalAxis::time;
+  g.nx = nx;
+  g.nz = n;
+  g.dx = 25;
+  g.dz = 0.004;
+  Section base(g, "1"), monitor(g, "1");
+  const std::vector<float> b = ricker_trace(n, 0.0, 21), m = ricker_trace(n, 2.4, 21);
+  double rms = 0;
+  for (float v : b) rms += v * v / n;
+  rms = std::sqrt(rms);
+  std::mt19937 gen(5);
+  std::normal_distribution<double> noise(0.0, 0.7 * rms);
+  for (int s = 0; s < n; ++s)
+    for (int j = 0; j < nx; ++j) {
+      base(s, j) = static_cast<float>(b[s] + noise(gen));
+      monitor(s, j) = static_cast<float>(m[s] + noise(gen));
+    }
+  auto centre_rms = [&](int lateral) {
+    DwSectionOptions o{0.02, 0.25, 0.04, lateral};
+    const Field dt = timeshift_dw(base, monitor, o);
+    double e2 = 0;
+    for (int s = 30; s < n - 30; ++s) e2 += std::pow(dt(s, nx / 2) / 0.004 - 2.4, 2) / (n - 60);
+    return std::sqrt(e2);
+  };
+  const double single = centre_rms(0), averaged = centre_rms(4);
+  CAPTURE(single, averaged);
+  CHECK(averaged < 0.6 * single);
+}
