@@ -137,6 +137,37 @@ std::vector<double> dynamic_warp_shifts_from_errors(std::vector<double> errors, 
   return out;
 }
 
+Field time_strain(const Field& dt, double smoothing) {
+  const Grid2D& g = dt.grid;
+  if (g.vertical != VerticalAxis::time) throw InputError("time_strain: the time shifts must be on a time axis");
+  if (!(smoothing >= 0)) throw InputError(fmt::format("time_strain: smoothing = {:g} s must be >= 0", smoothing));
+  const int w = static_cast<int>(std::lround(smoothing / g.dz)), n = g.nz;
+  Field out(g, "1", 0.0);
+  std::vector<double> s(n);
+  for (int j = 0; j < g.nx; ++j) {
+    for (int i = 0; i < n; ++i) {
+      // A symmetric window shrunk near the ends keeps a linear dt linear.
+      const int h = std::min({w, i, n - 1 - i});
+      double sum = 0, wsum = 0;
+      for (int k = -h; k <= h; ++k) {
+        const double wt = h + 1 - std::abs(k);
+        sum += wt * dt(i + k, j);
+        wsum += wt;
+      }
+      s[i] = sum / wsum;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (n == 1) {
+        out(i, j) = 0;
+        continue;
+      }
+      const int a = std::max(0, i - 1), b = std::min(n - 1, i + 1);
+      out(i, j) = (s[b] - s[a]) / ((b - a) * g.dz);
+    }
+  }
+  return out;
+}
+
 Field timeshift_dw(const Section& base, const Section& monitor, const DwSectionOptions& o) {
   const Grid2D& g = base.grid;
   if (g.nx != monitor.grid.nx || g.nz != monitor.grid.nz || std::abs(g.dz - monitor.grid.dz) > 1e-9 * g.dz)

@@ -66,4 +66,11 @@ struct DwSectionOptions {
 // on the base grid, units "s". Throws InputError naming a bad option with its range.
 Field timeshift_dw(const Section& base, const Section& monitor, const DwSectionOptions& options);
 
+// Time strain d(dt)/dt (dimensionless, positive where the monitor is stretched, i.e. slower),
+// regularised: dt smoothed along time by a triangle window of half-width `smoothing` (s,
+// normalised inside the trace, so a linear dt stays linear), then differenced centrally
+// (one-sided at the trace ends). NaN samples of dt give NaN strain where the window meets
+// them. Throws InputError for a depth section or smoothing < 0.
+Field time_strain(const Field& dt, double smoothing);
+
 }  // namespace fourd::seismic

@@ -176,3 +176,37 @@ TEST_CASE("averaging the alignment errors across traces steadies noisy shifts", 
   CAPTURE(single, averaged);
   CHECK(averaged < 0.6 * single);
 }
+
+TEST_CASE("time strain of a shift growing linearly with time is its slope, smoothed or not", "[seismic]") {
+  Grid2D g;
+  g.vertical = VerticalAxis::time;
+  g.nx = 2;
+  g.nz = 100;
+  g.dx = 25;
+  g.dz = 0.004;
+  Field dt(g, "s");
+  for (int i = 0; i < g.nz; ++i)
+    for (int j = 0; j < g.nx; ++j) dt(i, j) = 0.002 + 0.01 * (i * g.dz) * (j + 1);  // strain 1 % and 2 %
+  for (double smoothing : {0.0, 0.02, 0.1}) {
+    const Field e = time_strain(dt, smoothing);
+    CHECK(e.units == "1");
+    for (int i = 0; i < g.nz; ++i) {
+      CHECK(e(i, 0) == Approx(0.01).epsilon(1e-9));
+      CHECK(e(i, 1) == Approx(0.02).epsilon(1e-9));
+    }
+  }
+  // Smoothing regularises: a shift with sample-to-sample jitter of 0.1 ms has a strain whose
+  // scatter falls with the window (triangle of half-width w: variance of the difference of
+  // two smoothed values falls as about 1 / w^3).
+  Field noisy = dt;
+  std::mt19937 gen(3);
+  std::normal_distribution<double> jitter(0.0, 1e-4);
+  for (double& v : noisy.data) v += jitter(gen);
+  auto scatter = [&](double smoothing) {
+    const Field e = time_strain(noisy, smoothing);
+    double s2 = 0;
+    for (int i = 20; i < 80; ++i) s2 += std::pow(e(i, 0) - 0.01, 2) / 60;
+    return std::sqrt(s2);
+  };
+  CHECK(scatter(0.04) < 0.1 * scatter(0.0));
+}
