@@ -105,8 +105,8 @@ int run_cases(const std::vector<validation::Case>& cases, const std::string& out
     }
     for (const auto& n : r.notes) fmt::print(out, "  note: {}\n", n);
     nlohmann::json jp = nlohmann::json::array();
+    if (!r.plots.empty()) fs::create_directories(out_dir);
     for (const auto& p : r.plots) {
-      fs::create_directories(out_dir);
       std::string stem = c.name + "_" + p.name;
       std::replace(stem.begin(), stem.end(), '.', '_');
       const fs::path png = fs::path(out_dir) / (stem + ".png");

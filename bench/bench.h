@@ -1,9 +1,20 @@
 #pragma once
 // Benchmarks of fourd_bench. Each prints its tables to stdout and writes CSV (and PNG) files
 // into the output directory.
+#include <chrono>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fourd::bench {
+
+// Shared by the benchmarks (bench_common.cpp):
+double seconds_since(std::chrono::steady_clock::time_point t0);
+// STREAM-like triad a[i] = b[i] + s c[i] over 3 x 64 MiB of doubles, best of 5, counted as
+// 24 B per element (2 reads, 1 write; write-allocate not counted, as STREAM does). Bytes/s.
+double triad_bandwidth();
+// header and rows to path (via path.tmp, renamed), parent folders created; prints "wrote PATH".
+void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::string>& rows);
 
 // 2D acoustic FD solver on a few grid sizes (bench_acoustic.cpp). Returns 0 on success.
 int run_acoustic(const std::string& csv_path);

@@ -7,8 +7,7 @@
 //   pressure pass: read p, vx, vz, ck (16 B), write p (4 B)                = 20 B
 //   total 48 B per cell and step (the CPML strips add a few % on these grids).
 // Written arrays are also read, so write-allocate adds no traffic. The bandwidth is measured
-// with a STREAM-like triad a[i] = b[i] + s c[i] over 3 x 64 MiB (best of 5), counted as
-// 12 B per element (2 reads, 1 write; write-allocate not counted, as STREAM does).
+// with bench.h's STREAM-like triad (3 x 64 MiB of doubles, best of 5).
 // Cells are the computational cells (model plus absorbing layers). The model is a vertical
 // velocity gradient (750 + 0.5 z m/s) with a point source, receivers every 5th cell on top.
 #include <fmt/format.h>
@@ -32,29 +31,6 @@ namespace fourd::bench {
 namespace {
 
 constexpr double bytes_per_cell_update = 48.0;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Triad bandwidth in bytes/s.
-double triad_bandwidth() {
-  const std::size_t n = (64u << 20) / sizeof(float);
-  std::vector<float> a(n), b(n, 1.0f), c(n, 2.0f);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) a[i] = 0.0f;  // first touch by the threads that use it
-  double best = 1e30;
-  for (int rep = 0; rep < 5; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const float s = 0.5f + rep;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + s * c[i];
-    best = std::min(best, seconds_since(t0));
-  }
-  volatile float sink = a[n / 2];
-  (void)sink;
-  return 12.0 * n / best;
-}
 
 struct Case {
   int nx, nz, steps;
@@ -126,23 +102,12 @@ int run_acoustic(const std::string& csv_path) {
              "thread (acoustic_kernel.h); a rate above the limit means part of the working set "
              "stays in cache)\n", seismic::kernel::min_cells_for_threads);
 
-  namespace fs = std::filesystem;
-  const fs::path path(csv_path);
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  const std::string tmp = csv_path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(fmt::format("{}: cannot write the benchmark CSV", tmp));
-    out << "nx,nz,cells,threads,steps,seconds,mcells_per_s,bandwidth_gb_s,"
-           "bytes_per_cell_update,limit_mcells_per_s\n";
-    for (const Result& r : results)
-      out << fmt::format("{},{},{},{},{},{:.6f},{:.1f},{:.2f},{},{:.1f}\n", r.grid.nx, r.grid.nz,
-                         r.cells, r.threads, r.grid.steps, r.seconds, r.mcells_per_s,
-                         bandwidth / 1e9, bytes_per_cell_update, limit);
-    if (!out) throw InputError(fmt::format("{}: writing the benchmark CSV failed", tmp));
-  }
-  fs::rename(tmp, path);
-  fmt::print("wrote {}\n", csv_path);
+  std::vector<std::string> rows;
+  for (const Result& r : results)
+    rows.push_back(fmt::format("{},{},{},{},{},{:.6f},{:.1f},{:.2f},{},{:.1f}", r.grid.nx, r.grid.nz, r.cells, r.threads,
+                               r.grid.steps, r.seconds, r.mcells_per_s, bandwidth / 1e9, bytes_per_cell_update, limit));
+  write_csv(csv_path,
+            "nx,nz,cells,threads,steps,seconds,mcells_per_s,bandwidth_gb_s,bytes_per_cell_update,limit_mcells_per_s", rows);
   return 0;
 }
 

@@ -51,29 +51,6 @@ using namespace fourd::geomech;
 constexpr double bytes_per_cluster_update = 308.0;
 constexpr double kWidth = 10000, kDepth = 4300;
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// STREAM-like triad a = b + s c over 3 x 64 MiB of doubles, best of 5, 24 B per element.
-double triad_bandwidth() {
-  const std::size_t n = (64u << 20) / sizeof(double);
-  std::vector<double> a(n), b(n, 1.0), c(n, 2.0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) a[i] = 0.0;
-  double best = 1e30;
-  for (int rep = 0; rep < 5; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double s = 0.5 + rep;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + s * c[i];
-    best = std::min(best, seconds_since(t0));
-  }
-  volatile double sink = a[n / 2];
-  (void)sink;
-  return 24.0 * n / best;
-}
-
 // The Table 2.1 depletion on a mesh: stiffness, box constraints, and the step's load.
 struct Setup {
   TriMesh mesh;
@@ -122,20 +99,6 @@ std::unique_ptr<Setup> structured_setup(int nx, int nz) {
   s->mesh = structured_mesh(0, 0, kWidth, kDepth, nx, nz);
   fill_problem(*s);
   return s;
-}
-
-void write_csv(const fs::path& path, const std::string& header, const std::vector<std::string>& rows) {
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(fmt::format("{}: cannot write the benchmark CSV", tmp.string()));
-    out << header << "\n";
-    for (const auto& r : rows) out << r << "\n";
-    if (!out) throw InputError(fmt::format("{}: writing the benchmark CSV failed", tmp.string()));
-  }
-  fs::rename(tmp, path);
-  fmt::print("wrote {}\n", path.string());
 }
 
 double max_abs(const std::vector<double>& a) {

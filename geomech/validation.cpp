@@ -79,9 +79,9 @@ double log_slope(const std::vector<double>& x, const std::vector<double>& y) {
 
 std::string sci(double v) { return fmt::format("{:.3e}", v); }
 
-// ---- Thesis §4.3 (Fig 4.8): a 2000 m x 200 m reservoir at 2500 m, E = 10 GPa, nu = 0.25,
-// depleted by 2 MPa, in a 12 km x 5 km section.
-GeomechInputs section_4_3() {
+}  // namespace
+
+GeomechInputs section_4_3_inputs() {
   GeomechInputs in;
   in.grid = grid_of(12000, 5000, 48, 20);
   in.geometry.width = 12000;
@@ -98,6 +98,8 @@ GeomechInputs section_4_3() {
   in.mesh.growth = 1.3;
   return in;
 }
+
+namespace {
 
 // ---- The thesis's Table 2.1 setting (the default scene): a 4000 m x 500 m reservoir, top at
 // 2000 m, E = 30 GPa, nu = 0.14, alpha = 1, depleted by 10 MPa, centred in a box
@@ -140,7 +142,7 @@ void prescribe_geertsma(GeomechInputs& in) {
 
 Result explicit_vs_fem() {
   Result res;
-  GeomechInputs in = section_4_3();
+  GeomechInputs in = section_4_3_inputs();
   in.solver = StaticSolver::fem;
   const GeomechState fem = run_engine("mdem", in);
   in.solver = StaticSolver::explicit_dem;
@@ -321,7 +323,7 @@ Result uniaxial() {
 // homogeneous case it is close to 1.
 Result layered() {
   Result res;
-  GeomechInputs in = section_4_3();
+  GeomechInputs in = section_4_3_inputs();
   in.solver = StaticSolver::fem;
   const GeomechState homogeneous = run_engine("mdem", in);
   in.materials[0].E = 2e9;

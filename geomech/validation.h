@@ -12,9 +12,15 @@
 #include <vector>
 
 #include "core/validation.h"
+#include "geomech/engine.h"
 
 namespace fourd::geomech {
 
 std::vector<validation::Case> validation_cases();
+
+// The thesis §4.3 setting (Fig 4.8) the cases use: a 2000 m x 200 m reservoir at 2500 m,
+// E = 10 GPa, nu = 0.25, depleted by 2 MPa, in a 12 km x 5 km section; 500 m / 50 m elements,
+// growth 1.3; a 49 x 20 reporting grid (the middle column at x = 6 km).
+GeomechInputs section_4_3_inputs();
 
 }  // namespace fourd::geomech

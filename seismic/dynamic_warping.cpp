@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "seismic/timeshift.h"
 
 namespace fourd::seismic {
 
@@ -169,11 +170,8 @@ Field time_strain(const Field& dt, double smoothing) {
 }
 
 Field timeshift_dw(const Section& base, const Section& monitor, const DwSectionOptions& o) {
+  check_section_pair(base, monitor, "timeshift_dw");
   const Grid2D& g = base.grid;
-  if (g.nx != monitor.grid.nx || g.nz != monitor.grid.nz || std::abs(g.dz - monitor.grid.dz) > 1e-9 * g.dz)
-    throw InputError(fmt::format("timeshift_dw: base has {} traces of {} samples at {:g} s, monitor {} of {} at {:g} s: "
-                                 "they must match", g.nx, g.nz, g.dz, monitor.grid.nx, monitor.grid.nz, monitor.grid.dz));
-  if (!(g.dz > 0)) throw InputError(fmt::format("timeshift_dw: sample interval {:g} s must be > 0", g.dz));
   if (!(o.max_shift >= g.dz && o.max_shift < 0.5 * g.nz * g.dz))
     throw InputError(fmt::format("timeshift_dw: max_shift = {:g} s (--max-shift) must be in [{:g}, {:g}) s: one sample to "
                                  "half the trace", o.max_shift, g.dz, 0.5 * g.nz * g.dz));
@@ -184,12 +182,6 @@ Field timeshift_dw(const Section& base, const Section& monitor, const DwSectionO
   if (!(o.smoothing >= 0 && o.smoothing <= g.nz * g.dz))
     throw InputError(fmt::format("timeshift_dw: smoothing = {:g} s must be in [0, {:g}] s (the trace length)", o.smoothing,
                                  g.nz * g.dz));
-  for (const Section* s : {&base, &monitor})
-    for (std::size_t i = 0; i < s->data.size(); ++i)
-      if (!std::isfinite(s->data[i]))
-        throw InputError(fmt::format("timeshift_dw: the {} section has a non-finite sample ({}) in trace {} at t = {} s",
-                                     s == &base ? "base" : "monitor", s->data[i], i % g.nx + 1,
-                                     g.z0 + static_cast<double>(i / g.nx) * g.dz));
   WarpOptions w;
   w.max_lag = static_cast<int>(std::lround(o.max_shift / g.dz));
   w.strain_step = static_cast<int>(std::ceil(1.0 / o.max_strain - 1e-9));

@@ -165,32 +165,37 @@ void fill_unreliable(double* v, int n) {
 
 }  // namespace
 
-Field timeshift_xcorr(const Section& base, const Section& monitor, const TimeshiftOptions& o) {
+void check_section_pair(const Section& base, const Section& monitor, const std::string& who) {
   const Grid2D& g = base.grid;
   if (g.nx != monitor.grid.nx || g.nz != monitor.grid.nz)
-    throw InputError(fmt::format("timeshift_xcorr: base has {} traces of {} samples, monitor {} "
-                                 "of {}: the sizes must match", g.nx, g.nz, monitor.grid.nx,
+    throw InputError(fmt::format("{}: base has {} traces of {} samples, monitor {} "
+                                 "of {}: the sizes must match", who, g.nx, g.nz, monitor.grid.nx,
                                  monitor.grid.nz));
   if (std::abs(g.dz - monitor.grid.dz) > 1e-9 * g.dz)
-    throw InputError(fmt::format("timeshift_xcorr: base sample interval {} s, monitor {} s: "
-                                 "they must match", g.dz, monitor.grid.dz));
+    throw InputError(fmt::format("{}: base sample interval {} s, monitor {} s: "
+                                 "they must match", who, g.dz, monitor.grid.dz));
   if (base.data.size() != g.size() || monitor.data.size() != g.size())
-    throw InputError("timeshift_xcorr: a section's data does not match its grid size");
+    throw InputError(fmt::format("{}: a section's data does not match its grid size", who));
   if (!(g.dz > 0))
-    throw InputError(fmt::format("timeshift_xcorr: sample interval {} s must be > 0", g.dz));
+    throw InputError(fmt::format("{}: sample interval {} s must be > 0", who, g.dz));
   if (std::abs(g.z0 - monitor.grid.z0) > 0.5 * g.dz)
-    throw InputError(fmt::format("timeshift_xcorr: base starts at t0 = {} s, monitor at {} s: the sample times must "
-                                 "match", g.z0, monitor.grid.z0));
+    throw InputError(fmt::format("{}: base starts at t0 = {} s, monitor at {} s: the sample times must "
+                                 "match", who, g.z0, monitor.grid.z0));
   if (std::abs(g.x0 - monitor.grid.x0) > 0.5 * std::abs(g.dx) || std::abs(g.dx - monitor.grid.dx) * g.nx > 0.5 * std::abs(g.dx))
-    throw InputError(fmt::format("timeshift_xcorr: base traces at x0 = {} m, dx = {} m, monitor at x0 = {} m, dx = {} m: "
-                                 "each monitor trace must lie within half a trace spacing of its base trace",
+    throw InputError(fmt::format("{}: base traces at x0 = {} m, dx = {} m, monitor at x0 = {} m, dx = {} m: "
+                                 "each monitor trace must lie within half a trace spacing of its base trace", who,
                                  g.x0, g.dx, monitor.grid.x0, monitor.grid.dx));
   for (const Section* s : {&base, &monitor})
     for (std::size_t i = 0; i < s->data.size(); ++i)
       if (!std::isfinite(s->data[i]))
-        throw InputError(fmt::format("timeshift_xcorr: the {} section has a non-finite sample ({}) in trace {} at t = {} s",
+        throw InputError(fmt::format("{}: the {} section has a non-finite sample ({}) in trace {} at t = {} s", who,
                                      s == &base ? "base" : "monitor", s->data[i], i % g.nx + 1,
                                      g.z0 + static_cast<double>(i / g.nx) * g.dz));
+}
+
+Field timeshift_xcorr(const Section& base, const Section& monitor, const TimeshiftOptions& o) {
+  check_section_pair(base, monitor, "timeshift_xcorr");
+  const Grid2D& g = base.grid;
   const double trace_length = g.nz * g.dz;
   if (!(o.window > 0 && o.window <= trace_length))
     throw InputError(fmt::format("timeshift_xcorr: window = {:g} s (--window, timeshift.window) must be in (0, {:g}] s, "

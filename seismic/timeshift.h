@@ -23,6 +23,8 @@
 // unreliable; unreliable samples are filled by linear
 // interpolation in time between the reliable ones of the trace (held constant beyond the first
 // and last), and a trace with none is NaN. Samples beyond the trace count as zero.
+#include <string>
+
 #include "core/grid.h"
 
 namespace fourd::seismic {
@@ -36,6 +38,11 @@ struct TimeshiftOptions {
   // hold events with different shifts, or part of a wavelet, correlate poorly.
   double min_correlation = -1.0;
 };
+
+// The checks every time-shift method makes of a section pair, naming `who` in the message:
+// the same trace and sample counts, sample interval and start time (to half a sample),
+// each monitor trace within half a trace spacing of its base trace, and finite samples.
+void check_section_pair(const Section& base, const Section& monitor, const std::string& who);
 
 // base, monitor: sections of the same size and sample interval (InputError otherwise), time
 // vertical axis. Returns dt (s) on the base section's grid, units "s".

@@ -22,16 +22,6 @@ using namespace fourd::geomech::test;
 namespace {
 
 // Rollers on the sides (ux = 0), the bottom fixed (ux = uz = 0), the top free.
-std::vector<std::uint8_t> box_constraints(const TriMesh& m, double x_min, double x_max, double z_max) {
-  std::vector<std::uint8_t> c(2 * m.nodes.size(), 0);
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-    const double x = m.nodes[i][0], z = m.nodes[i][1];
-    if (std::abs(x - x_min) < 1e-9 || std::abs(x - x_max) < 1e-9) c[2 * i] = 1;
-    if (std::abs(z - z_max) < 1e-9) c[2 * i] = c[2 * i + 1] = 1;
-  }
-  return c;
-}
-
 ElasticProblem problem(const TriMesh& m, const Eigen::Matrix3d& C, const std::vector<std::uint8_t>& cons) {
   ElasticProblem p;
   p.mesh = &m;
@@ -64,7 +54,7 @@ TEST_CASE("FEM: uniaxial compaction of a laterally confined layer is c_m alpha d
   TriMesh m = structured_mesh(0, 2000, 1000, h, 10, 4);
   m.compartment.assign(m.triangles.size(), 0);
   const PlaneStiffness s = isotropic_plane_strain(E, nu);
-  ElasticProblem p = problem(m, s.C, box_constraints(m, 0, 1000, 2000 + h));
+  ElasticProblem p = problem(m, s.C, box_constraints(m, 1000, 2000 + h, Bottom::fixed));
   deplete(p, alpha, dp);
   FemSolver fem(p);
   const std::vector<double> u = fem.solve(p);
@@ -85,7 +75,7 @@ TEST_CASE("FEM: uniaxial compaction of a laterally confined layer is c_m alpha d
 
 TEST_CASE("explicit relaxation matches the FEM on the same mesh for every damping", "[geomech]") {
   const TriMesh m = reservoir_box(40, 20);
-  ElasticProblem p = problem(m, isotropic_plane_strain(10e9, 0.25).C, box_constraints(m, 0, 4000, 2000));
+  ElasticProblem p = problem(m, isotropic_plane_strain(10e9, 0.25).C, box_constraints(m, 4000, 2000, Bottom::fixed));
   deplete(p, 1.0, -2e6);
   FemSolver fem(p);
   const std::vector<double> ref = fem.solve(p);
@@ -102,7 +92,7 @@ TEST_CASE("explicit relaxation matches the FEM on the same mesh for every dampin
 
 TEST_CASE("the explicit cycle gives bitwise the same answer on 1 and 2 threads", "[geomech]") {
   const TriMesh m = reservoir_box(20, 10);
-  ElasticProblem p = problem(m, isotropic_plane_strain(10e9, 0.25).C, box_constraints(m, 0, 4000, 2000));
+  ElasticProblem p = problem(m, isotropic_plane_strain(10e9, 0.25).C, box_constraints(m, 4000, 2000, Bottom::fixed));
   deplete(p, 1.0, -2e6);
   ExplicitSolver ex(p);
   RelaxOptions opt;
@@ -120,7 +110,7 @@ TEST_CASE("the explicit cycle gives bitwise the same answer on 1 and 2 threads",
 
 TEST_CASE("a relaxation that does not converge stops with its residual history", "[geomech]") {
   const TriMesh m = reservoir_box(20, 10);
-  ElasticProblem p = problem(m, isotropic_plane_strain(10e9, 0.25).C, box_constraints(m, 0, 4000, 2000));
+  ElasticProblem p = problem(m, isotropic_plane_strain(10e9, 0.25).C, box_constraints(m, 4000, 2000, Bottom::fixed));
   deplete(p, 1.0, -2e6);
   ExplicitSolver ex(p);
   RelaxOptions opt;

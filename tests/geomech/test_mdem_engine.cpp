@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "geomech/engine.h"
+#include "geomech/validation.h"
 #include "tests/geomech/mdem_tolerances.h"
 #include "tests/geomech/vector_norms.h"
 
@@ -16,38 +17,8 @@ using namespace fourd::geomech::test;
 
 namespace {
 
-Grid2D grid_of(double width, double depth, double d) {
-  Grid2D g;
-  g.nx = static_cast<int>(width / d);
-  g.nz = static_cast<int>(depth / d);
-  g.dx = width / g.nx;
-  g.dz = depth / g.nz;
-  g.x0 = 0.5 * g.dx;
-  g.z0 = 0.5 * g.dz;
-  return g;
-}
-
-Polygon rect(double x0, double x1, double z0, double z1) { return Polygon{{{x0, z0}, {x1, z0}, {x1, z1}, {x0, z1}}}; }
-
-// Thesis §4.3 (Fig 4.8): a 2000 m x 200 m reservoir at 2500 m, E = 10 GPa, nu = 0.25,
-// depleted by 2 MPa, in a 12 km x 5 km section.
-GeomechInputs section_4_3() {
-  GeomechInputs in;
-  in.grid = grid_of(12000, 5000, 250);
-  in.geometry.width = 12000;
-  in.geometry.depth = 5000;
-  in.geometry.layer_material = {0};
-  in.geometry.reservoirs = {rect(5000, 7000, 2500, 2700)};
-  in.geometry.reservoir_material = {1};
-  in.compartment_names = {"reservoir"};
-  in.materials = {{"rock", 10e9, 0.25, 1.0, 2200}, {"reservoir", 10e9, 0.25, 1.0, 2200}};
-  in.dp = {{-2e6}};
-  in.sw = {std::nullopt};
-  in.mesh.size_background = 500;
-  in.mesh.size_reservoir = 50;
-  in.mesh.growth = 1.3;
-  return in;
-}
+// The thesis §4.3 setting of the validation cases (geomech/validation.h).
+GeomechInputs section_4_3() { return section_4_3_inputs(); }
 
 }  // namespace
 

@@ -93,6 +93,17 @@ std::vector<float> ricker_trace(int n, double delay_samples, unsigned seed) {
   return v;
 }
 
+// nx traces of n samples at 4 ms, 25 m apart.
+Grid2D time_grid(int nx, int n) {
+  Grid2D g;
+  g.vertical = VerticalAxis::time;
+  g.nx = nx;
+  g.nz = n;
+  g.dx = 25;
+  g.dz = 0.004;
+  return g;
+}
+
 }  // namespace
 
 TEST_CASE("smoothed dynamic warping refines a fractional delay well below the whole-sample error", "[seismic]") {
@@ -121,12 +132,7 @@ TEST_CASE("smoothed dynamic warping refines a fractional delay well below the wh
 
 TEST_CASE("timeshift_dw measures a section's delay in seconds and refuses bad options", "[seismic]") {
   const int n = 300, nx = 3;
-  Grid2D g;
-  g.vertical = VerticalAxis::time;
-  g.nx = nx;
-  g.nz = n;
-  g.dx = 25;
-  g.dz = 0.004;
+  const Grid2D g = time_grid(nx, n);
   Section base(g, "1"), monitor(g, "1");
   const std::vector<float> b = ricker_trace(n, 0.0, 11), m = ricker_trace(n, 2.4, 11);
   for (int s = 0; s < n; ++s)
@@ -147,12 +153,7 @@ TEST_CASE("averaging the alignment errors across traces steadies noisy shifts", 
   // errors roughly threefold, so the shift error must fall clearly: required below 0.6 of the
   // single-trace RMS error.
   const int n = 400, nx = 9;
-  Grid2D g;
-  g.vertical = VerticalAxis::time;
-  g.nx = nx;
-  g.nz = n;
-  g.dx = 25;
-  g.dz = 0.004;
+  const Grid2D g = time_grid(nx, n);
   Section base(g, "1"), monitor(g, "1");
   const std::vector<float> b = ricker_trace(n, 0.0, 21), m = ricker_trace(n, 2.4, 21);
   double rms = 0;
@@ -178,12 +179,7 @@ TEST_CASE("averaging the alignment errors across traces steadies noisy shifts", 
 }
 
 TEST_CASE("time strain of a shift growing linearly with time is its slope, smoothed or not", "[seismic]") {
-  Grid2D g;
-  g.vertical = VerticalAxis::time;
-  g.nx = 2;
-  g.nz = 100;
-  g.dx = 25;
-  g.dz = 0.004;
+  const Grid2D g = time_grid(2, 100);
   Field dt(g, "s");
   for (int i = 0; i < g.nz; ++i)
     for (int j = 0; j < g.nx; ++j) dt(i, j) = 0.002 + 0.01 * (i * g.dz) * (j + 1);  // strain 1 % and 2 %
