@@ -45,9 +45,9 @@ Grid2D seismic_grid(const scene::Scene& s) {
   Grid2D g;
   g.dx = g.dz = s.seismic_grid.dx;
   g.nx = std::max(2, static_cast<int>(std::lround(s.width / g.dx)));
-  g.nz = std::max(2, static_cast<int>(std::lround(s.seismic_grid.depth / g.dz)));
+  g.nz = std::max(2, static_cast<int>(std::lround(s.seismic_grid.depth / g.dz))) + s.water.cells;
   g.x0 = 0.5 * g.dx;
-  g.z0 = 0.5 * g.dz;
+  g.z0 = 0.5 * g.dz - s.water.cells * g.dz;  // the water column's cells above the seabed z = 0
   return g;
 }
 
@@ -74,6 +74,10 @@ MaterialMap map_materials(const scene::Scene& s, const Grid2D& grid) {
     for (const auto& l : s.layers) bases.push_back(scene::horizon_depth(l.base, x));
     for (int k = 0; k < grid.nz; ++k) {
       const double z = grid.z(k);
+      if (z < 0) {  // above the seabed: the sea
+        m.material[grid.index(k, i)] = &s.water_material;
+        continue;
+      }
       std::size_t layer = 0;
       while (layer + 1 < s.layers.size() && z > bases[layer]) ++layer;
       const scene::Material* mat = &s.materials.at(s.layers[layer].material);
@@ -156,6 +160,7 @@ rockphys::UnitRockPhysics rock_physics(const scene::Material& mat) {
   u.G_min = mat.G_min;
   u.coordination = mat.coordination;
   u.walton_rough = mat.walton_limit != "smooth";
+  u.liquid = mat.vs == 0;
   u.crack_normal_vertical = mat.crack_normal != "x1";
   return u;
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Scene geometry to gridded properties: which material fills each cell centre (layers, then
-// polygon units, then the reservoir, later ones overriding), baseline Vp, Vs, rho, R.
+// Scene geometry to gridded properties: which material fills each cell centre (the sea above
+// z = 0; below it layers, then polygon units, then the reservoir, later ones overriding),
+// baseline Vp, Vs, rho, R.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,6 +19,8 @@ struct MaterialMap {
 };
 
 Grid2D reporting_grid(const scene::Scene& s);
+// The seismic grid: square cells of seismic_grid.dx from the seabed z = 0 down to
+// seismic_grid.depth, with water.cells more above it (z < 0) for the water column.
 Grid2D seismic_grid(const scene::Scene& s);
 MaterialMap map_materials(const scene::Scene& s, const Grid2D& grid);
 Field density_field(const MaterialMap& m);

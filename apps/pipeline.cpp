@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <regex>
@@ -317,14 +318,16 @@ void load_rockphys(Context& c) {
 // ---------------------------------------------------------------- seismic
 std::string segy_name(const std::string& what, std::size_t k) { return fmt::format("{}_step_{}.sgy", what, k); }
 
-// The datum static of step k per trace (s), a(x) = 2 u (1 / v_top - [1 / water_velocity]): the
-// monitor model has the surface rock filling the subsidence u between z = 0 and the
-// displaced surface (velocity_builder.h), so its times include 2 u / v_top that the datum
-// replaces by nothing (ground: the receivers moved down with it) or by the water's 2 u / v_w
-// (sea_level). Fixed: none. The datum-corrected monitor is m(t + a), its true shift dt - a.
+// The datum static of step k per trace (s), a(x) = 2 u (1 / v_top - [1 / water.velocity]), for
+// scenes whose models end at the seabed or the ground (water.depth = 0): the monitor model has
+// the surface rock filling the subsidence u between z = 0 and the displaced surface
+// (velocity_builder.h), so its times include 2 u / v_top that the datum replaces by nothing
+// (ground: the receivers moved down with it) or by the water's 2 u / v_w (sea_level). Fixed:
+// none. The datum-corrected monitor is m(t + a), its true shift dt - a. With a water column in
+// the models (water.cells > 0) the sea fills the subsidence there, and there is no static.
 std::vector<double> datum_static(const Context& c, std::size_t k, const Grid2D& section) {
   std::vector<double> a(section.nx, 0.0);
-  if (k == 0 || c.s.survey.datum == "fixed") return a;
+  if (k == 0 || c.s.survey.datum == "fixed" || c.s.water.cells > 0) return a;
   if (!c.geo) throw NumericalError("datum_static: the geomech state is not loaded (a pipeline ordering error)");
   const Profile& su = c.geo->steps[k].surface_uz;
   const Field& vp = (*c.models)[k].vp;
@@ -334,9 +337,23 @@ std::vector<double> datum_static(const Context& c, std::size_t k, const Grid2D& 
     const std::size_t i0 = std::min(static_cast<std::size_t>(f), su.values.size() - 1), i1 = std::min(i0 + 1, su.values.size() - 1);
     const double u = (1 - (f - i0)) * su.values[i0] + (f - i0) * su.values[i1];
     const int col = std::clamp(static_cast<int>(std::lround((x - vp.grid.x0) / vp.grid.dx)), 0, vp.grid.nx - 1);
-    a[j] = 2 * u / vp(0, col) - (c.s.survey.datum == "sea_level" ? 2 * u / c.s.survey.water_velocity : 0.0);
+    a[j] = 2 * u / vp(0, col) - (c.s.survey.datum == "sea_level" ? 2 * u / c.s.water.velocity : 0.0);
   }
   return a;
+}
+
+// With water.seabed_reflection = false: the depth down to which interfaces are muted, one
+// seismic cell below the deepest seabed of any step (its reflectivity spreads over the two
+// cells around it as it moves, velocity_builder.h); -inf otherwise.
+double seabed_mute_depth(const Context& c) {
+  if (c.s.water.cells == 0 || c.s.water.seabed_reflection) return -std::numeric_limits<double>::infinity();
+  if (!c.geo) throw NumericalError("seabed_mute_depth: the geomech state is not loaded (a pipeline ordering error)");
+  double u_max = 0;
+  for (const auto& st : c.geo->steps)
+    for (double u : st.surface_uz.values)
+      if (std::isfinite(u)) u_max = std::max(u_max, u);
+  const double dz = c.s.seismic_grid.dx;
+  return (std::ceil(u_max / dz) + 1) * dz + 1e-9 * dz;
 }
 
 // The monitor section moved to the datum: each trace resampled at t + a(x) (windowed sinc).
@@ -363,9 +380,15 @@ seismic::ConvolutionSurvey convolution_survey(const scene::Scene& s) {
   return cs;
 }
 
+seismic::ConvolutionSurvey convolution_survey(const Context& c) {
+  seismic::ConvolutionSurvey cs = convolution_survey(c.s);
+  cs.mute_depth = seabed_mute_depth(c);
+  return cs;
+}
+
 // The angle stacks, by convolution whatever the survey method (seismic/convolution.h).
 void write_angle_stacks(Context& c, H5Writer& w) {
-  const seismic::ConvolutionSurvey cs = convolution_survey(c.s);
+  const seismic::ConvolutionSurvey cs = convolution_survey(c);
   for (std::size_t k = 0; k < c.models->size(); ++k) {
     const auto& m = (*c.models)[k];
     for (double a : c.s.survey.angles) {
@@ -379,7 +402,7 @@ void write_angle_stacks(Context& c, H5Writer& w) {
 
 // The convolutional fast path (seismic/convolution.h): zero offset and the angle stacks.
 void run_convolution(Context& c, const std::string& hash) {
-  const seismic::ConvolutionSurvey cs = convolution_survey(c.s);
+  const seismic::ConvolutionSurvey cs = convolution_survey(c);
   std::vector<Section> out;
   H5Writer w(c.file("seismic.h5"));
   w.root_attribute("input_hash", hash);
@@ -408,6 +431,7 @@ void run_seismic(Context& c, const std::string& hash) {
   survey.record_length = c.s.survey.record_length;
   survey.sample_interval = c.s.survey.sample_interval;
   survey.free_surface = c.s.survey.free_surface;
+  survey.mute_depth = seabed_mute_depth(c);
   // One FD step for all surveys, so the scheme's phase error cancels in the time shifts.
   survey.fd_dt = survey.sample_interval;
   for (const auto& m : *c.models)
@@ -447,10 +471,12 @@ void load_seismic(Context& c) {
 }
 
 // ---------------------------------------------------------------- attributes
+// The displacement on the seismic grid; the sea above the seabed (z < 0) stays where it is, so
+// timeshift_true is 0 in the water and the seabed's 2 u / v_w at and below it.
 Field uz_on_grid(const geomech::StepState& st, const Grid2D& g) {
   Field f(g, "m");
   for (int k = 0; k < g.nz; ++k)
-    for (int i = 0; i < g.nx; ++i) f(k, i) = interpolate(st.uz, g.x(i), g.z(k));
+    for (int i = 0; i < g.nx; ++i) f(k, i) = g.z(k) < 0 ? 0.0 : interpolate(st.uz, g.x(i), g.z(k));
   return f;
 }
 
@@ -515,7 +541,7 @@ std::vector<std::pair<Profile, Profile>> compute_avo(Context& c) {
       stacks.push_back((*c.sections)[k]);
     } else {
       const auto& m = (*c.models)[k];
-      stacks.push_back(seismic::convolutional_section(m.vp.grid, m.vp.data, m.vs.data, m.rho.data, convolution_survey(c.s), 0.0));
+      stacks.push_back(seismic::convolutional_section(m.vp.grid, m.vp.data, m.vs.data, m.rho.data, convolution_survey(c), 0.0));
       apply_datum_static(stacks.back(), datum_static(c, k, stacks.back().grid));
     }
     for (double a : c.s.survey.angles)
@@ -800,6 +826,7 @@ void implied_r(Context& c) {
     for (int i = bx; i + bx < g.nx; ++i) {
       const std::size_t cidx = g.index(k, i);
       const scene::Material* mat = map.material[cidx];
+      if (mat == &c.s.water_material) continue;  // the sea: no strain, no change
       bool interior = true;
       for (int dk = -bz; dk <= bz && interior; dk += 1)
         for (int di = -bx; di <= bx && interior; di += std::max(1, bx / 2))
@@ -1289,6 +1316,18 @@ RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
                        "Vs {:g} m/s, rho {:g} kg/m^3)", n, E * 1e-9, m.E_source, nu, m.nu_source,
                        m.vs > 0 ? scene::dynamic_young(m.vp, m.vs, m.rho) * 1e-9 : 0.0,
                        m.vs > 0 ? scene::dynamic_poisson(m.vp, m.vs) : 0.5, m.vp, m.vs, m.rho));
+  }
+  // Where t = 0 is, and the water column.
+  if (s.water.cells > 0) {
+    const double d = s.water.modelled_depth(s.seismic_grid.dx);
+    say(c, fmt::format("  datum: sea level; water {:g} m ({} cells), {:.1f} m/s, {:.1f} kg/m^3 ({}), two-way time {:.1f} ms; "
+                       "seabed reflection {}", d, s.water.cells, s.water.velocity, s.water.density, s.water.source,
+                       2e3 * d / s.water.velocity, s.water.seabed_reflection ? "modelled" : "muted"));
+  } else {
+    say(c, fmt::format("  datum: {}; t = 0 is the {}{}", s.survey.datum, s.survey.datum == "ground" ? "ground" : "seabed",
+                       s.survey.datum == "sea_level" ? fmt::format(" (no water column: the water filling its subsidence, {:.1f} m/s, "
+                                                                   "is a static per trace)", s.water.velocity)
+                                                     : ""));
   }
   if (opt.verbose)
     for (const auto& w : scene::warnings(s)) fmt::print(stderr, "warning: {}\n", w);  // not with --quiet

@@ -127,11 +127,14 @@ const KeySpec kSchema[] = {
     {"survey", "reflectivity", Type::string, D::dimensionless, "zoeppritz", 0, 0, false, false, "zoeppritz|aki_richards|shuey", "convolution: the PP reflection coefficient, exact (Zoeppritz) or linearised (Aki-Richards, Shuey two-term)."},
     {"survey", "angles", Type::quantities, D::angle, "", 0, 1.3962634015954636, false, true, "", "Incidence angles of angle-stack sections (besides zero offset), e.g. [10, 20, 30] degrees, modelled by convolution whatever the method (the elastic prestack solver is issue 11); seismic.h5 /step_<k>/angle_<deg>; with them the AVO of avo_horizon (attributes.h5 /step_<k>/avo)."},
     {"survey", "avo_horizon", Type::string, D::dimensionless, "reservoir_top", 0, 0, false, false, "", "With angles: the interface whose AVO intercept and gradient (1.103) are fitted per trace: reservoir_top, reservoir_base or layer_<n>_base (n from 1)."},
-    {"survey", "datum", Type::string, D::dimensionless, "sea_level", 0, 0, false, false, "sea_level|ground|fixed", "Where the receivers are as the ground moves: sea_level (marine: z = 0 is the seabed under a water column that fills the seabed's subsidence, so the monitor's times through it change by 2 u (1 / water_velocity - 1 / v_top)), ground (land: the receivers move with the surface, the ground's own displacement leaves the times) or fixed (receivers fixed at z = 0 in space, the rock at the surface filling the subsidence: what FourD did before). Applied to the monitor sections and timeshift_true as a static per trace; t = 0 is the seabed or the ground (the water column's own traveltime is not added)."},
-    {"survey", "water_velocity", Type::quantity, D::velocity, "", 0, kInf, true, true, "", "datum = sea_level: the velocity of the water filling the seabed's subsidence; default Batzle & Wang (1992) brine at water_temperature, water_salinity and atmospheric pressure (1468 m/s at 5 degC, 3.5 %)."},
-    {"survey", "water_temperature", Type::quantity, D::temperature, "5 degC", 273.15, 313.15, false, false, "", "datum = sea_level without water_velocity: the sea-bottom water temperature for Batzle-Wang."},
-    {"survey", "water_salinity", Type::quantity, D::dimensionless, "0.035", 0, 0.1, false, false, "", "datum = sea_level without water_velocity: the water's NaCl mass fraction for Batzle-Wang."},
+    {"survey", "datum", Type::string, D::dimensionless, "sea_level", 0, 0, false, false, "sea_level|ground|fixed", "Where the receivers are as the ground moves: sea_level (marine: receivers at the sea surface, [water] depth above the seabed z = 0; the water thickens by the seabed's subsidence), ground (land: the receivers move with the surface, the ground's own displacement leaves the times) or fixed (receivers fixed at z = 0 in space, the rock at the surface filling the subsidence). t = 0 is the sea surface with a water column (water.depth > 0), else the seabed or the ground (docs/seismic.md \"The datum\")."},
     {"survey", "free_surface", Type::boolean, D::dimensionless, "false", 0, 0, false, false, "", "Free surface (p = 0) at z = 0 instead of an absorbing top."},
+    {"water", "depth", Type::quantity, D::length, "0 m", 0, 11000, false, false, "", "Water depth above the seabed (z = 0), m (datum = sea_level). > 0: the seismic models gain the water column above the seabed (a whole number of seismic_grid.dx cells, rounded, with a warning when it is not), t = 0 is the sea surface, the seabed subsides into the water and its reflection is modelled; 0: t = 0 is the seabed and the water filling the subsidence is a static per trace."},
+    {"water", "velocity", Type::quantity, D::velocity, "", 0, kInf, true, true, "", "Sound speed of the sea water; default Batzle & Wang (1992) brine at temperature, salinity and the column's mid-depth pressure (1468 m/s at 5 degC, 3.5 %, shallow water)."},
+    {"water", "density", Type::quantity, D::density, "", 0, 25000, true, false, "", "Density of the sea water; default Batzle & Wang (1992) brine as for velocity (1028 kg/m^3 at 5 degC, 3.5 %)."},
+    {"water", "temperature", Type::quantity, D::temperature, "5 degC", 273.15, 313.15, false, false, "", "Water temperature for Batzle-Wang (the North Sea's bottom water: 5-8 degC)."},
+    {"water", "salinity", Type::quantity, D::dimensionless, "0.035", 0, 0.1, false, false, "", "Water NaCl mass fraction for Batzle-Wang (sea water: 0.035)."},
+    {"water", "seabed_reflection", Type::boolean, D::dimensionless, "true", 0, 0, false, false, "", "water.depth > 0: model the seabed's reflection (FD and convolution); false mutes the interfaces from the sea surface to one cell below the deepest seabed of any step (a cell-sized window: rock reflectors there are muted too)."},
     {"timeshift", "method", Type::string, D::dimensionless, "dw", 0, 0, false, false, "dw|xcorr", "Time-shift estimator: dw = dynamic warping (Hale 2013; smooth in time with bounded strain, cannot skip a cycle), xcorr = windowed normalised cross-correlation (Hann window per sample). `fourd timeshift --method` picks the same."},
     {"timeshift", "window", Type::quantity, D::time, "100 ms", 0, kInf, true, true, "", "Cross-correlation window length (xcorr), and the Hann window of the quality (the local correlation of base and aligned monitor) for both methods."},
     {"timeshift", "max_shift", Type::quantity, D::time, "20 ms", 0, kInf, true, true, "", "Largest time shift searched (at least two samples; xcorr: below half the window)."},
@@ -167,7 +170,7 @@ const KeySpec kSchema[] = {
 };
 
 const char* kTables[] = {"section", "grid", "materials", "layers", "units", "reservoir", "reservoirs",
-                         "geomech", "mesh", "schedule", "seismic_grid", "survey", "timeshift", "compare", "outputs"};
+                         "geomech", "mesh", "schedule", "seismic_grid", "survey", "water", "timeshift", "compare", "outputs"};
 
 struct Value {
   bool present = false;
@@ -234,9 +237,11 @@ class Reader {
       seen.push_back(key);
       const KeySpec* spec = find(table, key);
       if (!spec) {
+        const bool moved = table == "survey" && key.rfind("water_", 0) == 0 && find("water", key.substr(6));
         problem(line_of(node), prefix + "." + key,
-                fmt::format("= {}: unknown key (allowed in [{}]: {})", node_text(node),
-                            display_table(table), allowed(table)));
+                moved ? fmt::format("= {}: moved to [water] {} (the water column's table)", node_text(node), key.substr(6))
+                      : fmt::format("= {}: unknown key (allowed in [{}]: {})", node_text(node),
+                                    display_table(table), allowed(table)));
         continue;
       }
       Value v;
@@ -617,9 +622,9 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
   for (auto&& [k, node] : root) {
     const std::string key(k.str());
     if (std::find(std::begin(kTables), std::end(kTables), key) == std::end(kTables)) {
-      r.problem(line_of(node), key,
-                "is not a known table (allowed: section, grid, materials, layers, units, reservoir, reservoirs, "
-                "geomech, mesh, schedule, seismic_grid, survey, timeshift, outputs)");
+      std::string allowed_tables;
+      for (const char* t : kTables) allowed_tables += (allowed_tables.empty() ? "" : ", ") + std::string(t);
+      r.problem(line_of(node), key, "is not a known table (allowed: " + allowed_tables + ")");
     }
   }
 
@@ -1070,6 +1075,38 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
                 fmt::format("= {:g} m: must be at most the section depth {:g} m", sc.seismic_grid.depth, sc.depth));
   }
   {
+    const Values v = values("water", false);
+    Water& w = sc.water;
+    w.depth = num(v, "depth");
+    w.temperature = num(v, "temperature");
+    w.salinity = num(v, "salinity");
+    w.seabed_reflection = v.at("seabed_reflection").flag;
+    // Batzle-Wang at the column's mid-depth pressure (the velocity changes by ~1.6 m/s per MPa).
+    const double p_mid = 0.101325e6 + 1025.0 * 9.81 * 0.5 * w.depth;
+    const rockphys::FluidProperties bw = rockphys::batzle_wang_brine(w.temperature, p_mid, w.salinity);
+    w.velocity = has(v, "velocity") ? num(v, "velocity") : bw.vp;
+    w.density = has(v, "density") ? num(v, "density") : bw.rho;
+    w.source = has(v, "velocity") && has(v, "density")
+                   ? "given"
+                   : fmt::format("{}Batzle & Wang (1992) brine at {:g} degC, salinity {:g}, {:.2g} MPa",
+                                 has(v, "velocity") ? "velocity given, density " : has(v, "density") ? "density given, velocity " : "",
+                                 w.temperature - 273.15, w.salinity, p_mid * 1e-6);
+    if (sc.seismic_grid.dx > 0) {
+      w.cells = static_cast<int>(std::lround(w.depth / sc.seismic_grid.dx));
+      if (w.depth > 0 && w.cells == 0)
+        r.problem(v.at("depth").line, "water.depth",
+                  fmt::format("= {:g} m: must be 0 or at least half a seismic cell (seismic_grid.dx = {:g} m)", w.depth,
+                              sc.seismic_grid.dx));
+    }
+    Material& m = sc.water_material;
+    m.name = "water";
+    m.vp = w.velocity;
+    m.vs = 0;
+    m.rho = w.density;
+    m.stress_model = "none";
+    m.r_factor = 0;
+  }
+  {
     const Values v = values("survey", false);
     sc.survey.type = v.at("type").text;
     sc.survey.f_peak = num(v, "f_peak");
@@ -1079,9 +1116,10 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     sc.survey.free_surface = v.at("free_surface").flag;
     sc.survey.method = v.at("method").text;
     sc.survey.datum = v.at("datum").text;
-    sc.survey.water_velocity = has(v, "water_velocity")
-                                   ? num(v, "water_velocity")
-                                   : rockphys::batzle_wang_brine(num(v, "water_temperature"), 0.101325e6, num(v, "water_salinity")).vp;
+    if (sc.water.cells > 0 && sc.survey.datum != "sea_level")
+      r.problem(v.at("datum").line, "survey.datum",
+                fmt::format("= \"{}\" with water.depth = {:g} m: a water column is marine; use datum = \"sea_level\" or "
+                            "water.depth = 0", sc.survey.datum, sc.water.depth));
     sc.survey.reflectivity = v.at("reflectivity").text;
     if (has(v, "angles"))
       for (const Point& q : v.at("angles").points) sc.survey.angles.push_back(q[0]);
@@ -1119,6 +1157,7 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     // FD spatial sampling: at least 3 cells per wavelength at 2 f_peak, half velocity (ER).
     double vmin = survey_method(sc) == "fd" ? kInf : 0.0;
     for (const auto& [n, m] : sc.materials) vmin = std::min(vmin, m.vp);
+    if (sc.water.cells > 0) vmin = std::min(vmin, sc.water.velocity);
     if (std::isfinite(vmin) && vmin > 0 && sc.survey.f_peak > 0) {
       const double dx_max = 0.5 * vmin / (2.0 * sc.survey.f_peak) / 3.0;
       if (sc.seismic_grid.dx > dx_max)
@@ -1357,6 +1396,7 @@ std::string rockphys_inputs(const Scene& s) {
     t += fmt::format("walton {} {:.17g} {:.17g} {}|", n, m.G_min, m.coordination, m.walton_limit);
   }
   t += fmt::format("sgrid {:.17g} {:.17g}|", s.seismic_grid.dx, s.seismic_grid.depth);
+  t += fmt::format("water {} {:.17g} {:.17g}|", s.water.cells, s.water.velocity, s.water.density);
   return t;
 }
 
@@ -1374,6 +1414,12 @@ double dynamic_young(double vp, double vs, double rho) {
 
 std::vector<std::string> warnings(const Scene& sc) {
   std::vector<std::string> out;
+  const double dw = sc.water.modelled_depth(sc.seismic_grid.dx);
+  if (sc.water.cells > 0 && std::abs(dw - sc.water.depth) > 1e-6 * sc.water.depth)
+    out.push_back(fmt::format("{}: water.depth = {:g} m is modelled as {} seismic cells, {:g} m (seismic_grid.dx = {:g} m): "
+                              "its two-way time is {:.3g} ms {} than the given depth's", sc.path, sc.water.depth,
+                              sc.water.cells, dw, sc.seismic_grid.dx, 2e3 * std::abs(dw - sc.water.depth) / sc.water.velocity,
+                              dw > sc.water.depth ? "longer" : "shorter"));
   for (const auto& [n, m] : sc.materials) {
     const double E = m.E.value_or(sc.geomech.E);
     if (m.vs > 0 && m.vp > m.vs && E > 0) {
@@ -1402,7 +1448,8 @@ std::string seismic_inputs(const Scene& s) {
          fmt::format("seismic v3|{} {:.17g} {:.17g} {:.17g} {:.17g} {} {} {} {} {} {:.17g}|", s.survey.type, s.survey.f_peak,
                      s.survey.trace_spacing, s.survey.record_length, s.survey.sample_interval,
                      s.survey.free_surface, survey_method(s), s.survey.reflectivity, angles, s.survey.datum,
-                     s.survey.water_velocity);
+                     s.water.velocity) +
+         fmt::format("water v1|{} {:.17g} {:.17g} {}|", s.water.cells, s.water.velocity, s.water.density, s.water.seabed_reflection);
 }
 
 std::string avo_inputs(const Scene& s) { return fmt::format("avo v1|{}|", s.survey.avo_horizon);

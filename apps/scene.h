@@ -109,8 +109,20 @@ struct Survey {
   std::vector<double> angles;           // rad, angle stacks (by convolution, whatever the method)
   std::string avo_horizon = "reservoir_top";  // reservoir_top | reservoir_base | layer_<n>_base
   std::string datum = "sea_level";      // sea_level | ground | fixed
-  double water_velocity = 1500;         // m/s
   int avo_layer = 0;                    // n of layer_<n>_base (1-based), 0 otherwise
+};
+
+// [water]: the sea above the seabed z = 0 (datum = sea_level).
+struct Water {
+  double depth = 0;         // m, as given; 0: no column in the models (t = 0 is the seabed)
+  int cells = 0;            // the column in seismic cells, round(depth / seismic_grid.dx)
+  double velocity = 1468;   // m/s
+  double density = 1028;    // kg/m^3
+  double temperature = 278.15, salinity = 0.035;
+  bool seabed_reflection = true;
+  std::string source;       // where velocity and density came from, for the run's printout
+  // The modelled column, cells * seismic_grid.dx, m.
+  double modelled_depth(double dx) const { return cells * dx; }
 };
 
 struct Timeshift {
@@ -160,6 +172,8 @@ struct Scene {
   std::vector<Step> schedule;
   SeismicGrid seismic_grid;
   Survey survey;
+  Water water;
+  Material water_material;            // the sea water as a material (seismic cells above z = 0)
   Timeshift timeshift;
   std::optional<Compare> compare;
   Outputs outputs;

@@ -27,6 +27,13 @@ Cell locate(const Grid2D& g, double x, double z) {
 
 }  // namespace
 
+Stencil bilinear_stencil(const Grid2D& g, double x, double z) {
+  const Cell c = locate(g, x, z);
+  const int i1 = std::min(c.i0 + 1, g.nx - 1), k1 = std::min(c.k0 + 1, g.nz - 1);
+  return {{g.index(c.k0, c.i0), g.index(c.k0, i1), g.index(k1, c.i0), g.index(k1, i1)},
+          {(1 - c.fz) * (1 - c.fx), (1 - c.fz) * c.fx, c.fz * (1 - c.fx), c.fz * c.fx}};
+}
+
 double interpolate(const Field& f, double x, double z) {
   const Grid2D& g = f.grid;
   const Cell c = locate(g, x, z);

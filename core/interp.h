@@ -12,6 +12,12 @@
 namespace fourd {
 
 double interpolate(const Field& f, double x, double z);
+// The four nodes (row-major indices into g) and bilinear weights interpolate() uses at (x, z).
+struct Stencil {
+  std::size_t node[4];
+  double weight[4];
+};
+Stencil bilinear_stencil(const Grid2D& g, double x, double z);
 double interpolate_masked(const Field& f, const std::vector<std::uint8_t>& mask,
                           std::uint8_t want, double x, double z);
 

@@ -77,6 +77,17 @@ CellElastic isotropic_cell(double rho, double K, double mu) {
   return {rho, M, M - 2.0 * mu, M, mu};
 }
 
+// A rock cell c sharing a fraction w of its material point's stencil with a liquid (vp_l,
+// rho_l): slowness and density averaged by volume, vs linearly, C11 and C13 kept in the rock's
+// ratios to C33 (the header).
+CellElastic mixed_with_liquid(const CellElastic& c, double w, double vp_l, double rho_l) {
+  const double rho = (1 - w) * c.rho + w * rho_l;
+  const double vp = 1.0 / ((1 - w) / std::sqrt(c.c33 / c.rho) + w / vp_l);
+  const double vs = (1 - w) * std::sqrt(c.c55 / c.rho);
+  const double c33 = rho * vp * vp;
+  return {rho, c.c11 * c33 / c.c33, c.c13 * c33 / c.c33, c33, rho * vs * vs};
+}
+
 // What the rock physics of one cell needs, gathered at its material point X.
 struct CellInputs {
   const UnitRockPhysics* unit;
@@ -211,6 +222,12 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
       out[0].c55.data[n] = c.c55;
     }
   }
+  std::vector<std::uint8_t> liquid(g.size(), 0);
+  bool any_liquid = false;
+  for (std::size_t n = 0; n < g.size(); ++n) {
+    liquid[n] = base.units[base.unit[n]].liquid ? 1 : 0;
+    any_liquid = any_liquid || liquid[n];
+  }
   const geomech::StepState& s0state = state.steps[0];
   const bool has_cracks0 = !s0state.crack_density.data.empty();
   const long total = static_cast<long>(state.steps.size() - 1) * g.nz;
@@ -230,16 +247,46 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
           X = yx - interpolate(s.ux, X, Z);
           Z = yz - interpolate(s.uz, X, Z);
         }
-        const std::size_t cell = nearest_cell(g, X, Z);
+        std::size_t cell = nearest_cell(g, X, Z);
+        // The liquid nodes' share of the stencil at X (0 without liquids), and the rock node
+        // that weighs most.
+        double w_liquid = 0;
+        bool near_liquid = false;  // a liquid node in the stencil, whatever its weight
+        if (any_liquid) {
+          const Stencil st = bilinear_stencil(g, X, Z);
+          double w_best = -1, w_rock = 0;
+          for (int q = 0; q < 4; ++q) {
+            if (liquid[st.node[q]]) {
+              w_liquid += st.weight[q];
+              near_liquid = true;
+            } else {
+              w_rock += st.weight[q];
+              if (st.weight[q] > w_best) {
+                w_best = st.weight[q];
+                cell = st.node[q];
+              }
+            }
+          }
+          if (w_rock <= 1e-12) {  // all liquid: the baseline liquid, moved
+            const std::size_t n = g.index(k, i);
+            const double rho_l = std::exp(interpolate(log_rho, X, Z)), vp_l = std::exp(interpolate(log_vp, X, Z));
+            store(m, n, isotropic_cell(rho_l, rho_l * vp_l * vp_l, 0.0));
+            continue;
+          }
+        }
         const std::uint8_t reg = base.reservoir[cell];
         const UnitRockPhysics& unit = base.units[base.unit[cell]];
         auto at = [&](const Field& f) { return interpolate_masked(f, state.region, reg, X, Z); };
+        // Baseline at X: on the rock nodes alone where liquid ones share the stencil.
+        auto baseline = [&](const Field& lf) {
+          return std::exp(near_liquid ? interpolate_masked(lf, liquid, 0, X, Z) : interpolate(lf, X, Z));
+        };
         CellInputs in{};
         in.unit = &unit;
         in.model = resolved(unit.stress, reg != 0);
-        in.vp0 = std::exp(interpolate(log_vp, X, Z));
-        in.vs0 = std::exp(interpolate(log_vs, X, Z));
-        in.rho0 = std::exp(interpolate(log_rho, X, Z));
+        in.vp0 = baseline(log_vp);
+        in.vs0 = baseline(log_vs);
+        in.rho0 = baseline(log_rho);
         in.exx = at(s.exx);
         in.ezz = at(s.ezz);
         if (needs_stress(in.model)) {
@@ -254,7 +301,10 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
         in.e0 = has_cracks0 ? std::max(0.0, at(s0state.crack_density)) : 0.0;
         in.e1 = has_cracks ? std::max(0.0, at(s.crack_density)) : 0.0;
         try {
-          store(m, g.index(k, i), evaluate_cell(in, step, s.dp));
+          CellElastic c = evaluate_cell(in, step, s.dp);
+          if (w_liquid > 0) c = mixed_with_liquid(c, w_liquid, std::exp(interpolate_masked(log_vp, liquid, 1, X, Z)),
+                                                  std::exp(interpolate_masked(log_rho, liquid, 1, X, Z)));
+          store(m, g.index(k, i), c);
         } catch (const Error& e) {
 #pragma omp critical
           failure = fmt::format("material {} at x = {:g} m, z = {:g} m: {}", unit.name, X, Z, e.what());

@@ -34,6 +34,16 @@
 // (1.86)-(1.90), Budiansky & O'Connell 1976); hudson adds Hudson's first-order change
 // C(e) - C(e0) to the isotropic stiffness (Hudson 1981, aligned penny cracks, dry), making the
 // cell VTI or HTI. e0 is the crack density of step 0, so the baseline is kept.
+// Liquid cells (vs = 0: the sea above the seabed) keep their baseline and move with the
+// displacement interpolated to them (clamped at the reporting grid's top row: the seabed's), so
+// the water column thickens by the seabed's subsidence. A monitor cell whose interpolation
+// stencil at X mixes liquid and rock nodes (the seabed moved by a fraction w of a cell) is the
+// rock evaluated on its rock nodes alone (its unit that of the heaviest rock node) mixed with
+// the liquid by the liquid nodes' weight w: slowness and density by volume, so the cell's
+// vertical traveltime and mass are exact and the water's thickening, 2 u (1 / v_w - 1 / v_rock)
+// in two-way time, reaches every deeper event (the logarithmic mixing above would keep 0.86 of
+// it for sea water over a 2 km/s shale), vs linearly ((1 - w) vs_rock: a liquid has none);
+// anisotropic C11 and C13 keep the rock's ratios to C33.
 // sigma'_m = (sxx + szz + syy) / 3 - alpha pp is the 3D mean effective stress of the
 // plane-strain state. Stress, strain and pore pressure are interpolated from the reporting
 // grid using only nodes of the same region (reservoir or not), so the jump at the reservoir
@@ -87,6 +97,8 @@ struct UnitRockPhysics {
   CrackModel crack = CrackModel::none;
   double crack_aspect_ratio = 1e-3;  // Hudson
   bool crack_normal_vertical = true; // Hudson: normal x3 (horizontal cracks, VTI) or x1 (HTI)
+  // A liquid (vs = 0, the sea above the seabed): no stress model, no strain; it only moves.
+  bool liquid = false;
 };
 
 struct BaseModel {

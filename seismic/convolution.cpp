@@ -63,14 +63,17 @@ Section convolutional_section(const Grid2D& grid, const std::vector<double>& vp,
       const std::size_t a = grid.index(k, i), b = grid.index(k + 1, i);
       t += 2.0 * grid.dz / vp[a];
       if (vp[a] == vp[b] && vs[a] == vs[b] && rho[a] == rho[b]) continue;
+      if (grid.z0 + (k + 0.5) * grid.dz <= s.mute_depth) continue;
       double r = 0;
       if (theta == 0.0 && (vs[a] == 0 || vs[b] == 0)) {
         r = (rho[b] * vp[b] - rho[a] * vp[a]) / (rho[b] * vp[b] + rho[a] * vp[a]);
+      } else if (vs[a] == 0) {
+        r = liquid_solid_pp({vp[a], 0.0, rho[a]}, {vp[b], vs[b], rho[b]}, theta).real();
       } else {
-        if (vs[a] == 0 || vs[b] == 0)
-          throw InputError(fmt::format("convolutional_section: a fluid cell (vs = 0) at x = {} m, z = {} m: angle stacks "
-                                       "(theta > 0) need the liquid-solid Zoeppritz form, which is not implemented",
-                                       grid.x(i), grid.z(vs[a] == 0 ? k : k + 1)));
+        if (vs[b] == 0)
+          throw InputError(fmt::format("convolutional_section: a solid over a liquid (vs = 0) at x = {} m, z = {} m: angle "
+                                       "stacks (theta > 0) need the solid-liquid coefficient, which is not implemented",
+                                       grid.x(i), grid.z(k + 1)));
         const Layer up{vp[a], vs[a], rho[a]}, down{vp[b], vs[b], rho[b]};
         switch (s.reflectivity) {
           case ReflectivityModel::zoeppritz: r = zoeppritz_pp(up, down, theta).real(); break;

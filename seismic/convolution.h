@@ -13,9 +13,12 @@
 // evaluated at the output samples directly (no time-grid rounding of t_k: a reflector moved
 // by a millimetre moves its event by 2 mm / v). This is what the exploding reflector gives a
 // flat reflector (amplitude r, shape w, at 2 z / v), without diffractions, transmission
-// losses, internal multiples or the FD's dispersion. At normal incidence with fluid cells
-// (vs = 0) the coefficient is the acoustic (I2 - I1) / (I2 + I1); at theta > 0 a fluid cell
-// is refused (the liquid-solid Zoeppritz form is not implemented).
+// losses, internal multiples or the FD's dispersion. Below a liquid cell (vs = 0: the sea over
+// the seabed) the coefficient is the exact liquid-solid one whatever the reflectivity model
+// (reflectivity.h liquid_solid_pp; the linearisations assume weak contrasts and two solids);
+// at normal incidence any fluid interface is the acoustic (I2 - I1) / (I2 + I1); a solid over
+// a liquid at theta > 0 is refused (not implemented).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,6 +35,8 @@ struct ConvolutionSurvey {
   double record_length = 3.0;      // s
   double sample_interval = 0.004;  // s
   ReflectivityModel reflectivity = ReflectivityModel::zoeppritz;
+  // Interfaces no deeper than this reflect nothing (a muted seabed); m, -inf: none muted.
+  double mute_depth = -std::numeric_limits<double>::infinity();
 };
 
 // grid: cell-centred depth grid; vp, vs (m/s), rho (kg/m^3) on it, row-major. theta in radians,

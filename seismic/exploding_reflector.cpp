@@ -80,7 +80,8 @@ Section exploding_reflector(const Grid2D& grid, const std::vector<double>& vp,
   // Source density 2 c r delta(z - z_interface), the delta split over the two adjacent rows
   // (1/(2 dz) each), c the half velocity of the row that receives it.
   std::vector<float> density(grid.size(), 0.0f);
-  for (int k = 0; k + 1 < grid.nz; ++k)
+  for (int k = 0; k + 1 < grid.nz; ++k) {
+    if (grid.z0 + (k + 0.5) * grid.dz <= survey.mute_depth) continue;
     for (int i = 0; i < grid.nx; ++i) {
       const std::size_t above = grid.index(k, i), below = grid.index(k + 1, i);
       const double i_above = rho[above] * vp[above], i_below = rho[below] * vp[below];
@@ -89,6 +90,7 @@ Section exploding_reflector(const Grid2D& grid, const std::vector<double>& vp,
       density[above] += static_cast<float>(model.vp[above] * r / grid.dz);
       density[below] += static_cast<float>(model.vp[below] * r / grid.dz);
     }
+  }
 
   const double delay = ricker_delay(survey.f_peak);
   const int n_out = static_cast<int>(std::lround(survey.record_length / survey.sample_interval)) + 1;

@@ -41,6 +41,7 @@
 // c = 1000 m/s), plus surface multiples; the default (false) records primaries and interbed
 // multiples with amplitude r.
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "core/grid.h"
@@ -57,6 +58,10 @@ struct ZeroOffsetSurvey {
   // step (the smaller of their exploding_reflector_dt) so the leapfrog phase error, about
   // (omega dt)^2 / 24, is the same in both and cancels in the time shift.
   double fd_dt = 0.0;
+  // Interfaces (between rows k and k+1, at depth grid.z0 + (k + 1/2) dz) no deeper than this
+  // emit no source: a muted seabed reflection (the water and the top of the rock still
+  // propagate the waves). m; -inf: none muted.
+  double mute_depth = -std::numeric_limits<double>::infinity();
 };
 
 // The FD step exploding_reflector uses by default for this model: 0.9 of the CFL limit of

@@ -149,4 +149,25 @@ Shuey shuey2(const Layer& upper, const Layer& lower, double theta) {
   return {R0, G, R0 + G * s * s};
 }
 
+cplx liquid_solid_pp(const Layer& upper, const Layer& lower, double theta) {
+  const char* fn = "liquid_solid_pp";
+  if (upper.vs != 0) throw InputError(fmt::format("{}: upper.vs = {}: the upper medium must be a liquid (vs = 0)", fn, upper.vs));
+  check_positive(fn, "upper", "vp", "P-wave velocity (m/s)", upper.vp);
+  check_positive(fn, "upper", "rho", "density (kg/m^3)", upper.rho);
+  check_positive(fn, "lower", "vp", "P-wave velocity (m/s)", lower.vp);
+  check_positive(fn, "lower", "rho", "density (kg/m^3)", lower.rho);
+  if (!(std::isfinite(lower.vs) && lower.vs >= 0))
+    throw InputError(fmt::format("{}: lower.vs = {}: S-wave velocity (m/s) must be finite and >= 0", fn, lower.vs));
+  if (!(std::isfinite(theta) && theta >= 0 && theta < pi / 2))
+    throw InputError(fmt::format("{}: theta = {} rad: incidence angle must be in [0, pi/2) rad", fn, theta));
+  const double p = std::sin(theta) / upper.vp;
+  const cplx z1 = upper.rho / vertical_slowness(upper.vp, p);
+  const cplx z2 = lower.rho / vertical_slowness(lower.vp, p);
+  const double b2p2 = lower.vs * lower.vs * p * p;
+  const double cos2g = 1 - 2 * b2p2, sin2g_sq = 4 * b2p2 * (1 - b2p2);
+  cplx zsum = z2 * cos2g * cos2g;
+  if (lower.vs > 0) zsum += lower.rho / vertical_slowness(lower.vs, p) * sin2g_sq;
+  return (zsum - z1) / (zsum + z1);
+}
+
 }  // namespace fourd::seismic

@@ -65,6 +65,19 @@ struct PIncidence {
 };
 PIncidence zoeppritz_p_incidence(const Layer& upper, const Layer& lower, double theta);
 
+// PP reflection coefficient of a liquid (upper, vs = 0: the sea) over an elastic solid (lower,
+// vs >= 0), incidence from the liquid, exact: Brekhovskikh (1980), Waves in Layered Media,
+// 2nd ed., §4.4 (the liquid-solid boundary: continuity of u_z and tau_zz, tau_xz = 0):
+//   R = (Z2 cos^2 2g + Zs sin^2 2g - Z1) / (Z2 cos^2 2g + Zs sin^2 2g + Z1),
+// Z1 = rho1 / eta_p1, Z2 = rho2 / eta_p2, Zs = rho2 / eta_s2 the normal impedances (eta as for
+// zoeppritz_pp, p = sin(theta) / vp1), g the shear refraction angle: cos 2g = 1 - 2 vs2^2 p^2,
+// sin^2 2g = 4 vs2^2 p^2 (1 - vs2^2 p^2). The pressure ratio, which for P waves in one liquid
+// is the displacement ratio of zoeppritz_pp's convention: (I2 - I1) / (I2 + I1) at normal
+// incidence, the vs1 -> 0 limit of zoeppritz_pp at every angle (tested), complex past a
+// critical angle. lower.vs = 0 gives the liquid-liquid coefficient. Throws
+// fourd::InputError for upper.vs != 0, bad theta or layers.
+std::complex<double> liquid_solid_pp(const Layer& upper, const Layer& lower, double theta);
+
 // Aki-Richards (1980) linearised PP coefficient, [AR] eq. (5.44), the "average angle" variant:
 //   R = 1/2 (1 - 4 vs^2 p^2) drho/rho + dvp / (2 cos^2(th) vp) - 4 vs^2 p^2 dvs/vs,
 // with p = sin(theta)/vp1 the exact ray parameter, th = (theta + theta_t)/2 the mean of the

@@ -459,7 +459,8 @@ TEST_CASE("the datum: the water fills the seabed's subsidence at sea level, the 
   std::map<std::string, Field> measured;
   double u = 0, v_top = 2000;
   for (const char* datum : {"fixed", "sea_level", "ground"}) {
-    const std::string text = test::replace_once(base, "f_peak = ", std::string("datum = \"") + datum + "\"\nwater_velocity = \"1500 m/s\"\nf_peak = ");
+    const std::string text = test::replace_once(base, "f_peak = ", std::string("datum = \"") + datum + "\"\nf_peak = ") +
+                             "\n[water]\nvelocity = \"1500 m/s\"\n";
     apps::RunOptions opt;
     opt.verbose = false;
     opt.out_dir = (dir / datum).string();
@@ -481,6 +482,78 @@ TEST_CASE("the datum: the water fills the seabed's subsidence at sea level, the 
   const Field& mg = measured["ground"];
   const int j = mf.grid.nx / 2, k = static_cast<int>(std::lround(0.5 / mf.grid.dz));
   CHECK(mf(k, j) - mg(k, j) == Approx(2 * u / v_top).epsilon(0.1));
+}
+
+TEST_CASE("a water column: the seabed reflects at 2 D / v_w, every event and timeshift_true move by the water's time, and the sea fills the seabed's subsidence", "[apps][e2e]") {
+  // The small scene (FD, 12 Hz so the 10 m grid samples the water) without and with 100 m of
+  // water (1500 m/s, 1025 kg/m^3) and with the seabed's reflection muted.
+  const auto dir = test::temp_dir("e2e_water");
+  const std::string base = test::replace_once(test::small_scene_text(), "f_peak = \"15 Hz\"", "f_peak = \"12 Hz\"") +
+                           "\n[outputs]\npng = false\nreport = false\n";
+  const std::string water = "\n[water]\nvelocity = \"1500 m/s\"\ndensity = \"1025 kg/m^3\"\n";
+  std::map<std::string, std::string> texts{{"none", base + water},
+                                           {"sea", base + water + "depth = \"100 m\"\n"},
+                                           {"muted", base + water + "depth = \"100 m\"\nseabed_reflection = false\n"}};
+  std::map<std::string, Field> section, truth;
+  double u = 0;
+  for (const auto& [name, text] : texts) {
+    apps::RunOptions opt;
+    opt.verbose = false;
+    opt.out_dir = (dir / name).string();
+    apps::run_scene(scene::load(test::write_file(dir / (name + ".toml"), text)), opt);
+    section[name] = read_field((dir / name / "seismic.h5").string(), "/step_0/zero_offset");
+    truth[name] = read_field((dir / name / "attributes.h5").string(), "/step_1/timeshift_true");
+    u = read_profile((dir / name / "geomech.h5").string(), "/step_1/surface_uz").values[truth[name].grid.nx / 2];
+  }
+  REQUIRE(u > 0.1);
+  const double t_w = 2 * 100 / 1500.0, dt = section["sea"].grid.dz, v_top = 2000;
+  const int j = section["sea"].grid.nx / 2;
+  auto peak = [&](const Field& f, double t0, double t1, int& at) {
+    double best = 0;
+    for (int k = static_cast<int>(std::ceil(t0 / dt)); k <= static_cast<int>(std::floor(t1 / dt)); ++k)
+      if (std::abs(f(k, j)) > std::abs(best)) best = f(k, j), at = k;
+    return best;
+  };
+  // The seabed: the largest event, at t_w to a sample. Its amplitude, by the exploding
+  // reflector in the constant-density half-velocity medium, is not exactly the impedance
+  // contrast at so strong a velocity jump (half its source sheet lies in the rock and
+  // transmits into the water: 0.855 of it measured); within 20 %. The convolution's (an exact
+  // coefficient per interface) is tested in test_convolution.cpp. Muted, it is gone.
+  const double r_seabed = (2100 * 2000.0 - 1025 * 1500.0) / (2100 * 2000.0 + 1025 * 1500.0);
+  int k_sb = 0, k_any = 0;
+  CHECK(peak(section["sea"], t_w - 0.03, t_w + 0.03, k_sb) == Approx(r_seabed).epsilon(0.2));
+  CHECK(std::abs(k_sb * dt - t_w) <= dt);
+  CHECK(std::abs(peak(section["sea"], 0.0, 1.5, k_any)) == Approx(std::abs(section["sea"](k_sb, j))));
+  int k_m = 0;
+  CHECK(std::abs(peak(section["muted"], t_w - 0.03, t_w + 0.03, k_m)) < 0.02 * r_seabed);
+  // The first reflector (500 m, 0.5 s below the seabed) arrives t_w later.
+  int k_none = 0, k_sea = 0;
+  peak(section["none"], 0.45, 0.55, k_none);
+  peak(section["sea"], 0.45 + t_w, 0.55 + t_w, k_sea);
+  CHECK(std::abs((k_sea - k_none) * dt - t_w) <= dt);
+  // timeshift_true with the water in the models equals the seabed datum's (its static
+  // 2 u (1 / v_w - 1 / v_top)) t_w later, at the reflectors above, in and below the reservoir:
+  // to 5 % of the water's term (the seabed's uz is read from the reporting grid's top row,
+  // 12.5 m down, in one and from the surface in the other), plus 2 % of the truth's change over
+  // a sample (linear interpolation a third of a sample off). The times lie inside layers:
+  // at a moving interface the truth has a kink that interpolation would blur.
+  const Field& ts = truth["sea"];
+  const Field& tn = truth["none"];
+  const double water_term = 2 * u * (1 / 1500.0 - 1 / v_top);
+  for (double t : {0.02, 0.3, 0.66, 0.88, 1.04, 1.2}) {  // whole samples below the seabed
+    const double f = (t + t_w) / dt;
+    const int k0 = static_cast<int>(f);
+    const double with_water = (1 - (f - k0)) * ts(k0, j) + (f - k0) * ts(k0 + 1, j);
+    const double without = tn(static_cast<int>(std::lround(t / dt)), j);
+    INFO("t = " << t << " s below the seabed: " << with_water * 1e3 << " ms with the water, " << without * 1e3 << " ms without");
+    CHECK(std::abs(with_water - without) < 0.05 * water_term + 0.02 * std::abs(without - tn(static_cast<int>(std::lround(t / dt)) + 1, j)));
+  }
+  // 20 m below the seabed (past the cell its sub-cell move mixes) the shift is the sea's
+  // thickening, 2 u / v_w, and the shallow rock's strain, (1 + R) eps_zz t with eps_zz ~ u / L
+  // ~ 1e-4 over the 1.6 km bowl: 0.012 ms, under 5 % of the first.
+  CHECK(ts(static_cast<int>(std::lround(t_w / dt)) + 5, j) == Approx(2 * u / 1500.0).epsilon(0.05));
+  // The sea itself does not move: no shift in it.
+  CHECK(ts(static_cast<int>(std::lround(0.5 * t_w / dt)), j) == 0.0);
 }
 
 TEST_CASE("geertsma3d runs the pipeline on the section through a disc's axis and subsides less than the 2D section", "[apps][e2e]") {

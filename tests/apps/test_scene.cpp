@@ -289,12 +289,49 @@ TEST_CASE("a scene gives an initial pore-pressure profile as depths and pressure
   CHECK_THAT(all, Catch::Contains("has 2 depths and pp_profile_values 1 pressures") && Catch::Contains("the depths must increase"));
 }
 
+namespace {
+// The small scene at 12 Hz, so that its 10 m FD grid samples sea water (1470 m/s).
+std::string water_scene() { return test::replace_once(test::small_scene_text(), "f_peak = \"15 Hz\"", "f_peak = \"12 Hz\""); }
+}  // namespace
+
 TEST_CASE("the sea water's velocity defaults to Batzle-Wang brine at the sea-bottom temperature", "[apps]") {
   const auto dir = test::temp_dir("scene_water");
   const scene::Scene s = scene::load(test::write_file(dir / "s.toml", test::small_scene_text()));
   // Sea water at 5 degC, 3.5 % salt and atmospheric pressure is about 1470 m/s (UNESCO); B&W's
-  // brine fit, not written for sea water, gives 1468 m/s: bound 0.5 %.
-  CHECK(s.survey.water_velocity == Approx(1470).epsilon(0.005));
-  const scene::Scene w = scene::load(test::write_file(dir / "w.toml", test::replace_once(test::small_scene_text(), "f_peak = ", "water_temperature = \"20 degC\"\nf_peak = ")));
-  CHECK(w.survey.water_velocity > s.survey.water_velocity + 40);  // warmer water is faster (~1520 m/s)
+  // brine fit, not written for sea water, gives 1468 m/s: bound 0.5 %. Its density, 1028 kg/m^3
+  // (sea water at 5 degC: 1027.7), to 0.5 %.
+  CHECK(s.water.velocity == Approx(1470).epsilon(0.005));
+  CHECK(s.water.density == Approx(1027.7).epsilon(0.005));
+  CHECK(s.water.cells == 0);
+  const scene::Scene w = scene::load(test::write_file(dir / "w.toml", water_scene() + "\n[water]\ntemperature = \"20 degC\"\n"));
+  CHECK(w.water.velocity > s.water.velocity + 40);  // warmer water is faster (~1520 m/s)
+  // 2 km of water: the mid-column pressure, 10 MPa, makes it about 16 m/s faster (Batzle-Wang
+  // brine, ~1.6 m/s per MPa); at most 30 m/s.
+  const scene::Scene d = scene::load(test::write_file(dir / "d.toml", water_scene() + "\n[water]\ndepth = \"2 km\"\n"));
+  CHECK(d.water.velocity - s.water.velocity > 10);
+  CHECK(d.water.velocity - s.water.velocity < 30);
+  CHECK(d.water.cells == 200);
+}
+
+TEST_CASE("a water column: whole seismic cells, marine datum only, the old survey keys point to [water]", "[apps]") {
+  const auto dir = test::temp_dir("scene_water_column");
+  auto problems_of = [&](const std::string& name, const std::string& text) {
+    std::string all;
+    for (const auto& p : scene::check(test::write_file(dir / name, text))) all += p + "\n";
+    return all;
+  };
+  // 75 m on a 10 m grid: 8 cells, 80 m, and a warning that says so.
+  const scene::Scene s = scene::load(test::write_file(dir / "w.toml", water_scene() + "\n[water]\ndepth = \"75 m\"\n"));
+  CHECK(s.water.cells == 8);
+  std::string warned;
+  for (const auto& w : scene::warnings(s)) warned += w;
+  CHECK_THAT(warned, Catch::Contains("water.depth = 75 m is modelled as 8 seismic cells, 80 m"));
+  CHECK(scene::warnings(scene::load(test::write_file(dir / "w2.toml", water_scene() + "\n[water]\ndepth = \"70 m\"\n"))).empty());
+  CHECK_THAT(problems_of("g.toml", test::replace_once(water_scene(), "f_peak = ", "datum = \"ground\"\nf_peak = ") +
+                                       "\n[water]\ndepth = \"70 m\"\n"),
+             Catch::Contains("survey.datum") && Catch::Contains("a water column is marine"));
+  CHECK_THAT(problems_of("t.toml", water_scene() + "\n[water]\ndepth = \"3 m\"\n"),
+             Catch::Contains("water.depth") && Catch::Contains("at least half a seismic cell"));
+  CHECK_THAT(problems_of("m.toml", test::replace_once(test::small_scene_text(), "f_peak = ", "water_velocity = \"1500 m/s\"\nf_peak = ")),
+             Catch::Contains("survey.water_velocity") && Catch::Contains("moved to [water] velocity"));
 }

@@ -119,6 +119,45 @@ TEST_CASE("monitor material moves with the displacement and slows by the R-facto
   CHECK(m.rho(5, 10) == Approx(2000 / (1 + 1e-4)).epsilon(1e-12));
 }
 
+TEST_CASE("the sea above the seabed fills its subsidence: the column's two-way time grows by 2 u (1 / v_w - 1 / v_rock)", "[rockphys]") {
+  // 10 cells of water (z < 0) over rock; the whole rock column moves down by u = 2.5 m (a
+  // quarter cell) without strain. The water keeps its baseline, the first rock cell holds a
+  // quarter cell of water (slowness and density by volume, vs linearly), and the column's
+  // vertical two-way time grows by exactly the water that replaced rock: 2 u (1/1500 - 1/2000).
+  rockphys::BaseModel b;
+  b.grid = Grid2D{20, 40, 5.0, 10.0, -95.0, 10.0, VerticalAxis::depth};
+  b.vp = Field(b.grid, "m/s", 2000);
+  b.vs = Field(b.grid, "m/s", 1000);
+  b.rho = Field(b.grid, "kg/m^3", 2000);
+  rockphys::UnitRockPhysics rock, water;
+  rock.name = "rock";
+  rock.r_factor = 4.0;
+  water.name = "water";
+  water.stress = rockphys::StressModel::none;
+  water.liquid = true;
+  b.units = {rock, water};
+  b.unit.assign(b.grid.size(), 0);
+  b.reservoir.assign(b.grid.size(), 0);
+  for (int k = 0; k < 10; ++k)
+    for (int i = 0; i < 20; ++i) {
+      b.vp(k, i) = 1500, b.vs(k, i) = 0, b.rho(k, i) = 1025;
+      b.unit[b.grid.index(k, i)] = 1;
+    }
+  const double u = 2.5;
+  const auto models = rockphys::build_velocity_models(b, uniform_state(0, u, 0, 1e6, 1e6));
+  const auto& m = models[1];
+  CHECK(m.vp(3, 10) == Approx(1500).epsilon(1e-12));
+  CHECK(m.vs(3, 10) == 0);
+  CHECK(m.rho(9, 10) == Approx(1025).epsilon(1e-12));
+  CHECK(m.vp(10, 10) == Approx(1.0 / (0.75 / 2000 + 0.25 / 1500)).epsilon(1e-12));
+  CHECK(m.rho(10, 10) == Approx(0.75 * 2000 + 0.25 * 1025).epsilon(1e-12));
+  CHECK(m.vs(10, 10) == Approx(750).epsilon(1e-12));
+  CHECK(m.vp(20, 10) == Approx(2000).epsilon(1e-12));
+  double t0 = 0, t1 = 0;
+  for (int k = 0; k < b.grid.nz; ++k) t0 += 2 * b.grid.dz / b.vp(k, 10), t1 += 2 * b.grid.dz / m.vp(k, 10);
+  CHECK(t1 - t0 == Approx(2 * u * (1 / 1500.0 - 1 / 2000.0)).epsilon(1e-9));
+}
+
 TEST_CASE("reservoir velocity follows Hertz-Mindlin from the mean effective stress", "[rockphys]") {
   const auto base = two_layer_base(true);
   auto st = uniform_state(0, 0, 0, 10e6, 15e6);

@@ -87,11 +87,30 @@ TEST_CASE("a slower layer in the monitor delays the events below it by exactly i
   for (int i = 200; i < 350; ++i) CHECK(sm(i, 2) == Approx(r * ricker(sm.grid.z(i) - 0.5 - delay, 20.0)).margin(1e-7));
 }
 
-TEST_CASE("fluid layers: acoustic coefficient at zero offset, refused for angle stacks", "[seismic]") {
+TEST_CASE("fluid layers: the acoustic coefficient at zero offset, the liquid-solid one at an angle, a muted seabed", "[seismic]") {
   const Model m = two_layers(1500, 2500, false, 0.0);  // vs = 0 everywhere
   const Section s = convolutional_section(m.g, m.vp, m.vs, m.rho, survey(), 0.0);
   CHECK(s(333, 0) == Approx(0.25 * ricker(0.666 - 1000.0 / 1500.0, 20.0)).epsilon(1e-5));
-  REQUIRE_THROWS_WITH(convolutional_section(m.g, m.vp, m.vs, m.rho, survey(), 0.2), Contains("fluid cell (vs = 0)"));
+  // The sea over a solid seabed (vs 1250 m/s below 500 m): the angle stack takes the exact
+  // liquid-solid coefficient whatever the reflectivity model asked for.
+  Model sea = two_layers(1500, 2500, false, 0.0);
+  for (std::size_t c = 0; c < sea.vs.size(); ++c) sea.vs[c] = sea.vp[c] > 2000 ? 1250 : 0.0;
+  const double theta = 20 * 3.14159265358979323846 / 180;
+  const double r = liquid_solid_pp({1500, 0, 2000}, {2500, 1250, 2000}, theta).real();
+  ConvolutionSurvey sv = survey();
+  for (ReflectivityModel model : {ReflectivityModel::zoeppritz, ReflectivityModel::aki_richards}) {
+    sv.reflectivity = model;
+    CHECK(convolutional_section(sea.g, sea.vp, sea.vs, sea.rho, sv, theta)(333, 0) ==
+          Approx(r * ricker(0.666 - 1000.0 / 1500.0, 20.0)).epsilon(1e-5));
+  }
+  // Muted down to the seabed's interface (500 m), nothing reflects.
+  sv.mute_depth = 500;
+  const Section muted = convolutional_section(sea.g, sea.vp, sea.vs, sea.rho, sv, theta);
+  for (float v : muted.data) CHECK(v == 0.0f);
+  // A solid over a liquid at an angle is not implemented, and says so.
+  Model under = two_layers(2500, 1500, false, 0.0);
+  for (std::size_t c = 0; c < under.vs.size(); ++c) under.vs[c] = under.vp[c] > 2000 ? 1250 : 0.0;
+  REQUIRE_THROWS_WITH(convolutional_section(under.g, under.vp, under.vs, under.rho, survey(), 0.2), Contains("a solid over a liquid"));
   ConvolutionSurvey bad = survey();
   bad.trace_spacing = 7;
   REQUIRE_THROWS_WITH(convolutional_section(m.g, m.vp, m.vs, m.rho, bad, 0.0), Contains("whole multiple"));

@@ -208,3 +208,26 @@ TEST_CASE("bad layers and angles are input errors that name the value and the ra
                       Contains("critical angle") && Contains("zoeppritz_pp"));
   CHECK_NOTHROW(seismic::aki_richards_pp(good, Layer{4000, 2000, 2400}, 48 * deg));
 }
+
+TEST_CASE("the liquid-solid coefficient is the impedance contrast at normal incidence and Zoeppritz's limit as the upper vs vanishes", "[seismic][reflectivity]") {
+  const Layer sea{1470, 0, 1028}, seabed{2000, 800, 2100};
+  CHECK(seismic::liquid_solid_pp(sea, seabed, 0.0).real() == Approx(impedance_contrast(sea, seabed)).epsilon(tol::closed_form));
+  // A solid whose shear velocity goes to zero becomes the liquid: Zoeppritz with vs1 = e
+  // differs from the liquid-solid form by O(e) (a shear wave of vanishing stiffness), so the
+  // difference halves with e, before and past the P critical angle (47.3 deg).
+  for (double theta_deg : {10.0, 20.0, 30.0, 40.0, 60.0}) {
+    const double theta = theta_deg * deg;
+    const std::complex<double> r = seismic::liquid_solid_pp(sea, seabed, theta);
+    const double d1 = std::abs(seismic::zoeppritz_pp({sea.vp, 2.0, sea.rho}, seabed, theta) - r);
+    const double d2 = std::abs(seismic::zoeppritz_pp({sea.vp, 1.0, sea.rho}, seabed, theta) - r);
+    INFO("theta " << theta_deg << " deg: R " << r << ", |Zoeppritz(vs1 = 2, 1 m/s) - R| " << d1 << ", " << d2);
+    CHECK(d2 < 2e-3);
+    CHECK(d1 / d2 == Approx(2.0).epsilon(0.1));
+  }
+  // A liquid under the liquid: the acoustic coefficient with the angle's impedances rho / eta.
+  const Layer brine{1600, 0, 1100};
+  const double th = 25 * deg, p = std::sin(th) / sea.vp;
+  const double z1 = sea.rho / std::sqrt(1 / (sea.vp * sea.vp) - p * p), z2 = brine.rho / std::sqrt(1 / (brine.vp * brine.vp) - p * p);
+  CHECK(seismic::liquid_solid_pp(sea, brine, th).real() == Approx((z2 - z1) / (z2 + z1)).epsilon(tol::closed_form));
+  CHECK_THROWS_AS(seismic::liquid_solid_pp(seabed, sea, th), InputError);
+}
