@@ -54,6 +54,7 @@ Grid2D seismic_grid(const scene::Scene& s) {
 MaterialMap map_materials(const scene::Scene& s, const Grid2D& grid) {
   MaterialMap m;
   m.grid = grid;
+  m.water = &s.water_material;
   m.material.assign(grid.size(), nullptr);
   m.reservoir.assign(grid.size(), 0);
   // The geomech engine's inside test (the boundary counts as inside), so the reservoir cells
@@ -114,7 +115,7 @@ rockphys::BaseModel base_model(const MaterialMap& m) {
     auto it = index.find(mat);
     if (it == index.end()) {
       it = index.emplace(mat, static_cast<std::uint16_t>(b.units.size())).first;
-      b.units.push_back(rock_physics(*mat));
+      b.units.push_back(rock_physics(*mat, mat == m.water));
     }
     b.unit[n] = it->second;
     b.vp.data[n] = mat->vp;
@@ -125,7 +126,7 @@ rockphys::BaseModel base_model(const MaterialMap& m) {
   return b;
 }
 
-rockphys::UnitRockPhysics rock_physics(const scene::Material& mat) {
+rockphys::UnitRockPhysics rock_physics(const scene::Material& mat, bool liquid) {
   using rockphys::FluidKind;
   using rockphys::StressModel;
   rockphys::UnitRockPhysics u;
@@ -160,7 +161,7 @@ rockphys::UnitRockPhysics rock_physics(const scene::Material& mat) {
   u.G_min = mat.G_min;
   u.coordination = mat.coordination;
   u.walton_rough = mat.walton_limit != "smooth";
-  u.liquid = mat.vs == 0;
+  u.liquid = liquid;
   u.crack_normal_vertical = mat.crack_normal != "x1";
   return u;
 }

@@ -16,6 +16,7 @@ struct MaterialMap {
   Grid2D grid;
   std::vector<const scene::Material*> material;  // per cell
   std::vector<std::uint8_t> reservoir;            // 1 inside the reservoir polygon
+  const scene::Material* water = nullptr;         // the sea's material (cells above z = 0)
 };
 
 Grid2D reporting_grid(const scene::Scene& s);
@@ -25,8 +26,9 @@ Grid2D seismic_grid(const scene::Scene& s);
 MaterialMap map_materials(const scene::Scene& s, const Grid2D& grid);
 Field density_field(const MaterialMap& m);
 rockphys::BaseModel base_model(const MaterialMap& m);
-// The rockphys description of a scene material.
-rockphys::UnitRockPhysics rock_physics(const scene::Material& mat);
+// The rockphys description of a scene material; liquid for the sea above the seabed only (a
+// scene material with vs = 0 is still a rock unit with its own stress model).
+rockphys::UnitRockPhysics rock_physics(const scene::Material& mat, bool liquid = false);
 // Top and bottom of the polygon along the vertical line at x (false when it misses).
 bool polygon_vertical_extent(const std::vector<scene::Point>& poly, double x, double& top, double& bottom);
 

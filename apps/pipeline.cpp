@@ -471,12 +471,14 @@ void load_seismic(Context& c) {
 }
 
 // ---------------------------------------------------------------- attributes
-// The displacement on the seismic grid; the sea above the seabed (z < 0) stays where it is, so
-// timeshift_true is 0 in the water and the seabed's 2 u / v_w at and below it.
+// The displacement on the seismic grid, clamped at the reporting grid's edges: the sea above
+// the seabed (z < 0) moves with it, as in the velocity builder, so that timeshift_true at the
+// seabed is its 2 u / v_w, not an interpolation between a still sea and a moved seabed (in the
+// water, where nothing reflects, it is that value too).
 Field uz_on_grid(const geomech::StepState& st, const Grid2D& g) {
   Field f(g, "m");
   for (int k = 0; k < g.nz; ++k)
-    for (int i = 0; i < g.nx; ++i) f(k, i) = g.z(k) < 0 ? 0.0 : interpolate(st.uz, g.x(i), g.z(k));
+    for (int i = 0; i < g.nx; ++i) f(k, i) = interpolate(st.uz, g.x(i), g.z(k));
   return f;
 }
 

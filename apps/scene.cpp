@@ -128,7 +128,7 @@ const KeySpec kSchema[] = {
     {"survey", "angles", Type::quantities, D::angle, "", 0, 1.3962634015954636, false, true, "", "Incidence angles of angle-stack sections (besides zero offset), e.g. [10, 20, 30] degrees, modelled by convolution whatever the method (the elastic prestack solver is issue 11); seismic.h5 /step_<k>/angle_<deg>; with them the AVO of avo_horizon (attributes.h5 /step_<k>/avo)."},
     {"survey", "avo_horizon", Type::string, D::dimensionless, "reservoir_top", 0, 0, false, false, "", "With angles: the interface whose AVO intercept and gradient (1.103) are fitted per trace: reservoir_top, reservoir_base or layer_<n>_base (n from 1)."},
     {"survey", "datum", Type::string, D::dimensionless, "sea_level", 0, 0, false, false, "sea_level|ground|fixed", "Where the receivers are as the ground moves: sea_level (marine: receivers at the sea surface, [water] depth above the seabed z = 0; the water thickens by the seabed's subsidence), ground (land: the receivers move with the surface, the ground's own displacement leaves the times) or fixed (receivers fixed at z = 0 in space, the rock at the surface filling the subsidence). t = 0 is the sea surface with a water column (water.depth > 0), else the seabed or the ground (docs/seismic.md \"The datum\")."},
-    {"survey", "free_surface", Type::boolean, D::dimensionless, "false", 0, 0, false, false, "", "Free surface (p = 0) at z = 0 instead of an absorbing top."},
+    {"survey", "free_surface", Type::boolean, D::dimensionless, "false", 0, 0, false, false, "", "Free surface (p = 0) at the top of the seismic models instead of an absorbing top: z = 0, or the sea surface with a water column."},
     {"water", "depth", Type::quantity, D::length, "0 m", 0, 11000, false, false, "", "Water depth above the seabed (z = 0), m (datum = sea_level). > 0: the seismic models gain the water column above the seabed (a whole number of seismic_grid.dx cells, rounded, with a warning when it is not), t = 0 is the sea surface, the seabed subsides into the water and its reflection is modelled; 0: t = 0 is the seabed and the water filling the subsidence is a static per trace."},
     {"water", "velocity", Type::quantity, D::velocity, "", 0, kInf, true, true, "", "Sound speed of the sea water; default Batzle & Wang (1992) brine at temperature, salinity and the column's mid-depth pressure (1468 m/s at 5 degC, 3.5 %, shallow water)."},
     {"water", "density", Type::quantity, D::density, "", 0, 25000, true, false, "", "Density of the sea water; default Batzle & Wang (1992) brine as for velocity (1028 kg/m^3 at 5 degC, 3.5 %)."},
@@ -1396,7 +1396,7 @@ std::string rockphys_inputs(const Scene& s) {
     t += fmt::format("walton {} {:.17g} {:.17g} {}|", n, m.G_min, m.coordination, m.walton_limit);
   }
   t += fmt::format("sgrid {:.17g} {:.17g}|", s.seismic_grid.dx, s.seismic_grid.depth);
-  t += fmt::format("water {} {:.17g} {:.17g}|", s.water.cells, s.water.velocity, s.water.density);
+  if (s.water.cells > 0) t += fmt::format("water {} {:.17g} {:.17g}|", s.water.cells, s.water.velocity, s.water.density);
   return t;
 }
 
@@ -1414,6 +1414,8 @@ double dynamic_young(double vp, double vs, double rho) {
 
 std::vector<std::string> warnings(const Scene& sc) {
   std::vector<std::string> out;
+  if (sc.water.cells == 0 && !sc.water.seabed_reflection)
+    out.push_back(fmt::format("{}: water.seabed_reflection = false has no effect without a water column (water.depth = 0)", sc.path));
   const double dw = sc.water.modelled_depth(sc.seismic_grid.dx);
   if (sc.water.cells > 0 && std::abs(dw - sc.water.depth) > 1e-6 * sc.water.depth)
     out.push_back(fmt::format("{}: water.depth = {:g} m is modelled as {} seismic cells, {:g} m (seismic_grid.dx = {:g} m): "

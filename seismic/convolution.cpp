@@ -75,7 +75,10 @@ Section convolutional_section(const Grid2D& grid, const std::vector<double>& vp,
                                        "stacks (theta > 0) need the solid-liquid coefficient, which is not implemented",
                                        grid.x(i), grid.z(k + 1)));
         const Layer up{vp[a], vs[a], rho[a]}, down{vp[b], vs[b], rho[b]};
-        switch (s.reflectivity) {
+        // The linearisations assume weak contrasts between two solids: next to a nearly liquid
+        // cell (a seabed cell mixed with the sea) the exact coefficient is taken.
+        const bool near_liquid = vs[a] < 0.05 * vp[a] || vs[b] < 0.05 * vp[b];
+        switch (near_liquid ? ReflectivityModel::zoeppritz : s.reflectivity) {
           case ReflectivityModel::zoeppritz: r = zoeppritz_pp(up, down, theta).real(); break;
           case ReflectivityModel::aki_richards: r = aki_richards_pp(up, down, theta); break;
           case ReflectivityModel::shuey: r = shuey2(up, down, theta).Rpp; break;

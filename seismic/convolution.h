@@ -15,7 +15,8 @@
 // flat reflector (amplitude r, shape w, at 2 z / v), without diffractions, transmission
 // losses, internal multiples or the FD's dispersion. Below a liquid cell (vs = 0: the sea over
 // the seabed) the coefficient is the exact liquid-solid one whatever the reflectivity model
-// (reflectivity.h liquid_solid_pp; the linearisations assume weak contrasts and two solids);
+// (reflectivity.h liquid_solid_pp; the linearisations assume weak contrasts and two solids, so
+// they also give way to exact Zoeppritz where either cell has vs < 0.05 vp);
 // at normal incidence any fluid interface is the acoustic (I2 - I1) / (I2 + I1); a solid over
 // a liquid at theta > 0 is refused (not implemented).
 #include <limits>

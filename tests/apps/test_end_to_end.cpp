@@ -552,8 +552,10 @@ TEST_CASE("a water column: the seabed reflects at 2 D / v_w, every event and tim
   // thickening, 2 u / v_w, and the shallow rock's strain, (1 + R) eps_zz t with eps_zz ~ u / L
   // ~ 1e-4 over the 1.6 km bowl: 0.012 ms, under 5 % of the first.
   CHECK(ts(static_cast<int>(std::lround(t_w / dt)) + 5, j) == Approx(2 * u / 1500.0).epsilon(0.05));
-  // The sea itself does not move: no shift in it.
-  CHECK(ts(static_cast<int>(std::lround(0.5 * t_w / dt)), j) == 0.0);
+  // At the seabed and in the sea above it (moved with the seabed, nothing reflects there) the
+  // shift is the seabed's 2 u / v_w.
+  CHECK(ts(static_cast<int>(std::lround(t_w / dt)), j) == Approx(2 * u / 1500.0).epsilon(0.01));
+  CHECK(ts(static_cast<int>(std::lround(0.5 * t_w / dt)), j) == Approx(2 * u / 1500.0).epsilon(0.01));
 }
 
 TEST_CASE("geertsma3d runs the pipeline on the section through a disc's axis and subsides less than the 2D section", "[apps][e2e]") {
