@@ -8,6 +8,7 @@
 
 #include "apps/compare.h"
 #include "apps/pipeline.h"
+#include "apps/regime.h"
 #include "apps/render.h"
 #include "apps/rockphys_cli.h"
 #include "apps/scene.h"
@@ -150,6 +151,11 @@ int main(int argc, char** argv) {
   check->add_option("SCENE", scene_path, "Scene file (TOML)")->required();
   auto* doc = scene_cmd->add_subcommand("doc", "Print the scene reference (docs/scene.md) generated from the schema");
 
+  auto* regime = app.add_subcommand("regime", "Analytic failure regimes of the scene's reservoir (thesis (5.2), (5.3), (5.7)): "
+                                              "prints them per schedule step and draws Figs 5.1/5.5/5.8-style diagrams");
+  regime->add_option("SCENE", scene_path, "Scene file (TOML)")->required();
+  regime->add_option("--out", out, "Output directory for the PNGs (default out/<scene name>)");
+
   std::string base, monitor, ts_method = "dw";
   seismic::TimeshiftSettings ts_opt;  // the defaults of `fourd run`'s [timeshift] table
   auto* ts = app.add_subcommand("timeshift", "Time shift, time strain and their quality between two SEG-Y sections (base, monitor) from anywhere");
@@ -240,6 +246,15 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return cmd_run(scene_path, out, quiet);
     if (check->parsed()) return cmd_check(scene_path);
+    if (regime->parsed()) {
+      const scene::Scene s = scene::load(scene_path);
+      if (out.empty()) out = (fs::path("out") / fs::path(scene_path).stem()).string();
+      fs::create_directories(out);
+      const apps::RegimeReport r = apps::regime_report(s);
+      for (const std::string& line : apps::regime_lines(r)) fmt::print("{}\n", line);
+      for (const apps::Figure& f : apps::render_regime(r, out)) fmt::print("{}\n", (fs::path(out) / f.file).string());
+      return 0;
+    }
     if (doc->parsed()) {
       fmt::print("{}", scene::reference_markdown());
       return 0;

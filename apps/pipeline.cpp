@@ -22,6 +22,7 @@
 #include "apps/geomech_inputs.h"
 #include "apps/manifest.h"
 #include "apps/model_builder.h"
+#include "apps/regime.h"
 #include "apps/render.h"
 #include "apps/report.h"
 #include "core/error.h"
@@ -1249,6 +1250,8 @@ std::vector<Figure> render_all(Context& c) {
       add(fmt::format("timeshift_overburden_step_{}.png", k), "The overburden time shift (stretch and R-factor slowdown) down to the reservoir-top reflection; measured values between reflectors are interpolated.");
     }
   }
+  // The analytic failure regimes of the reservoir (thesis §5.2-5.3; `fourd regime`).
+  for (const Figure& f : render_regime(regime_report(s), c.dir)) figs.push_back(f);
   return figs;
 }
 
@@ -1272,7 +1275,7 @@ bool fourd_output_name(const std::string& name) {
   static const std::regex pattern(
       "(geomech|rockphys|seismic|attributes)\\.h5|report\\.html|render\\.hash|"
       "(zero_offset|timeshift|timestrain|angle_[0-9.]+)_step_[0-9]+\\.sgy|mesh_step_[0-9]+\\.vtu|"
-      "(vp_base|subsidence|compaction|mesh_quality|mesh_material)\\.png|"
+      "(vp_base|subsidence|compaction|mesh_quality|mesh_material|regime_tensile|regime_envelope_h|regime_shear)\\.png|"
       "(dvp|dsigma_zz_eff|mesh_dszz|section|timeshift|timeshift_true|timeshift_trace|timeshift_overburden|"
       "timeshift_masked|timeshift_quality|timestrain|nrms|predictability|avo_crossplot|avo_profiles|timeshift_panels|"
       "dvp_overburden|dsigma_mean_depth|dsigma_mean_horizon)_step_[0-9]+\\.png|"
@@ -1340,8 +1343,8 @@ RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
   const std::string hr = hash_hex(program + scene::rockphys_inputs(s));
   const std::string hs = hash_hex(program + scene::seismic_inputs(s));
   const std::string ha = hash_hex(program + scene::attributes_inputs(s));
-  const std::string hrender = hash_hex(program + scene::attributes_inputs(s) + fmt::format("render v1 {} {} {} {}",
-      s.outputs.seismic, s.outputs.timeshift, s.outputs.png, s.outputs.report));
+  const std::string hrender = hash_hex(program + scene::attributes_inputs(s) + scene::strength_inputs(s) +
+      fmt::format("render v2 {} {} {} {}", s.outputs.seismic, s.outputs.timeshift, s.outputs.png, s.outputs.report));
 
   using Names = std::vector<std::string>;
   Names geo_files{"geomech.h5"};

@@ -75,6 +75,9 @@ const KeySpec kSchema[] = {
     {"materials.*", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio for geomechanics; default [geomech].nu."},
     {"materials.*", "static_moduli", Type::string, D::dimensionless, "", 0, 0, false, false, "given|horsrud", "Where the drained (static) E comes from: given (E here or [geomech].E) or horsrud (Horsrud 2001, North Sea shales: E = 0.076 Vp^3.23, E in GPa, Vp in km/s; nu then from nu here, [geomech].nu, or the dynamic Vp/Vs). Default: [geomech].static_moduli."},
     {"materials.*", "biot", Type::quantity, D::dimensionless, "", 0, 1, true, false, "", "Biot coefficient alpha; default [geomech].biot."},
+    {"materials.*", "cohesion", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "Shear strength S of the Mohr-Coulomb criterion |tau| = S + N tan(phi) (4.14), or [low, high]: per cluster a seeded uniform draw between them (geomech.seed). With friction_angle; for the failure engines and `fourd regime`."},
+    {"materials.*", "friction_angle", Type::quantities, D::angle, "", 0, 1.5707963267948966, false, true, "", "Friction angle phi of Mohr-Coulomb (4.15), mu_f = tan(phi), or [low, high] drawn per cluster; needed with cohesion."},
+    {"materials.*", "tensile_strength", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "Tensile strength T of the tension cut-off, failure where the least principal effective stress < -T (4.21), or [low, high] drawn per cluster; default 0 with cohesion."},
     {"layers[]", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Name of a [materials.NAME] table."},
     {"layers[]", "base", Type::horizon, D::length, "", 0, kInf, true, false, "", "Base of the layer: a depth, or [[x, z], ...] points of a piecewise-linear horizon. Omitted only for the last layer (= section depth)."},
     {"units[]", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Material of a polygon unit; units override layers, later units override earlier ones."},
@@ -104,6 +107,7 @@ const KeySpec kSchema[] = {
     {"geomech", "bottom", Type::string, D::dimensionless, "fixed", 0, 0, false, false, "fixed|roller", "mdem: bottom boundary, fixed (ux = uz = 0) or roller (uz = 0); the sides are rollers (ux = 0), the top is free."},
     {"geomech", "solver", Type::string, D::dimensionless, "explicit", 0, 0, false, false, "explicit|fem", "mdem: static solver, the explicit DEM cycle (1.16)-(1.21) or the sparse FEM reference on the same mesh."},
     {"geomech", "explicit_start", Type::string, D::dimensionless, "fem", 0, 0, false, false, "fem|previous", "mdem explicit: start each step's relaxation from the FEM solution on the same mesh (fem: an intact model is then already in equilibrium and the cycle confirms it) or from the previous step's answer (previous: the cycle does all the work)."},
+    {"geomech", "seed", Type::quantity, D::dimensionless, "1", 0, 2147483647, false, false, "", "Seed of the per-cluster uniform draws of strengths given as [low, high] ranges (the same seed, the same draws)."},
     {"geomech", "damping", Type::string, D::dimensionless, "cundall", 0, 0, false, false, "cundall|adaptive|fire", "mdem explicit: Cundall local damping (1.26), adaptive viscous damping (Underwood 1983) or FIRE (Bitzek et al. 2006; the fastest from rest, docs/geomech.md \"Performance\")."},
     {"geomech", "damping_alpha", Type::quantity, D::dimensionless, "0.7", 0, 1, false, true, "", "mdem explicit: Cundall damping factor alpha (1.26)."},
     {"geomech", "tolerance", Type::quantity, D::dimensionless, "1e-7", 0, 0.01, true, false, "", "mdem explicit: convergence when the unbalanced-force ratio (residual over the load) is below this."},
@@ -720,6 +724,27 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
       if (m.static_moduli == "horsrud" && m.E)
         r.problem(v.at("E").line, "materials." + name + ".E", "given with static_moduli = \"horsrud\": give one or the other");
       if (has(v, "biot")) m.biot = num(v, "biot");
+      // Strengths: one value, or a [low, high] range drawn per cluster.
+      auto strength = [&](const char* key) -> std::optional<std::array<double, 2>> {
+        if (!has(v, key)) return std::nullopt;
+        const auto& pts = v.at(key).points;
+        if (pts.size() > 2 || (pts.size() == 2 && pts[1][0] < pts[0][0])) {
+          r.problem(v.at(key).line, "materials." + name + "." + key,
+                    fmt::format("has {} values: give one, or [low, high] with low <= high", pts.size()));
+          return std::nullopt;
+        }
+        return std::array<double, 2>{pts.front()[0], pts.back()[0]};
+      };
+      m.cohesion = strength("cohesion");
+      m.friction_angle = strength("friction_angle");
+      m.tensile_strength = strength("tensile_strength");
+      if (m.cohesion.has_value() != m.friction_angle.has_value())
+        r.problem(line_of(node), "materials." + name + (m.cohesion ? ".cohesion" : ".friction_angle"),
+                  "is given without " + std::string(m.cohesion ? "friction_angle" : "cohesion") +
+                      ": Mohr-Coulomb needs both (tensile_strength is optional, default 0)");
+      if (m.tensile_strength && !m.cohesion)
+        r.problem(line_of(node), "materials." + name + ".tensile_strength",
+                  "is given without cohesion and friction_angle: the tension cut-off bounds a Mohr-Coulomb envelope");
       if (m.fluid_mixing == "brie" && m.fluid != "gas")
         r.problem(line_of(node), "materials." + name + ".fluid_mixing", "= \"brie\": Brie mixing is for gas (fluid = \"gas\")");
       const int line = line_of(node);
@@ -976,6 +1001,9 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     sc.geomech.bottom = v.at("bottom").text;
     sc.geomech.solver = v.at("solver").text;
     sc.geomech.damping = v.at("damping").text;
+    sc.geomech.seed = static_cast<unsigned>(num(v, "seed"));
+    if (num(v, "seed") != std::floor(num(v, "seed")))
+      r.problem(v.at("seed").line, "geomech.seed", fmt::format("= {:g}: must be a whole number", num(v, "seed")));
     sc.geomech.explicit_start = v.at("explicit_start").text;
     sc.geomech.damping_alpha = num(v, "damping_alpha");
     sc.geomech.tolerance = num(v, "tolerance");
@@ -1452,6 +1480,16 @@ std::string seismic_inputs(const Scene& s) {
                      s.survey.free_surface, survey_method(s), s.survey.reflectivity, angles, s.survey.datum,
                      s.water.velocity) +
          fmt::format("water v1|{} {:.17g} {:.17g} {}|", s.water.cells, s.water.velocity, s.water.density, s.water.seabed_reflection);
+}
+
+std::string strength_inputs(const Scene& s) {
+  auto range = [](const std::optional<std::array<double, 2>>& r) {
+    return r ? fmt::format("{:.17g} {:.17g}", (*r)[0], (*r)[1]) : std::string("-");
+  };
+  std::string t = fmt::format("strength v1 seed {}|", s.geomech.seed);
+  for (const auto& [n, m] : s.materials)
+    t += fmt::format("{} {} {} {}|", n, range(m.cohesion), range(m.friction_angle), range(m.tensile_strength));
+  return t;
 }
 
 std::string avo_inputs(const Scene& s) { return fmt::format("avo v1|{}|", s.survey.avo_horizon);

@@ -38,6 +38,9 @@ struct Material {
   // With static_moduli = "horsrud", E is derived at load (horsrud_E) and nu taken from the
   // material, [geomech] or the dynamic Vp/Vs; E_source and nu_source say which.
   std::optional<double> E, nu, biot;
+  // Strengths (Mohr-Coulomb with a tension cut-off, thesis §4.2.2): [low, high], equal for one
+  // value; Pa, Pa and rad. Unset: the material does not fail.
+  std::optional<std::array<double, 2>> cohesion, friction_angle, tensile_strength;
   std::string static_moduli;  // given | horsrud (empty at parse: [geomech]'s)
   std::string E_source, nu_source;
 };
@@ -75,6 +78,7 @@ struct Geomech {
   std::string solver = "explicit";   // mdem: explicit | fem
   std::string explicit_start = "fem"; // mdem explicit: fem | previous
   std::string damping = "cundall";   // mdem explicit: cundall | adaptive | fire
+  unsigned seed = 1;                 // per-cluster strength draws
   double damping_alpha = 0.7;
   double tolerance = 1e-7;           // unbalanced-force ratio
   double max_cycles = 2e6;
@@ -207,6 +211,8 @@ std::string geomech_inputs(const Scene& s);
 std::string rockphys_inputs(const Scene& s);
 std::string seismic_inputs(const Scene& s);
 std::string avo_inputs(const Scene& s);
+// The materials' strengths and the draw seed (the regime diagrams; the failure engines).
+std::string strength_inputs(const Scene& s);
 // The survey method a scene runs: "fd" or "convolution" (method = auto resolved).
 std::string survey_method(const Scene& s);
 std::string attributes_inputs(const Scene& s);

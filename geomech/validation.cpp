@@ -9,6 +9,7 @@
 #include "geomech/engine.h"
 #include "geomech/geertsma.h"
 #include "geomech/geertsma3d.h"
+#include "geomech/regime.h"
 
 namespace fourd::geomech {
 
@@ -439,10 +440,61 @@ Result geertsma3d_table_2_2() {
   return r;
 }
 
+// Thesis §5.2-5.3: the analytic failure regimes (regime.h) against the thesis's own numbers.
+Result regime_thesis_ch5() {
+  Result r;
+  constexpr double MPa = 1e6, pi = 3.14159265358979323846;
+  RegimeInputs in;
+  in.nu = 0.25, in.sh0 = 3 * MPa, in.sv0 = 8 * MPa, in.dp = 7 * MPa;
+  const std::vector<double> roots = critical_aspect_ratios([&](double e) { return regime_at(in, e).f_h; });
+  // Fig 5.5 is read to two digits: half a unit of the second, 0.005.
+  r.figures.push_back({"(5.3) Gullfaks case 1 (nu 0.25, sigma'_h 3 MPa, dP +7 MPa): critical e of f_h", roots.size() == 1 ? roots[0] : NAN,
+                       0.24, 0.005, Compare::absolute, "1"});
+  RegimeInputs t;
+  t.nu = 0.3, t.sh0 = 4.5 * MPa, t.sv0 = 12 * MPa, t.dp = 10 * MPa;
+  const RegimeState s = regime_at(t, 0.1);
+  r.figures.push_back({"§5.2.1 (e 0.1, nu 0.3, 12 / 4.5 MPa, dP +10 MPa): f_h (< 0: vertical fractures, Fig 5.3)", s.f_h, 0, 0,
+                       Compare::at_most, "1"});
+  r.figures.push_back({"§5.2.1: -f_v (f_v > 0: no horizontal fractures)", -s.f_v, 0, 0, Compare::at_most, "1"});
+  RegimeInputs d;
+  d.nu = 0.1, d.sh0 = 5 * MPa, d.sv0 = 25 * MPa, d.dp = -10 * MPa, d.strength = {1 * MPa, 30 * pi / 180, 0};
+  double worst = 0;
+  for (double e = 0.001; e < 10; e *= 1.1)
+    worst = std::max(worst, std::abs(thesis_shear_envelope(d, e) - regime_at(d, e).f_shear) / (1 * MPa));
+  // Two evaluations of the same sums in a different order: rounding, 1e-12 of 1 MPa.
+  r.figures.push_back({"(5.7) as printed vs Mohr-Coulomb on the final stresses (5.5), largest difference / 1 MPa", worst, 0, 1e-12,
+                       Compare::at_most, "1"});
+  const std::vector<double> shear = critical_aspect_ratios([&](double e) { return regime_at(d, e).f_shear; });
+  Table tb{"Fig 5.1 / 5.2 boundaries sigma'_ini / dP = 1 - gamma (spheroid; plane-strain elliptic cylinder in brackets)",
+           {"e", "nu 0.25: 1 - gamma_h", "nu 0.25: 1 - gamma_v", "nu 0.3: 1 - gamma_h", "nu 0.3: 1 - gamma_v"}, {}};
+  for (double e : {0.01, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0}) {
+    std::vector<std::string> row{fmt::format("{:g}", e)};
+    for (double nu : {0.25, 0.3}) {
+      RegimeInputs q;
+      q.nu = nu;
+      RegimeInputs c = q;
+      c.shape = InclusionShape::elliptic_cylinder;
+      row.push_back(fmt::format("{:.4f} [{:.4f}]", 1 - regime_gamma_h(q, e), 1 - regime_gamma_h(c, e)));
+      row.push_back(fmt::format("{:.4f} [{:.4f}]", 1 - regime_gamma_v(q, e), 1 - regime_gamma_v(c, e)));
+    }
+    tb.rows.push_back(row);
+  }
+  r.tables.push_back(tb);
+  r.notes.push_back(fmt::format(
+      "(5.7) with §5.3's values (S 1 MPa, nu 0.1, tan beta 1.732, K0 0.2, sigma'_h 5 MPa, dP -10 MPa) crosses zero at e = {:.3f}, "
+      "not the 0.11 the thesis states: the formula is right (it equals (5.5) on the final stresses), so the text's values and its "
+      "figure disagree; K0 = 0.33 would give 0.110. The initial state itself already fails there (f = -6.54 MPa at dP = 0). "
+      "Fig 5.9's test (e = 0.05) fails in shear under either reading.",
+      shear.empty() ? NAN : shear[0]));
+  return r;
+}
+
 }  // namespace
 
 std::vector<validation::Case> validation_cases() {
   return {
+      {"regime.thesis_ch5", "thesis 5.2-5.3: the analytic tensile (5.3) and shear (5.7) regimes against the thesis's critical aspect "
+                            "ratio and its 5.2.1 test", regime_thesis_ch5},
       {"geertsma3d.table_2_2", "thesis Table 2.2 (800 x 800 x 120 m at 400 m, E 12 GPa, nu 0) as a disc: 3D Geertsma on and off the axis",
        geertsma3d_table_2_2},
       {"mdem.explicit_vs_fem",

@@ -1,6 +1,7 @@
 #pragma once
 // The geomech module's validation cases (core/validation.h), run by `fourd validate` and by
 // the tests; figures and commands quoted in docs/validation.md.
+//   regime.thesis_ch5        thesis §5.2-5.3: the analytic failure regimes against its numbers
 //   mdem.explicit_vs_fem     thesis §4.3: explicit DEM cycle against the FEM on the same mesh
 //   mdem.geertsma_far_field  FEM and explicit against Geertsma with its displacement on the
 //                            sides and the bottom; convergence order with mesh size
