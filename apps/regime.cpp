@@ -25,6 +25,14 @@ std::string roots_text(const std::vector<double>& r) {
   return t;
 }
 
+// What the final stresses do; without a strength only the tension cut-off at T = 0 is judged.
+std::string outcome(const geomech::RegimeState& q, bool has_strength) {
+  if (q.mode == geomech::FailureMode::tensile)
+    return q.sh < q.sv ? "tensile failure: vertical fractures" : "tensile failure: horizontal fractures";
+  if (!has_strength) return "no tensile failure (no strength given: shear not judged)";
+  return q.mode == geomech::FailureMode::shear ? "shear failure" : "intact";
+}
+
 // log10(e) from 1e-3 to 10.
 std::vector<double> e_axis() {
   std::vector<double> x;
@@ -107,11 +115,7 @@ std::vector<std::string> regime_lines(const RegimeReport& r) {
       std::string line = fmt::format("step \"{}\", dP {:+.3g} MPa, {}: gamma_h {:.4f}, gamma_v {:.4f}; final sigma'_h {:.3g} MPa, "
                                      "sigma'_v {:.3g} MPa: {}",
                                      st.name, st.dp * 1e-6, k == 0 ? "spheroid (3D)" : "elliptic cylinder (2D section)", q.gamma_h,
-                                     q.gamma_v, q.sh * 1e-6, q.sv * 1e-6,
-                                     q.mode == geomech::FailureMode::intact ? "intact"
-                                     : q.mode == geomech::FailureMode::tensile
-                                         ? (q.sh < q.sv ? "tensile failure: vertical fractures" : "tensile failure: horizontal fractures")
-                                         : "shear failure");
+                                     q.gamma_v, q.sh * 1e-6, q.sv * 1e-6, outcome(q, r.has_strength));
       if (st.dp > 0)
         line += fmt::format("; f_h {:+.4f} (critical e {}), f_v {:+.4f} (critical e {})", q.f_h, roots_text(st.e_h[k]), q.f_v,
                             roots_text(st.e_v[k]));
