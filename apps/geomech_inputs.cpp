@@ -18,7 +18,16 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
   std::map<std::string, int> index;
   for (const auto& [name, m] : s.materials) {
     index[name] = static_cast<int>(in.materials.size());
-    in.materials.push_back({name, m.E.value_or(s.geomech.E), m.nu.value_or(s.geomech.nu), m.biot.value_or(s.geomech.biot), m.rho});
+    geomech::MechanicalMaterial mm{name, m.E.value_or(s.geomech.E), m.nu.value_or(s.geomech.nu), m.biot.value_or(s.geomech.biot), m.rho, {}, m.ks_kn_ratio};
+    if (m.cohesion) {
+      mm.strength.given = true;
+      for (int i = 0; i < 2; ++i) {
+        mm.strength.cohesion[i] = (*m.cohesion)[i];
+        mm.strength.friction[i] = (*m.friction_angle)[i];
+        mm.strength.tensile[i] = m.tensile_strength ? (*m.tensile_strength)[i] : 0.0;
+      }
+    }
+    in.materials.push_back(mm);
   }
   geomech::SectionGeometry& g = in.geometry;
   g.width = s.width;
@@ -56,6 +65,9 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
   in.relax.alpha = s.geomech.damping_alpha;
   in.relax.tolerance = s.geomech.tolerance;
   in.relax.max_cycles = static_cast<long>(s.geomech.max_cycles);
+  in.failure.round_fraction = s.geomech.failure_round_fraction;
+  in.failure.max_rounds = s.geomech.max_failure_rounds;
+  in.seed = s.geomech.seed;
   in.mesh.size_background = s.mesh.size_background;
   in.mesh.size_reservoir = s.mesh.size_reservoir;
   in.mesh.growth = s.mesh.growth;

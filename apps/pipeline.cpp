@@ -151,6 +151,8 @@ void write_mesh_data(H5Writer& w, const geomech::MeshData& md) {
     w.write_array(g + "/cluster_sxx", ms.cluster_sxx, ms.cluster_sxx.size(), 0, "Pa");
     w.write_array(g + "/cluster_szz", ms.cluster_szz, ms.cluster_szz.size(), 0, "Pa");
     w.write_array(g + "/cluster_sxz", ms.cluster_sxz, ms.cluster_sxz.size(), 0, "Pa");
+    if (!ms.cluster_failure.empty())
+      w.write_array(g + "/cluster_failure", ms.cluster_failure, ms.cluster_failure.size(), 0, "0 intact, 1 tensile, 2 shear");
   }
 }
 
@@ -205,7 +207,10 @@ std::vector<std::string> run_geomech(Context& c, const std::string& hash) {
     w.write(g + "/surface_uz", st.surface_uz);
     w.write(g + "/compaction", st.compaction);
     w.write(g + "/reservoir_top_uz", st.reservoir_top_uz);
-    if (!st.crack_density.data.empty()) w.write(g + "/crack_density", st.crack_density);
+    if (!st.crack_density.data.empty()) {
+      w.write(g + "/crack_density", st.crack_density);
+      w.write_array(g + "/cracks", st.cracks, st.cracks.size() / 6, 6, "x m, z m, normal angle rad, mode 1 tensile / 2 shear, step, length m");
+    }
   }
   std::vector<std::string> vtu;
   if (c.geo->mesh) {
@@ -244,7 +249,10 @@ void load_geomech(Context& c) {
     s.surface_uz = read_profile(f, g + "/surface_uz");
     s.compaction = read_profile(f, g + "/compaction");
     s.reservoir_top_uz = read_profile(f, g + "/reservoir_top_uz");
-    if (h5_has(f, g + "/crack_density")) s.crack_density = read_field(f, g + "/crack_density");
+    if (h5_has(f, g + "/crack_density")) {
+      s.crack_density = read_field(f, g + "/crack_density");
+      s.cracks = read_array(f, g + "/cracks");
+    }
     st.steps.push_back(std::move(s));
   }
   if (h5_has(f, "/mesh") && h5_has(f, "/mesh/nodes")) {
@@ -266,7 +274,8 @@ void load_geomech(Context& c) {
     for (std::size_t k = 0; k < c.n_steps(); ++k) {
       const std::string g = step_group(k);
       md.steps.push_back({read_array(f, g + "/node_ux"), read_array(f, g + "/node_uz"), read_array(f, g + "/cluster_sxx"),
-                          read_array(f, g + "/cluster_szz"), read_array(f, g + "/cluster_sxz")});
+                          read_array(f, g + "/cluster_szz"), read_array(f, g + "/cluster_sxz"),
+                          h5_has(f, g + "/cluster_failure") ? read_array(f, g + "/cluster_failure") : std::vector<double>{}});
     }
     st.mesh = std::move(md);
   }
@@ -927,6 +936,63 @@ void key_numbers(Context& c) {
 }
 
 // ---------------------------------------------------------------- pictures and report
+// The failed clusters (tensile yellow, shear red, as thesis Fig 4.15) and their cracks over
+// the mesh, around the failed region; and the crack density on the reporting grid.
+template <typename Add>
+void render_cracks(Context& c, const geomech::MeshData& md, std::size_t k, Add add) {
+  const geomech::MeshStep& mk = md.steps[k];
+  const geomech::StepState& st = c.geo->steps[k];
+  const std::size_t n_cracks = st.cracks.size() / 6;
+  // The window: the failed clusters' bounding box, widened by half its size (at least 10 % of
+  // the section); the reservoirs' when nothing failed.
+  double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
+  bool any = false;
+  for (std::size_t e = 0; e < mk.cluster_failure.size(); ++e) {
+    if (mk.cluster_failure[e] == 0) continue;
+    const auto p = md.mesh.centroid(e);
+    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), z0 = std::min(z0, p[1]), z1 = std::max(z1, p[1]);
+    any = true;
+  }
+  if (!any)
+    for (const auto& r : c.s.reservoirs)
+      for (const auto& v : r.polygon) x0 = std::min(x0, v[0]), x1 = std::max(x1, v[0]), z0 = std::min(z0, v[1]), z1 = std::max(z1, v[1]);
+  const double xc = 0.5 * (x0 + x1), zc = 0.5 * (z0 + z1);
+  const double wx = 0.6 * (x1 - x0) + 0.02 * c.s.width, wz = std::max(0.6 * (z1 - z0) + 0.02 * c.s.width, 0.2 * wx);
+  render::MeshImageOptions o;
+  o.window = std::array<double, 4>{std::max(0.0, xc - wx), std::min(c.s.width, xc + wx), std::max(0.0, zc - wz),
+                                   std::min(c.s.depth, zc + wz)};
+  std::size_t n_t = 0, n_s = 0;
+  for (double v : mk.cluster_failure) n_t += v == 1, n_s += v == 2;
+  std::size_t c_t = 0;
+  for (std::size_t i = 0; i < n_cracks; ++i) c_t += st.cracks[6 * i + 3] == 1;
+  o.title = fmt::format("{}: {} clusters failed ({} tensile), {} cracks ({} tensile)", c.s.schedule[k - 1].name, n_t + n_s, n_t,
+                        n_cracks, c_t);
+  o.category_names = {"intact", "failed in tension", "failed in shear"};
+  o.category_colours = {{{225, 225, 225}}, {{255, 236, 140}}, {{255, 190, 190}}};
+  o.colorbar_label = "cluster";
+  o.x_label = "x (m)";
+  o.y_label = "z (m)";
+  o.axis_scale = 1;
+  o.draw_edges = true;
+  for (std::size_t i = 0; i < n_cracks; ++i) {
+    const double* r = &st.cracks[6 * i];
+    // The crack lies perpendicular to its normal (r[2]).
+    const double tx = -std::sin(r[2]), tz = std::cos(r[2]), h = 0.5 * r[5];
+    o.segments.push_back({r[0] - h * tx, r[1] - h * tz, r[0] + h * tx, r[1] + h * tz,
+                          r[3] == 1 ? std::array<unsigned char, 3>{200, 150, 0} : std::array<unsigned char, 3>{200, 0, 0}});
+  }
+  const std::string name = fmt::format("cracks_step_{}.png", k);
+  render::mesh_png(c.file(name), md.mesh, mk.cluster_failure, o);
+  add(name, "Failed clusters (tensile yellow, shear red) and the cracks of their contacts (dark yellow: opened, tensile; "
+            "red: sliding, shear), thesis Figs 4.15 and 5.3.");
+  render::ImageOptions f;
+  f.title = fmt::format("Crack density (1.88), {}", c.s.schedule[k - 1].name);
+  f.colorbar_label = "crack density (-)";
+  render::field_png(c.file(fmt::format("crack_density_step_{}.png", k)), st.crack_density, f);
+  add(fmt::format("crack_density_step_{}.png", k), "Crack density per reporting cell, sum L^2 / (8 A_cell) of the cracks in it "
+                                                   "(penny cracks of the trace length's diameter; docs/geomech.md).");
+}
+
 std::vector<Figure> render_all(Context& c) {
   load_geomech(c);
   load_rockphys(c);
@@ -1086,6 +1152,7 @@ std::vector<Figure> render_all(Context& c) {
       const std::string name = fmt::format("mesh_dszz_step_{}.png", k);
       render::mesh_png(c.file(name), md.mesh, dszz, ms);
       add(name, "Total vertical stress change per cluster (compression positive) and nodal displacement vectors.");
+      if (!mk.cluster_failure.empty()) render_cracks(c, md, k, add);
     }
   }
   if (s.outputs.seismic) {
@@ -1278,7 +1345,7 @@ bool fourd_output_name(const std::string& name) {
       "(vp_base|subsidence|compaction|mesh_quality|mesh_material|regime_tensile|regime_envelope_h|regime_shear)\\.png|"
       "(dvp|dsigma_zz_eff|mesh_dszz|section|timeshift|timeshift_true|timeshift_trace|timeshift_overburden|"
       "timeshift_masked|timeshift_quality|timestrain|nrms|predictability|avo_crossplot|avo_profiles|timeshift_panels|"
-      "dvp_overburden|dsigma_mean_depth|dsigma_mean_horizon)_step_[0-9]+\\.png|"
+      "dvp_overburden|dsigma_mean_depth|dsigma_mean_horizon|cracks|crack_density)_step_[0-9]+\\.png|"
       "compare\\.json|compare_synthetic\\.h5|compare_side_by_side\\.png|compare_difference\\.png");
   return std::regex_match(name, pattern);
 }

@@ -668,7 +668,7 @@ int legend_height(std::size_t n_names, const std::string& heading) {
 
 // Swatches with their names, top-aligned with the data area, right of it.
 void draw_legend(cv::Mat& img, const cv::Rect& data, const std::vector<std::string>& names,
-                 const std::string& heading) {
+                 const std::string& heading, const std::vector<std::array<unsigned char, 3>>& colours = {}) {
   const int x = data.x + data.width + kColorbarGap;
   int y = data.y;
   if (!heading.empty()) {
@@ -676,7 +676,7 @@ void draw_legend(cv::Mat& img, const cv::Rect& data, const std::vector<std::stri
     y += kLegendRow;
   }
   for (std::size_t n = 0; n < names.size(); ++n, y += kLegendRow) {
-    const cv::Vec3b c = category_colour(n);
+    const cv::Vec3b c = n < colours.size() ? cv::Vec3b(colours[n][2], colours[n][1], colours[n][0]) : category_colour(n);
     cv::rectangle(img, cv::Rect(x, y, kSwatchWidth, kSwatchHeight), cv::Scalar(c[0], c[1], c[2]),
                   cv::FILLED);
     cv::rectangle(img, {x - 1, y - 1}, {x + kSwatchWidth, y + kSwatchHeight}, kBlack, 1,
@@ -769,6 +769,13 @@ void mesh_image(const std::string& path, const geomech::TriMesh& mesh,
         "width and depth",
         path, x_min, x_max, z_min, z_max));
   }
+  if (opt.window) {
+    const auto& w = *opt.window;
+    if (!(w[1] > w[0]) || !(w[3] > w[2]) || !std::isfinite(w[0] + w[1] + w[2] + w[3]))
+      throw InputError(fmt::format("cannot plot {}: window x = {} .. {} m, z = {} .. {} m must be finite with positive "
+                                   "width and depth", path, w[0], w[1], w[2], w[3]));
+    x_min = w[0], x_max = w[1], z_min = w[2], z_max = w[3];
+  }
   const double scale = opt.axis_scale;
   const int width = opt.plot_width;
   int height = opt.plot_height;
@@ -820,7 +827,10 @@ void mesh_image(const std::string& path, const geomech::TriMesh& mesh,
     const double v = cell_values[t];
     cv::Vec3b c = kNanGrey;
     if (categorical && std::isfinite(v)) {
-      c = category_colour(static_cast<std::size_t>(v));
+      const std::size_t cat = static_cast<std::size_t>(v);
+      c = cat < opt.category_colours.size()
+              ? cv::Vec3b(opt.category_colours[cat][2], opt.category_colours[cat][1], opt.category_colours[cat][0])
+              : category_colour(cat);
     } else if (!categorical && std::isfinite(v * opt.value_scale)) {
       c = colour_at(map, (v * opt.value_scale - lim.lo) / span);
     }
@@ -838,6 +848,10 @@ void mesh_image(const std::string& path, const geomech::TriMesh& mesh,
                     kEdgeGrey, 1, cv::LINE_AA, kSubpixelShift);
     }
   }
+
+  for (const auto& sg : opt.segments)
+    cv::line(area, to_image(sg.x0, sg.z0), to_image(sg.x1, sg.z1), cv::Scalar(sg.rgb[2], sg.rgb[1], sg.rgb[0]), 2, cv::LINE_AA,
+             kSubpixelShift);
 
   // Arrows: the longest is kArrowLongestFraction of the plot width; (ax, az) keep their
   // direction on screen (az positive downward, as z).
@@ -861,7 +875,7 @@ void mesh_image(const std::string& path, const geomech::TriMesh& mesh,
             kPad + (measure(opt.y_label, kLabelFontScale).height +
                     measure(opt.y_label, kLabelFontScale).baseline) / 2);
   if (categorical) {
-    draw_legend(img, data, opt.category_names, opt.colorbar_label);
+    draw_legend(img, data, opt.category_names, opt.colorbar_label, opt.category_colours);
   } else {
     draw_colour_bar(img, data, map, bar_axis, opt.colorbar_label);
   }

@@ -92,6 +92,16 @@ struct MeshImageOptions {
   // under the x axis is captioned "<arrow_label>, longest arrow = <its length>".
   std::vector<std::array<double, 4>> arrows;
   std::string arrow_label;       // e.g. "u (mm)"
+  // Colours (RGB) of the categories, one per name; empty: the default palette.
+  std::vector<std::array<unsigned char, 3>> category_colours;
+  // Line segments drawn over the mesh (e.g. cracks): ends in m and an RGB colour; thickness 2 px.
+  struct Segment {
+    double x0, z0, x1, z1;
+    std::array<unsigned char, 3> rgb;
+  };
+  std::vector<Segment> segments;
+  // The plotted window [x_min, x_max, z_min, z_max] in m; unset: the mesh's bounding box.
+  std::optional<std::array<double, 4>> window;
 };
 
 constexpr std::size_t kMeshEdgesMaxTriangles = 20000;

@@ -78,6 +78,7 @@ const KeySpec kSchema[] = {
     {"materials.*", "cohesion", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "Shear strength S of the Mohr-Coulomb criterion |tau| = S + N tan(phi) (4.14), or [low, high]: per cluster a seeded uniform draw between them (geomech.seed). With friction_angle; for the failure engines and `fourd regime`."},
     {"materials.*", "friction_angle", Type::quantities, D::angle, "", 0, 1.5707963267948966, false, true, "", "Friction angle phi of Mohr-Coulomb (4.15), mu_f = tan(phi), or [low, high] drawn per cluster; needed with cohesion."},
     {"materials.*", "tensile_strength", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "Tensile strength T of the tension cut-off, failure where the least principal effective stress < -T (4.21), or [low, high] drawn per cluster; default 0 with cohesion."},
+    {"materials.*", "ks_kn_ratio", Type::quantity, D::dimensionless, "0.5", 0, 1, false, false, "", "A failed cluster's contact shear stiffness over its normal stiffness, r = ks / kn (thesis §4.2.1; kn is the intact micro-stiffness's diagonal); mdem with a strength."},
     {"layers[]", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Name of a [materials.NAME] table."},
     {"layers[]", "base", Type::horizon, D::length, "", 0, kInf, true, false, "", "Base of the layer: a depth, or [[x, z], ...] points of a piecewise-linear horizon. Omitted only for the last layer (= section depth)."},
     {"units[]", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Material of a polygon unit; units override layers, later units override earlier ones."},
@@ -108,6 +109,8 @@ const KeySpec kSchema[] = {
     {"geomech", "solver", Type::string, D::dimensionless, "explicit", 0, 0, false, false, "explicit|fem", "mdem: static solver, the explicit DEM cycle (1.16)-(1.21) or the sparse FEM reference on the same mesh."},
     {"geomech", "explicit_start", Type::string, D::dimensionless, "fem", 0, 0, false, false, "fem|previous", "mdem explicit: start each step's relaxation from the FEM solution on the same mesh (fem: an intact model is then already in equilibrium and the cycle confirms it) or from the previous step's answer (previous: the cycle does all the work)."},
     {"geomech", "seed", Type::quantity, D::dimensionless, "1", 0, 2147483647, false, false, "", "Seed of the per-cluster uniform draws of strengths given as [low, high] ranges (the same seed, the same draws)."},
+    {"geomech", "failure_round_fraction", Type::quantity, D::dimensionless, "0.5", 0, 1, false, false, "", "mdem with strengths: each failure round fails the clusters whose excess over their criterion is at least this fraction of the round's largest (1: only the worst; 0: all at once), then relaxes (docs/geomech.md \"Progressive failure\")."},
+    {"geomech", "max_failure_rounds", Type::quantity, D::dimensionless, "100", 1, 100000, false, false, "", "mdem with strengths: failure rounds per schedule step at most (a step still failing then is reported)."},
     {"geomech", "damping", Type::string, D::dimensionless, "cundall", 0, 0, false, false, "cundall|adaptive|fire", "mdem explicit: Cundall local damping (1.26), adaptive viscous damping (Underwood 1983) or FIRE (Bitzek et al. 2006; the fastest from rest, docs/geomech.md \"Performance\")."},
     {"geomech", "damping_alpha", Type::quantity, D::dimensionless, "0.7", 0, 1, false, true, "", "mdem explicit: Cundall damping factor alpha (1.26)."},
     {"geomech", "tolerance", Type::quantity, D::dimensionless, "1e-7", 0, 0.01, true, false, "", "mdem explicit: convergence when the unbalanced-force ratio (residual over the load) is below this."},
@@ -735,6 +738,7 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
         }
         return std::array<double, 2>{pts.front()[0], pts.back()[0]};
       };
+      m.ks_kn_ratio = num(v, "ks_kn_ratio", 0.5);
       m.cohesion = strength("cohesion");
       m.friction_angle = strength("friction_angle");
       m.tensile_strength = strength("tensile_strength");
@@ -1002,6 +1006,8 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     sc.geomech.solver = v.at("solver").text;
     sc.geomech.damping = v.at("damping").text;
     sc.geomech.seed = static_cast<unsigned>(num(v, "seed"));
+    sc.geomech.failure_round_fraction = num(v, "failure_round_fraction");
+    sc.geomech.max_failure_rounds = static_cast<int>(num(v, "max_failure_rounds"));
     if (num(v, "seed") != std::floor(num(v, "seed")))
       r.problem(v.at("seed").line, "geomech.seed", fmt::format("= {:g}: must be a whole number", num(v, "seed")));
     sc.geomech.explicit_start = v.at("explicit_start").text;
@@ -1404,6 +1410,10 @@ std::string geomech_inputs(const Scene& s) {
     t += fmt::format("mdem {} {} {} {} {:.17g} {:.17g} {:.17g}|mesh {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}|", g.bottom,
                      g.solver, g.explicit_start, g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
                      s.mesh.growth, s.mesh.min_angle, s.mesh.max_triangles);
+  if (g.engine == "mdem") {
+    t += strength_inputs(s) + fmt::format("failure {:.17g} {}|", g.failure_round_fraction, g.max_failure_rounds);
+    for (const auto& [n, m] : s.materials) t += fmt::format("ks_kn {} {:.17g}|", n, m.ks_kn_ratio);
+  }
   for (const auto& st : s.schedule) {
     t += fmt::format("step {} {:.17g} {}", st.name, st.dp, st.sw ? fmt::format("{:.17g}", *st.sw) : "-");
     for (double d : st.dp_by_compartment) t += fmt::format(" {:.17g}", d);

@@ -41,6 +41,7 @@ struct Material {
   // Strengths (Mohr-Coulomb with a tension cut-off, thesis §4.2.2): [low, high], equal for one
   // value; Pa, Pa and rad. Unset: the material does not fail.
   std::optional<std::array<double, 2>> cohesion, friction_angle, tensile_strength;
+  double ks_kn_ratio = 0.5;
   std::string static_moduli;  // given | horsrud (empty at parse: [geomech]'s)
   std::string E_source, nu_source;
 };
@@ -79,6 +80,8 @@ struct Geomech {
   std::string explicit_start = "fem"; // mdem explicit: fem | previous
   std::string damping = "cundall";   // mdem explicit: cundall | adaptive | fire
   unsigned seed = 1;                 // per-cluster strength draws
+  double failure_round_fraction = 0.5;
+  int max_failure_rounds = 100;
   double damping_alpha = 0.7;
   double tolerance = 1e-7;           // unbalanced-force ratio
   double max_cycles = 2e6;

@@ -12,6 +12,7 @@
 #include "core/grid.h"
 #include "geomech/geostatic.h"
 #include "geomech/mesh.h"
+#include "geomech/cluster_failure.h"
 #include "geomech/relax.h"
 #include "geomech/state.h"
 
@@ -22,6 +23,10 @@ struct MechanicalMaterial {
   double E = 0, nu = 0;  // drained Young's modulus (Pa) and Poisson's ratio, plane strain
   double biot = 1.0;     // Biot coefficient alpha, (0, 1]
   double rho = 0;        // bulk density, kg/m^3 (loads the geostatic stress)
+  // Strength for the failing engines (cluster_failure.h): [low, high] ranges drawn per cluster;
+  // not given: the material does not fail. ks_kn_ratio: a failed cluster's ks / kn.
+  StrengthRange strength;
+  double ks_kn_ratio = 0.5;
 };
 
 enum class StaticSolver { explicit_dem, fem };
@@ -51,6 +56,9 @@ struct GeomechInputs {
   // (fem; the intact model is then already in equilibrium, and the cycle only confirms it),
   // or from the previous step's answer (previous; the relaxation does all the work).
   ExplicitStart explicit_start = ExplicitStart::fem;
+  // Progressive failure (materials with a strength): the rounds rule and the draws' seed.
+  FailureOptions failure;
+  unsigned seed = 1;
 };
 
 using Progress = std::function<void(long, long)>;

@@ -70,6 +70,7 @@ class StaticSolve {
       throw NumericalError(fmt::format("mdem engine, {}: {}", what, e.what()));
     }
   }
+  const ExplicitSolver* explicit_solver() const { return explicit_.get(); }
 
  private:
   const GeomechInputs& in_;
@@ -164,6 +165,11 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
   }
   const bool far_field = static_cast<bool>(in.boundary_displacement);
   p.constrained = box_constraints(mesh, g.width, g.depth, in.bottom, far_field);
+  bool failing = false;
+  for (const auto& m : in.materials) failing = failing || m.strength.given;
+  if (failing && in.solver == StaticSolver::fem)
+    throw InputError("mdem engine: materials with a strength (cohesion, friction_angle) fail only in the explicit DEM cycle: "
+                     "set geomech.solver = \"explicit\" (the FEM reference is linear elastic)");
   StaticSolve solver(p, rho, in);
 
   // ---- Initial state: geostatic stress installed per cluster, then brought to equilibrium.
@@ -211,6 +217,41 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       imbalance, imbalance > 1e-12 ? ", relaxed to equilibrium" : " (in equilibrium as installed)"));
   tick();
 
+  // ---- Failure (cluster_failure.h): strengths drawn per cluster, the initial effective
+  // contact forces, and the failed clusters' contacts.
+  std::vector<Strength> strength;
+  std::vector<std::uint8_t> can_fail(nt, 0), fail_mode(nt, 0);
+  std::vector<double> ks_kn(nt, 0.5), f_eff0;
+  std::vector<int> failed_step(nt, 0), crack_step;
+  FailedContacts fc;
+  const ExplicitSolver* ex = solver.explicit_solver();
+  std::vector<std::vector<Voigt3>> eff_steps;       // effective stress per cluster per step (compression +)
+  std::vector<std::vector<Crack>> crack_steps{{}};  // cracks present at each step
+  std::vector<std::vector<double>> mode_steps{std::vector<double>(nt, 0.0)};
+  if (failing) {
+    std::vector<StrengthRange> ranges;
+    for (const auto& m : in.materials) {
+      ranges.push_back(m.strength);
+      if (m.strength.given) {
+        const Strength lo{m.strength.cohesion[0], m.strength.friction[0], m.strength.tensile[0]};
+        const Strength hi{m.strength.cohesion[1], m.strength.friction[1], m.strength.tensile[1]};
+        validate(lo, ("materials." + m.name).c_str());
+        validate(hi, ("materials." + m.name).c_str());
+      }
+    }
+    strength = draw_strengths(mesh.material, ranges, in.seed);
+    f_eff0.resize(3 * nt);
+    for (std::size_t e = 0; e < nt; ++e) {
+      const int m = mesh.material[e];
+      can_fail[e] = in.materials[m].strength.given ? 1 : 0;
+      ks_kn[e] = in.materials[m].ks_kn_ratio;
+      const Eigen::Vector3d F = contact_forces(ex->clusters()[e], sigma0[e] + Voigt3(biot[e] * pp0_tri[e], biot[e] * pp0_tri[e], 0.0));
+      for (int c = 0; c < 3; ++c) f_eff0[3 * e + c] = F(c);
+    }
+    fc.resize(nt);
+    eff_steps.push_back(effective_cluster_stresses(*ex, fc, f_eff0, std::vector<double>(2 * nn, 0.0)));
+  }
+
   // ---- Production steps: the pore-pressure term -alpha dp (1, 1, 0) in each compartment.
   std::vector<std::vector<double>> u_steps{std::vector<double>(2 * nn, 0.0)};
   for (std::size_t k = 0; k < in.dp.size(); ++k) {
@@ -228,10 +269,40 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       q.prestress[e] = Voigt3(s, s, 0.0);
       any = any || s != 0.0;
     }
-    if (!any) {
+    if (!any && !failing) {
       u_steps.push_back(std::vector<double>(2 * nn, 0.0));
+    } else if (failing && fc.n_failed() > 0) {
+      // Failed clusters are not linear: the explicit cycle from the previous step's answer.
+      const RelaxResult r = ex->relax(q, in.relax, u_steps.back(), &fc);
+      md.log.push_back(fmt::format("step {}: explicit DEM cycle with {} failed clusters from the previous step, {} cycles to "
+                                   "unbalanced-force ratio {:.2e}, {:.3g} s", k + 1, fc.n_failed(), r.cycles, r.ratio, r.seconds));
+      u_steps.push_back(r.u);
     } else {
       u_steps.push_back(solver.solve(q, fmt::format("step {}", k + 1), u_steps.back(), md.log));
+    }
+    if (failing) {
+      const StepFailure sf = fail_progressively(*ex, q, in.relax, in.failure, strength, can_fail, ks_kn, f_eff0,
+                                                static_cast<int>(k + 1), u_steps.back(), fc, fail_mode, failed_step);
+      std::size_t nt_tensile = 0, nt_shear = 0;
+      long cycles = 0;
+      double seconds = 0;
+      for (const auto& r : sf.rounds) nt_tensile += r.tensile, nt_shear += r.shear, cycles += r.cycles, seconds += r.seconds;
+      crack_steps.push_back(current_cracks(*ex, mesh, fc, static_cast<int>(k + 1), crack_step));
+      std::size_t n_open = 0;
+      for (const Crack& c : crack_steps.back()) n_open += c.mode == 1;
+      md.log.push_back(fmt::format(
+          "step {}: failure in {} rounds (rule: excess >= {:g} of the round's largest): {} clusters failed in tension, {} in "
+          "shear ({} failed in all); {} cycles, {:.3g} s; cracks {} ({} tensile, {} shear){}",
+          k + 1, sf.rounds.size(), in.failure.round_fraction, nt_tensile, nt_shear, fc.n_failed(), cycles, seconds,
+          crack_steps.back().size(), n_open, crack_steps.back().size() - n_open,
+          sf.still_past ? fmt::format("; {} clusters still past their criterion after max_failure_rounds = {}: no stable "
+                                      "failed state found (raise max_failure_rounds, or the load collapses the model)",
+                                      sf.still_past, in.failure.max_rounds)
+                        : ""));
+      eff_steps.push_back(effective_cluster_stresses(*ex, fc, f_eff0, u_steps.back()));
+      std::vector<double> modes(nt);
+      for (std::size_t e = 0; e < nt; ++e) modes[e] = fail_mode[e];
+      mode_steps.push_back(std::move(modes));
     }
     tick();
   }
@@ -287,8 +358,11 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     for (std::size_t e = 0; e < nt; ++e) {
       const int c = mesh.compartment[e];
       const double dp = k == 0 || c < 0 ? 0.0 : in.dp[k - 1][c];
-      // Total stress, tension positive: sigma0 + C eps - alpha dp (1, 1, 0); then compression positive.
-      const Voigt3 s = sigma0[e] + p.C[e] * eps[e] - Voigt3(biot[e] * dp, biot[e] * dp, 0.0);
+      // Total stress, tension positive: sigma0 + C eps - alpha dp (1, 1, 0); then compression
+      // positive. With failure: the effective stress (from the contacts where failed) minus
+      // alpha (p0 + dp).
+      const Voigt3 s = failing ? Voigt3(-eff_steps[k][e] - Voigt3(biot[e] * (pp0_tri[e] + dp), biot[e] * (pp0_tri[e] + dp), 0.0))
+                               : Voigt3(sigma0[e] + p.C[e] * eps[e] - Voigt3(biot[e] * dp, biot[e] * dp, 0.0));
       sxx[e] = -s(0);
       szz[e] = -s(1);
       sxz[e] = -s(2);
@@ -331,8 +405,14 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       s.compaction.values[i] = ut - ub;
       s.reservoir_top_uz.values[i] = ut;
     }
+    if (failing) {
+      for (const Crack& c : crack_steps[k])
+        s.cracks.insert(s.cracks.end(), {c.x, c.z, c.angle, static_cast<double>(c.mode), static_cast<double>(c.step), c.length});
+      s.crack_density = crack_density_on_grid(crack_steps[k], grid);
+    }
     st.steps.push_back(std::move(s));
-    md.steps.push_back(MeshStep{std::move(ux), std::move(uz), std::move(sxx), std::move(szz), std::move(sxz)});
+    md.steps.push_back(MeshStep{std::move(ux), std::move(uz), std::move(sxx), std::move(szz), std::move(sxz),
+                                failing ? mode_steps[k] : std::vector<double>{}});
   }
   st.mesh = std::move(md);
   tick();

@@ -26,6 +26,62 @@ const char* damping_name(Damping d) {
   return "?";
 }
 
+void FailedContacts::resize(std::size_t n) {
+  failed.assign(n, 0);
+  mu.assign(n, 0.0);
+  for (auto* v : {&kn, &ks, &fn_ref, &un_ref, &fs, &us, &f_eff0, &fn, &fs_now}) v->assign(3 * n, 0.0);
+  state.assign(3 * n, 0);
+}
+
+std::size_t FailedContacts::n_failed() const {
+  std::size_t n = 0;
+  for (auto f : failed) n += f != 0;
+  return n;
+}
+
+std::vector<double> ExplicitSolver::prestress_forces(const ElasticProblem& q) const {
+  const std::size_t nt = n_clusters();
+  std::vector<double> f0(3 * nt, 0.0);
+  if (q.prestress.empty()) return f0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t e = 0; e < nt; ++e) {
+    const Eigen::Vector3d F = contact_forces(clusters_[e], q.prestress[e]);
+    for (int m = 0; m < 3; ++m) f0[3 * e + m] = F(m);
+  }
+  return f0;
+}
+
+void ExplicitSolver::contact_displacements(const std::vector<double>& u, std::vector<double>& un, std::vector<double>& us) const {
+  const std::size_t nt = n_clusters();
+  un.assign(3 * nt, 0.0);
+  us.assign(3 * nt, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t e = 0; e < nt; ++e)
+    for (int m = 0; m < 3; ++m) {
+      const int a = node_[3 * e + (m + 1) % 3], b = node_[3 * e + (m + 2) % 3];
+      const double nx = normal_[6 * e + 2 * m], nz = normal_[6 * e + 2 * m + 1];
+      const double dx = u[2 * b] - u[2 * a], dz = u[2 * b + 1] - u[2 * a + 1];
+      un[3 * e + m] = nx * dx + nz * dz;
+      us[3 * e + m] = -nz * dx + nx * dz;
+    }
+}
+
+std::vector<double> ExplicitSolver::elastic_contact_forces(const std::vector<double>& u) const {
+  std::vector<double> un, us;
+  contact_displacements(u, un, us);
+  const std::size_t nt = n_clusters();
+  std::vector<double> F(3 * nt);
+#pragma omp parallel for schedule(static)
+  for (std::size_t e = 0; e < nt; ++e) {
+    const double* k = &k_[6 * e];
+    const double* U = &un[3 * e];
+    F[3 * e] = k[0] * U[0] + k[3] * U[1] + k[4] * U[2];
+    F[3 * e + 1] = k[3] * U[0] + k[1] * U[1] + k[5] * U[2];
+    F[3 * e + 2] = k[4] * U[0] + k[5] * U[1] + k[2] * U[2];
+  }
+  return F;
+}
+
 ExplicitSolver::ExplicitSolver(const ElasticProblem& p, const std::vector<double>& rho)
     : mesh_(p.mesh), constrained_(p.constrained) {
   validate(p);
@@ -83,7 +139,7 @@ ExplicitSolver::ExplicitSolver(const ElasticProblem& p, const std::vector<double
 }
 
 RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& opt,
-                                  const std::vector<double>& u_start) const {
+                                  const std::vector<double>& u_start, FailedContacts* fc) const {
   validate(q);
   if (q.mesh != mesh_ || q.constrained != constrained_)
     throw InputError("explicit solver: relax() needs the mesh and constraints the solver was built with");
@@ -99,14 +155,10 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t nt = n_clusters(), nd = q.n_dofs(), nn = nd / 2;
   // Contact forces of the prestress, F0 = A M^-T s0.
-  std::vector<double> f0(3 * nt, 0.0);
-  if (!q.prestress.empty()) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t e = 0; e < nt; ++e) {
-      const Eigen::Vector3d F = contact_forces(clusters_[e], q.prestress[e]);
-      for (int m = 0; m < 3; ++m) f0[3 * e + m] = F(m);
-    }
-  }
+  const std::vector<double> f0 = prestress_forces(q);
+  if (fc && fc->failed.size() != nt)
+    throw InputError(fmt::format("explicit solver: the failed-contact state has {} clusters, the mesh {}", fc->failed.size(), nt));
+  const bool any_failed = fc && fc->n_failed() > 0;
   std::vector<double> f_ext = q.force.empty() ? std::vector<double>(nd, 0.0) : q.force;
   RelaxResult res;
   res.physical_dt = physical_dt_;
@@ -118,13 +170,47 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
   std::vector<double>& u = res.u;
   std::vector<double> v(nd, 0.0), f(nd, 0.0), corner(6 * nt, 0.0), f_start(nd, 0.0), u0 = u;
 
-  // One force evaluation: corner forces per cluster, then the unbalanced force per dof.
-  auto forces = [&](const std::vector<double>& uu) {
+  // One force evaluation: corner forces per cluster, then the unbalanced force per dof. With
+  // commit, failed contacts take their new shear state (once per cycle).
+  auto forces = [&](const std::vector<double>& uu, bool commit = false) {
 #pragma omp parallel for schedule(static)
     for (std::size_t e = 0; e < nt; ++e) {
       const int* nd3 = &node_[3 * e];
       const double* n = &normal_[6 * e];
       const double* k = &k_[6 * e];
+      if (any_failed && fc->failed[e]) {
+        double* out = &corner[6 * e];
+        for (int c = 0; c < 6; ++c) out[c] = 0.0;
+        for (int m = 0; m < 3; ++m) {
+          const std::size_t j = 3 * e + m;
+          const int a = (m + 1) % 3, b = (m + 2) % 3;
+          const double nx = n[2 * m], nz = n[2 * m + 1], tx = -nz, tz = nx;
+          const double dx = uu[2 * nd3[b]] - uu[2 * nd3[a]], dz = uu[2 * nd3[b] + 1] - uu[2 * nd3[a] + 1];
+          const double Un = nx * dx + nz * dz, Us = tx * dx + tz * dz;
+          double Fn = fc->fn_ref[j] + fc->kn[j] * (Un - fc->un_ref[j]);
+          std::uint8_t state = 0;
+          if (Fn > 0) Fn = 0, state = 1;  // separated
+          double Fs = fc->fs[j] + fc->ks[j] * (Us - fc->us[j]);
+          const double cap = fc->mu[e] * -Fn;
+          if (std::abs(Fs) > cap) {
+            Fs = Fs > 0 ? cap : -cap;
+            if (state == 0) state = 2;  // sliding
+          }
+          if (commit) {
+            fc->fs[j] = Fs;
+            fc->us[j] = Us;
+            fc->state[j] = state;
+            fc->fn[j] = Fn;
+            fc->fs_now[j] = Fs;
+          }
+          const double Fv = Fn - fc->f_eff0[j] + f0[j];
+          out[2 * a] += Fv * nx + Fs * tx;
+          out[2 * a + 1] += Fv * nz + Fs * tz;
+          out[2 * b] -= Fv * nx + Fs * tx;
+          out[2 * b + 1] -= Fv * nz + Fs * tz;
+        }
+        continue;
+      }
       double U[3];
       for (int m = 0; m < 3; ++m) {
         const int a = nd3[(m + 1) % 3], b = nd3[(m + 2) % 3];
@@ -165,7 +251,7 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
     if (constrained_[d]) u_ref[d] = u[d];
   const double ref2 = forces(u_ref);
   const double ref = std::sqrt(ref2);
-  double r2 = forces(u);
+  double r2 = forces(u, any_failed);
   f_start = f;
   res.ratio = ref > 0 ? std::sqrt(r2) / ref : 0.0;
   res.history.emplace_back(0, res.ratio);
@@ -255,7 +341,7 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
         break;
       }
     }
-    r2 = forces(u);
+    r2 = forces(u, any_failed);
     if (opt.damping == Damping::adaptive) {
       // omega_1^2 ~ du^T K du / du^T M du with K du = f_start - f (linear problem).
       double num = 0, den = 0;

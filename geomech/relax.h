@@ -72,6 +72,36 @@ struct RelaxResult {
   std::vector<std::pair<long, double>> history;  // (cycle, ratio)
 };
 
+// Failed clusters (thesis §4.2.3, Fig 4.3): a cluster that reached its failure criterion
+// behaves as regular DEM. Each of its three contacts m (the mesh edge a -> b, unit vector n,
+// shear direction t = (-n_z, n_x)) carries an effective normal force and a shear force:
+//   U_n = n . (u_b - u_a),  U_s = t . (u_b - u_a)           (relative displacements)
+//   F_n = fn_ref + kn (U_n - un_ref),  F_n <= 0                (tension positive; a contact in
+//        tension has separated: F_n = 0, the gap open; it closes again in compression)
+//   F_s = fs + ks (U_s - us),  |F_s| <= mu |F_n|               (incremental; Coulomb slip (1.9)-(1.10))
+// (fs, us committed once per cycle). At failure fn_ref is the contact's effective force and
+// un_ref, us its relative displacements then, fs = 0: the cluster's stress is continuous, only
+// its stiffness changes (kn, ks) and shear force builds from there (the thesis's "a value for
+// k_s will be introduced just after the cluster has failed"). In the step problem (which
+// carries only changes since the initial state, elastic_problem.h) the contact pushes on its
+// nodes with F_n - f_eff0 + f_pp along n and F_s along t, f_eff0 its initial effective force
+// (the part the omitted gravity balanced) and f_pp the problem's pore-pressure prestress term.
+// Per contact arrays index 3 e + m; per cluster arrays index e.
+struct FailedContacts {
+  std::vector<std::uint8_t> failed;       // per cluster
+  std::vector<double> mu;                 // per cluster, tan(friction angle)
+  std::vector<double> kn, ks;             // per contact, N/m
+  std::vector<double> fn_ref, un_ref;     // per contact, N/m and m
+  std::vector<double> fs, us;             // per contact: committed shear force and U_s
+  std::vector<double> f_eff0;             // per contact, N/m (tension positive)
+  // After relax: per contact 0 closed and sticking, 1 open (separated), 2 sliding; and the
+  // effective normal and shear forces.
+  std::vector<std::uint8_t> state;
+  std::vector<double> fn, fs_now;
+  void resize(std::size_t n_clusters);
+  std::size_t n_failed() const;
+};
+
 class ExplicitSolver {
  public:
   // Builds the clusters (micro-stiffness per triangle from p.C), the node lists, the scaled
@@ -82,7 +112,16 @@ class ExplicitSolver {
   // Relaxes the loads of q (same mesh, C and constraints) from u_start (empty: zero; its
   // constrained dofs are replaced by q.prescribed).
   RelaxResult relax(const ElasticProblem& q, const RelaxOptions& opt,
-                    const std::vector<double>& u_start = {}) const;
+                    const std::vector<double>& u_start = {}, FailedContacts* failed = nullptr) const;
+
+  // Per cluster the intact law's elastic contact forces K U at u (3 per cluster, tension
+  // positive, N/m): the effective forces are f_eff0 + K U (the pore-pressure term is separate).
+  std::vector<double> elastic_contact_forces(const std::vector<double>& u) const;
+  // U_n and U_s of every contact at u (3 per cluster each), m.
+  void contact_displacements(const std::vector<double>& u, std::vector<double>& un, std::vector<double>& us) const;
+  const std::vector<Cluster>& clusters() const { return clusters_; }
+  // The prestress term's contact forces A M^-T s0 of q (3 per cluster), N/m.
+  std::vector<double> prestress_forces(const ElasticProblem& q) const;
 
   std::size_t n_clusters() const { return node_.size() / 3; }
   const std::vector<double>& scaled_mass() const { return mass_; }

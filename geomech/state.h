@@ -28,6 +28,9 @@ struct StepState {
   // Crack density (1.88) per node from engines that crack (DEM clusters); empty (no data)
   // for engines that do not (the Geertsma engine): rockphys then sees no crack change.
   Field crack_density;
+  // Cracks present at this step (engines that crack), n x 6 row-major: x, z (m), the normal's
+  // angle from the x axis (rad), mode (1 tensile, 2 shear), the step it formed, length (m).
+  std::vector<double> cracks;
   // Along x on the reporting grid's columns (NaN where a column misses every reservoir):
   // compaction = uz(reservoir top) - uz(reservoir bottom), and uz at the reservoir top, m.
   Profile compaction, reservoir_top_uz;
@@ -38,6 +41,7 @@ struct StepState {
 struct MeshStep {
   std::vector<double> node_ux, node_uz;                  // per node, m, since step 0 (z down)
   std::vector<double> cluster_sxx, cluster_szz, cluster_sxz;  // per triangle, Pa, compression positive
+  std::vector<double> cluster_failure;  // per triangle: 0 intact, 1 failed in tension, 2 in shear (failing engines)
 };
 
 struct MeshData {

@@ -10,6 +10,7 @@
 #include "geomech/geertsma.h"
 #include "geomech/geertsma3d.h"
 #include "geomech/regime.h"
+#include "geomech/relax.h"
 
 namespace fourd::geomech {
 
@@ -440,6 +441,115 @@ Result geertsma3d_table_2_2() {
   return r;
 }
 
+// Thesis §5.2.1 (Fig 5.3) on the modified DEM with failure: an elliptical reservoir 2000 m x
+// 200 m at 1500 m in an 8 km x 3 km section, E 10 GPa, nu 0.3 everywhere, initial sigma'_v
+// 12 MPa and sigma'_h 4.5 MPa at its centre (pp gradient 13.582 kPa/m under rho 2200; sigma'_h
+// gradient 3 kPa/m), the reservoir with T = 0 (and S 10 MPa, phi 30 deg: no shear), injected.
+GeomechInputs injection_ellipse(double dp, double h) {
+  GeomechInputs in;
+  in.grid = grid_of(8000, 3000, 80, 60);
+  in.geometry.width = 8000;
+  in.geometry.depth = 3000;
+  in.geometry.layer_material = {0};
+  in.geometry.reservoirs = {ellipse_polygon({4000, 1500}, 1000, 100, 1.0)};
+  in.geometry.reservoir_material = {1};
+  in.compartment_names = {"reservoir"};
+  in.materials = {{"rock", 10e9, 0.3, 1.0, 2200}, {"reservoir", 10e9, 0.3, 1.0, 2200}};
+  StrengthRange& sr = in.materials[1].strength;
+  sr.given = true;
+  sr.cohesion[0] = sr.cohesion[1] = 10e6;
+  sr.friction[0] = sr.friction[1] = 30 * 3.14159265358979323846 / 180;
+  in.initial.pp_gradient = 13582;
+  in.initial.sh_eff = LinearStressProfile{1500, 4.5e6, 3000};
+  in.dp = {{dp}};
+  in.sw = {std::nullopt};
+  in.mesh.size_background = 300;
+  in.mesh.size_reservoir = h;
+  in.solver = StaticSolver::explicit_dem;
+  in.explicit_start = ExplicitStart::previous;
+  in.relax.damping = Damping::fire;
+  return in;
+}
+
+// The failed share of the reservoir's clusters, the tensile share of the failures, and the
+// cracks' orientation <cos 2 theta> (length-weighted, theta the normal's angle from x: +1 all
+// vertical cracks, 0 isotropic, -1 all horizontal).
+struct FailureSummary {
+  double failed_share = 0, tensile_share = 0, cos2 = 0;
+  std::size_t cracks = 0, failed = 0;
+};
+FailureSummary failure_summary(const GeomechState& st) {
+  FailureSummary f;
+  const MeshStep& ms = st.mesh->steps.back();
+  std::size_t in_res = 0, tensile = 0;
+  for (std::size_t e = 0; e < ms.cluster_failure.size(); ++e) {
+    if (st.mesh->mesh.compartment[e] < 0) continue;
+    ++in_res;
+    if (ms.cluster_failure[e] > 0) ++f.failed;
+    if (ms.cluster_failure[e] == 1) ++tensile;
+  }
+  f.failed_share = in_res ? static_cast<double>(f.failed) / in_res : 0;
+  f.tensile_share = f.failed ? static_cast<double>(tensile) / f.failed : 0;
+  const std::vector<double>& c = st.steps.back().cracks;
+  double wsum = 0, csum = 0;
+  for (std::size_t i = 0; i + 5 < c.size(); i += 6) {
+    wsum += c[i + 5];
+    csum += c[i + 5] * std::cos(2 * c[i + 2]);
+  }
+  f.cracks = c.size() / 6;
+  f.cos2 = wsum > 0 ? csum / wsum : 0;
+  return f;
+}
+
+Result injection_fractures() {
+  Result r;
+  // The plane-strain regime per depth: sigma'_h,ini(z) = 4.5 MPa + 3 kPa/m (z - 1500 m) goes
+  // tensile where sigma'_h,ini(z) < dP (1 - gamma_h), gamma_h = 0.5195 (e 0.1, nu 0.3): the
+  // part of the ellipse above z* = 1500 + (dP (1 - gamma_h) - 4.5 MPa) / 3 kPa/m. Its area share,
+  // y* = (z* - 1500) / 100: (y* sqrt(1 - y*^2) + asin y* + pi / 2) / pi.
+  RegimeInputs ri;
+  ri.nu = 0.3, ri.sh0 = 4.5e6, ri.sv0 = 12e6, ri.shape = InclusionShape::elliptic_cylinder;
+  const double one_minus_gamma = 1 - regime_gamma_h(ri, 0.1);
+  const double dp_c = 4.5e6 / one_minus_gamma;
+  auto predicted_share = [&](double dp) {
+    const double y = std::clamp((dp * one_minus_gamma - 4.5e6) / 3000.0 / 100.0, -1.0, 1.0);
+    return (y * std::sqrt(1 - y * y) + std::asin(y) + 0.5 * 3.14159265358979323846) / 3.14159265358979323846;
+  };
+  Table t{fmt::format("§5.2.1 on the modified DEM (25 m clusters in the reservoir); the regime's onset at the centre dP_c = {:.3f} MPa",
+                      dp_c * 1e-6),
+          {"dP", "regime: share past T = 0", "reservoir clusters failed", "tensile share", "cracks", "<cos 2 theta> of the cracks"},
+          {}};
+  FailureSummary at[4];
+  const double dps[4] = {8e6, 0.95 * dp_c, 1.05 * dp_c, 10e6};
+  for (int n = 0; n < 4; ++n) {
+    at[n] = failure_summary(run_engine("mdem", injection_ellipse(dps[n], 25)));
+    t.rows.push_back({fmt::format("{:+.3f} MPa", dps[n] * 1e-6), fmt::format("{:.1f} %", 100 * predicted_share(dps[n])),
+                      fmt::format("{} ({:.1f} %)", at[n].failed, 100 * at[n].failed_share),
+                      at[n].failed ? fmt::format("{:.3f}", at[n].tensile_share) : "-", fmt::format("{}", at[n].cracks),
+                      at[n].cracks ? fmt::format("{:.3f}", at[n].cos2) : "-"});
+  }
+  r.tables.push_back(t);
+  // Below the onset anywhere in the reservoir (8 MPa: the top's own onset is 8.74 MPa) nothing
+  // fails; 1 % allows the discretisation's scatter at the tips.
+  r.figures.push_back({"dP +8 MPa: reservoir share failed (the regime: none)", at[0].failed_share, predicted_share(dps[0]), 0.01,
+                       Compare::at_most, "1"});
+  // Just below the centre's onset only the top, where sigma'_h,ini is lower, fails: the share
+  // the regime gives, to 5 points (the 25 m cap is one row of 25 m clusters).
+  r.figures.push_back({"dP 0.95 dP_c: reservoir share failed vs the regime's, with its depth gradient", at[1].failed_share,
+                       predicted_share(dps[1]), 0.05, Compare::absolute, "1"});
+  // Past it most of the reservoir fails, all in tension, with vertical fractures. The regime
+  // (before any redistribution) has the whole of it past T = 0 at +10 MPa; the failed upper
+  // part's opened contacts shed its tension and shadow the lower part (measured: two thirds).
+  r.figures.push_back({"dP +10 MPa: reservoir share left intact", 1 - at[3].failed_share, 0, 0.5, Compare::at_most, "1"});
+  r.figures.push_back({"dP +10 MPa: share of the failures in shear (sigma'_h goes tensile first)", 1 - at[3].tensile_share, 0, 0,
+                       Compare::at_most, "1"});
+  // Vertical fractures: the opened contacts' normals near the x axis. Isotropic 0, all vertical
+  // cracks 1; bound 0.5 (normals within +-30 deg of x on average).
+  r.figures.push_back({"dP +10 MPa: -<cos 2 theta> of the cracks (vertical fractures: near -1)", -at[3].cos2, 0, -0.5,
+                       Compare::at_most, "1"});
+  return r;
+}
+
 // Thesis §5.2-5.3: the analytic failure regimes (regime.h) against the thesis's own numbers.
 Result regime_thesis_ch5() {
   Result r;
@@ -493,6 +603,8 @@ Result regime_thesis_ch5() {
 
 std::vector<validation::Case> validation_cases() {
   return {
+      {"mdem.injection_fractures", "thesis 5.2.1: an elliptical reservoir injected by +10 MPa fails in tension with vertical "
+                                   "fractures, +8 MPa leaves it intact, as the regime (5.3) says", injection_fractures},
       {"regime.thesis_ch5", "thesis 5.2-5.3: the analytic tensile (5.3) and shear (5.7) regimes against the thesis's critical aspect "
                             "ratio and its 5.2.1 test", regime_thesis_ch5},
       {"geertsma3d.table_2_2", "thesis Table 2.2 (800 x 800 x 120 m at 400 m, E 12 GPa, nu 0) as a disc: 3D Geertsma on and off the axis",

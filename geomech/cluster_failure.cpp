@@ -1,0 +1,180 @@
+#include "geomech/cluster_failure.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "core/error.h"
+
+namespace fourd::geomech {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// sigma' (tension positive) of a failed cluster from its contacts.
+Voigt3 failed_stress(const Cluster& c, const FailedContacts& fc, std::size_t e) {
+  Voigt3 s = Voigt3::Zero();
+  for (int m = 0; m < 3; ++m) {
+    const std::size_t j = 3 * e + m;
+    const double nx = c.normal[m](0), nz = c.normal[m](1), tx = -nz, tz = nx;
+    const double Fx = fc.fn[j] * nx + fc.fs_now[j] * tx, Fz = fc.fn[j] * nz + fc.fs_now[j] * tz;
+    s(0) += c.length[m] * nx * Fx;
+    s(1) += c.length[m] * nz * Fz;
+    s(2) += c.length[m] * 0.5 * (nx * Fz + nz * Fx);
+  }
+  return s / c.area;
+}
+
+double unit_draw(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0); }
+
+}  // namespace
+
+std::vector<Voigt3> effective_cluster_stresses(const ExplicitSolver& solver, const FailedContacts& fc,
+                                               const std::vector<double>& f_eff0, const std::vector<double>& u) {
+  const std::vector<Cluster>& cl = solver.clusters();
+  const std::vector<double> KU = solver.elastic_contact_forces(u);
+  std::vector<Voigt3> out(cl.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t e = 0; e < cl.size(); ++e) {
+    if (!fc.failed.empty() && fc.failed[e]) {
+      out[e] = -failed_stress(cl[e], fc, e);
+      continue;
+    }
+    const Eigen::Vector3d F(f_eff0[3 * e] + KU[3 * e], f_eff0[3 * e + 1] + KU[3 * e + 1], f_eff0[3 * e + 2] + KU[3 * e + 2]);
+    out[e] = -cluster_stress(cl[e], F);
+  }
+  return out;
+}
+
+StepFailure fail_progressively(const ExplicitSolver& solver, const ElasticProblem& q, const RelaxOptions& relax,
+                               const FailureOptions& opt, const std::vector<Strength>& strength,
+                               const std::vector<std::uint8_t>& can_fail, const std::vector<double>& ks_kn,
+                               const std::vector<double>& f_eff0, int step, std::vector<double>& u, FailedContacts& fc,
+                               std::vector<std::uint8_t>& mode, std::vector<int>& failed_step) {
+  if (!(opt.round_fraction >= 0 && opt.round_fraction <= 1) || opt.max_rounds < 1)
+    throw InputError(fmt::format("failure: round_fraction = {:g} (in [0, 1]) and max_rounds = {} (>= 1)", opt.round_fraction,
+                                 opt.max_rounds));
+  const std::vector<Cluster>& cl = solver.clusters();
+  const std::size_t nt = cl.size();
+  StepFailure out;
+  for (int round = 0;; ++round) {
+    const std::vector<Voigt3> s = effective_cluster_stresses(solver, fc, f_eff0, u);
+    std::vector<double> excess(nt, 0.0);
+    std::vector<std::uint8_t> how(nt, 0);
+    double worst = 0;
+    std::size_t past = 0;
+    for (std::size_t e = 0; e < nt; ++e) {
+      if (!can_fail[e] || fc.failed[e]) continue;
+      const PrincipalStress p = principal_stresses(s[e](0), s[e](1), s[e](2));
+      const Strength& st = strength[e];
+      const double t = failure_angle_tan(st.friction_angle);
+      const double scale = std::abs(p.s1) + 2 * st.cohesion * t + st.tensile_strength + 1.0;  // + 1 Pa: never 0
+      const double tm = tensile_margin(p.s2, st), sm = shear_margin(p.s1, p.s2, st);
+      if (tm < 0) {
+        excess[e] = -tm / scale, how[e] = 1;
+      } else if (sm < 0) {
+        excess[e] = -sm / scale, how[e] = 2;
+      } else {
+        continue;
+      }
+      ++past;
+      worst = std::max(worst, excess[e]);
+    }
+    if (past == 0) return out;
+    if (round == opt.max_rounds) {
+      out.still_past = past;
+      return out;
+    }
+    FailureRound fr;
+    std::vector<double> un, us;
+    solver.contact_displacements(u, un, us);
+    const std::vector<double> KU = solver.elastic_contact_forces(u);
+    for (std::size_t e = 0; e < nt; ++e) {
+      if (how[e] == 0 || excess[e] < opt.round_fraction * worst) continue;
+      fc.failed[e] = 1;
+      fc.mu[e] = std::tan(strength[e].friction_angle);
+      for (int m = 0; m < 3; ++m) {
+        const std::size_t j = 3 * e + m;
+        fc.kn[j] = cl[e].K(m, m);
+        fc.ks[j] = ks_kn[e] * fc.kn[j];
+        fc.fn_ref[j] = f_eff0[j] + KU[j];
+        fc.un_ref[j] = un[j];
+        fc.fs[j] = 0;
+        fc.us[j] = us[j];
+        fc.f_eff0[j] = f_eff0[j];
+        fc.fn[j] = std::min(0.0, fc.fn_ref[j]);
+        fc.fs_now[j] = 0;
+      }
+      mode[e] = how[e];
+      failed_step[e] = step;
+      (how[e] == 1 ? fr.tensile : fr.shear) += 1;
+    }
+    const RelaxResult r = solver.relax(q, relax, u, &fc);
+    u = r.u;
+    fr.cycles = r.cycles;
+    fr.seconds = r.seconds;
+    out.rounds.push_back(fr);
+  }
+}
+
+std::vector<Crack> current_cracks(const ExplicitSolver& solver, const TriMesh& mesh, const FailedContacts& fc, int step,
+                                  std::vector<int>& crack_step) {
+  const std::vector<Cluster>& cl = solver.clusters();
+  if (crack_step.size() != 3 * cl.size()) crack_step.assign(3 * cl.size(), 0);
+  std::vector<Crack> out;
+  for (std::size_t e = 0; e < cl.size(); ++e) {
+    if (!fc.failed[e]) continue;
+    const auto& t = mesh.triangles[e];
+    const Point2 c = mesh.centroid(e);
+    for (int m = 0; m < 3; ++m) {
+      const std::size_t j = 3 * e + m;
+      if (fc.state[j] == 0) continue;
+      if (crack_step[j] == 0) crack_step[j] = step;
+      const Point2& a = mesh.nodes[t[(m + 1) % 3]];
+      const Point2& b = mesh.nodes[t[(m + 2) % 3]];
+      const double mx = 0.5 * (a[0] + b[0]), mz = 0.5 * (a[1] + b[1]);
+      const double nx = cl[e].normal[m](0), nz = cl[e].normal[m](1);
+      // The inward normal of the edge (towards the centroid), perpendicular to n.
+      double wx = -nz, wz = nx;
+      if (wx * (c[0] - mx) + wz * (c[1] - mz) < 0) wx = -wx, wz = -wz;
+      const double h = 2 * cl[e].area / (3 * cl[e].length[m]);
+      double angle = std::atan2(nz, nx);
+      if (angle > 0.5 * kPi) angle -= kPi;
+      if (angle <= -0.5 * kPi) angle += kPi;
+      out.push_back({mx + 0.5 * h * wx, mz + 0.5 * h * wz, angle, fc.state[j] == 1 ? 1 : 2, crack_step[j], h});
+    }
+  }
+  return out;
+}
+
+Field crack_density_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid) {
+  Field f(grid, "1", 0.0);
+  const double area = grid.dx * grid.dz;
+  for (const Crack& c : cracks) {
+    const int i = static_cast<int>(std::lround((c.x - grid.x0) / grid.dx));
+    const int k = static_cast<int>(std::lround((c.z - grid.z0) / grid.dz));
+    if (i < 0 || k < 0 || i >= grid.nx || k >= grid.nz) continue;
+    f(k, i) += c.length * c.length / (8 * area);
+  }
+  return f;
+}
+
+std::vector<Strength> draw_strengths(const std::vector<int>& material_of_cluster, const std::vector<StrengthRange>& ranges,
+                                     unsigned seed) {
+  std::mt19937_64 g(seed);
+  std::vector<Strength> out(material_of_cluster.size());
+  for (std::size_t e = 0; e < out.size(); ++e) {
+    const double u1 = unit_draw(g), u2 = unit_draw(g), u3 = unit_draw(g);
+    const StrengthRange& r = ranges.at(static_cast<std::size_t>(material_of_cluster[e]));
+    if (!r.given) continue;
+    out[e].cohesion = r.cohesion[0] + u1 * (r.cohesion[1] - r.cohesion[0]);
+    out[e].friction_angle = r.friction[0] + u2 * (r.friction[1] - r.friction[0]);
+    out[e].tensile_strength = r.tensile[0] + u3 * (r.tensile[1] - r.tensile[0]);
+  }
+  return out;
+}
+
+}  // namespace fourd::geomech

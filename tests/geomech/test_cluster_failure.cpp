@@ -1,0 +1,114 @@
+// Failed clusters (geomech/relax.h FailedContacts, geomech/cluster_failure.h): the contact law
+// on one triangle with every node prescribed, the crack geometry and density, the draws.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "geomech/cluster.h"
+#include "geomech/cluster_failure.h"
+#include "geomech/elastic_problem.h"
+#include "geomech/relax.h"
+
+using namespace fourd;
+using namespace fourd::geomech;
+
+namespace {
+
+struct OneTriangle {
+  TriMesh mesh;
+  ElasticProblem p;
+  OneTriangle() {
+    mesh.nodes = {{0, 0}, {1, 0}, {0, 1}};
+    mesh.triangles = {{0, 1, 2}};
+    mesh.material = {0};
+    mesh.compartment = {-1};
+    p.mesh = &mesh;
+    p.C = {isotropic_plane_strain(10e9, 0.25).C};
+    p.constrained.assign(6, 1);
+  }
+};
+
+// Contact m = 2 joins node 0 (a) to node 1 (b): n = (1, 0), t = (0, 1).
+FailedContacts failed_state() {
+  FailedContacts fc;
+  fc.resize(1);
+  fc.failed[0] = 1;
+  fc.mu[0] = 0.5;
+  for (int m = 0; m < 3; ++m) {
+    fc.kn[m] = 1e9, fc.ks[m] = 0.5e9, fc.fn_ref[m] = -1e6, fc.f_eff0[m] = -1e6;
+  }
+  return fc;
+}
+
+}  // namespace
+
+TEST_CASE("a failed contact: compression-only normal spring, Coulomb-capped shear spring", "[geomech][failure]") {
+  OneTriangle t;
+  const ExplicitSolver ex(t.p);
+  RelaxOptions opt;
+  auto run = [&](double ux1, double uz1) {
+    FailedContacts fc = failed_state();
+    ElasticProblem q = t.p;
+    q.prescribed = {0, 0, ux1, uz1, 0, 0};
+    ex.relax(q, opt, {}, &fc);
+    return fc;
+  };
+  // Closing by 0.1 mm: F_n = -1 MN/m - kn 1e-4 m.
+  FailedContacts c = run(-1e-4, 0);
+  CHECK(c.fn[2] == Approx(-1e6 - 1e5).epsilon(1e-12));
+  CHECK(c.state[2] == 0);
+  // Opening by 2 mm, past the 1 mm that unloads it: separated, no force.
+  c = run(2e-3, 0);
+  CHECK(c.fn[2] == 0.0);
+  CHECK(c.state[2] == 1);
+  // Sliding by 0.5 mm: ks 0.5 mm = 0.25 MN/m < mu |F_n| = 0.5 MN/m: elastic; by 2 mm the
+  // trial 1 MN/m is capped at 0.5 MN/m and the contact slides.
+  c = run(0, 0.5e-3);
+  CHECK(c.fs_now[2] == Approx(0.25e6).epsilon(1e-12));
+  CHECK(c.state[2] == 0);
+  c = run(0, 2e-3);
+  CHECK(c.fs_now[2] == Approx(0.5e6).epsilon(1e-12));
+  CHECK(c.state[2] == 2);
+}
+
+TEST_CASE("cracks lie on the cluster's share of the contact facet; their density is sum L^2 / (8 A)", "[geomech][failure]") {
+  OneTriangle t;
+  const ExplicitSolver ex(t.p);
+  FailedContacts fc = failed_state();
+  fc.state = {0, 0, 1};  // contact 2 (node 0 -> node 1, along x) open
+  std::vector<int> crack_step;
+  const std::vector<Crack> cr = current_cracks(ex, t.mesh, fc, 3, crack_step);
+  REQUIRE(cr.size() == 1);
+  // Edge (0,0)-(1,0): midpoint (0.5, 0), length 1; h = 2 A / (3 d) = 1/3, inward +z: the
+  // crack's midpoint (0.5, 1/6), normal along x (angle 0), mode 1, step 3.
+  CHECK(cr[0].x == Approx(0.5));
+  CHECK(cr[0].z == Approx(1.0 / 6));
+  CHECK(cr[0].angle == Approx(0).margin(1e-15));
+  CHECK(cr[0].length == Approx(1.0 / 3));
+  CHECK(cr[0].mode == 1);
+  CHECK(cr[0].step == 3);
+  // The step stays the first one the crack was seen in.
+  CHECK(current_cracks(ex, t.mesh, fc, 4, crack_step)[0].step == 3);
+  Grid2D g{2, 2, 0.25, 0.5, 0.25, 0.5, VerticalAxis::depth};
+  const Field d = crack_density_on_grid(cr, g);
+  CHECK(d(0, 1) == Approx((1.0 / 9) / (8 * 0.25)));
+  CHECK(d(0, 0) == 0.0);
+}
+
+TEST_CASE("strength draws are uniform in their ranges and the same for the same seed", "[geomech][failure]") {
+  StrengthRange r;
+  r.given = true;
+  r.cohesion[0] = 1e6, r.cohesion[1] = 10e6;
+  r.friction[0] = r.friction[1] = 0.5;
+  const std::vector<int> mat(20000, 0);
+  const std::vector<Strength> a = draw_strengths(mat, {r}, 7), b = draw_strengths(mat, {r}, 7), c = draw_strengths(mat, {r}, 8);
+  double mean = 0, lo = 1e300, hi = 0;
+  for (const auto& s : a) mean += s.cohesion / a.size(), lo = std::min(lo, s.cohesion), hi = std::max(hi, s.cohesion);
+  // Uniform on [1, 10] MPa: mean 5.5 MPa, standard error 2.6 MPa / sqrt(20000) = 0.018 MPa: 5 of them.
+  CHECK(mean == Approx(5.5e6).margin(0.09e6));
+  CHECK(lo >= 1e6);
+  CHECK(hi < 10e6);
+  CHECK(a[123].cohesion == b[123].cohesion);
+  CHECK(a[123].cohesion != c[123].cohesion);
+  CHECK(a[5].friction_angle == 0.5);
+}
