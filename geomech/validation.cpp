@@ -550,6 +550,66 @@ Result injection_fractures() {
   return r;
 }
 
+// Thesis §5.3 (Fig 5.9) on the modified DEM: an elliptical reservoir 2000 m x 100 m (e 0.05) at
+// 2200 m, E 10 GPa, nu 0.1, K0 0.2 (sigma'_v 25 MPa, sigma'_h 5 MPa at its centre), S drawn
+// uniformly in 1-10 MPa per cluster, phi 30 deg (tan beta 1.732), T 10 MPa (no tension),
+// depleted by 10 MPa.
+GeomechInputs depletion_ellipse(double dp, double h) {
+  GeomechInputs in = injection_ellipse(dp, h);
+  in.geometry.reservoirs = {ellipse_polygon({4000, 2200}, 1000, 50, 0.5)};
+  for (auto& m : in.materials) m.nu = 0.1;
+  StrengthRange& sr = in.materials[1].strength;
+  sr.cohesion[0] = 1e6, sr.cohesion[1] = 10e6;
+  sr.tensile[0] = sr.tensile[1] = 10e6;
+  // sigma_v(2200 m) = 2200 x 9.81 x 2200 = 47.48 MPa; pp = 22.48 MPa for sigma'_v = 25 MPa.
+  in.initial.pp_gradient = 22.48e6 / 2200;
+  in.initial.sh_eff.reset();
+  in.initial.k0 = 0.2;
+  return in;
+}
+
+Result depletion_shear() {
+  Result r;
+  // The regime per cluster: f(S) = 2 S tan(beta) + f(0) < 0 for S below S_c = -f(0) / (2 tan beta),
+  // so the share of a uniform S in [1, 10] MPa below it, (S_c - 1) / 9, fails (plane strain,
+  // e 0.05, at the centre's stresses).
+  RegimeInputs ri;
+  ri.nu = 0.1, ri.sh0 = 5e6, ri.sv0 = 25e6, ri.dp = -10e6, ri.shape = InclusionShape::elliptic_cylinder;
+  ri.strength = {0.0, 30 * 3.14159265358979323846 / 180, 10e6};
+  const double f0 = regime_at(ri, 0.05).f_shear, tb = failure_angle_tan(ri.strength.friction_angle);
+  const double s_c = -f0 / (2 * tb);
+  const double predicted = std::clamp((s_c - 1e6) / 9e6, 0.0, 1.0);
+  // Without depletion (dP = 0) the initial state alone: S_c0 from f at dP = 0.
+  ri.dp = 0;
+  const double s_c0 = -regime_at(ri, 0.05).f_shear / (2 * tb);
+  const double predicted0 = std::clamp((s_c0 - 1e6) / 9e6, 0.0, 1.0);
+  const FailureSummary d = failure_summary(run_engine("mdem", depletion_ellipse(-10e6, 12.5)));
+  const FailureSummary z = failure_summary(run_engine("mdem", depletion_ellipse(-1.0, 12.5)));
+  Table t{"§5.3 on the modified DEM (12.5 m clusters in the reservoir)",
+          {"dP", "regime: S_c", "regime: share with S < S_c", "reservoir clusters failed", "shear share", "cracks"},
+          {}};
+  t.rows.push_back({"-10 MPa", fmt::format("{:.2f} MPa", s_c * 1e-6), fmt::format("{:.1f} %", 100 * predicted),
+                    fmt::format("{} ({:.1f} %)", d.failed, 100 * d.failed_share), fmt::format("{:.3f}", 1 - d.tensile_share),
+                    fmt::format("{}", d.cracks)});
+  t.rows.push_back({"0 (the initial state)", fmt::format("{:.2f} MPa", s_c0 * 1e-6), fmt::format("{:.1f} %", 100 * predicted0),
+                    fmt::format("{} ({:.1f} %)", z.failed, 100 * z.failed_share), z.failed ? fmt::format("{:.3f}", 1 - z.tensile_share) : "-",
+                    fmt::format("{}", z.cracks)});
+  r.tables.push_back(t);
+  // All failures in shear, inside the reservoir (only it has a strength), and their share the
+  // regime's to 0.1 (the interior's stress is uniform; failures shed load to intact neighbours,
+  // which the regime does not see).
+  r.figures.push_back({"dP -10 MPa: share of the failures in tension", d.tensile_share, 0, 0, Compare::at_most, "1"});
+  // 0.05: sigma' varies by +-2.3 % over the reservoir's thickness (S_c by about 0.1 MPa, the share by 1 %), and
+  // the failed clusters shed load the regime does not see (measured: 3 points).
+  r.figures.push_back({"dP -10 MPa: reservoir share failed vs the regime's share of S < S_c", d.failed_share, predicted, 0.05,
+                       Compare::absolute, "1"});
+  r.figures.push_back({"the initial state (dP = 0): reservoir share failed vs the regime's", z.failed_share, predicted0, 0.05,
+                       Compare::absolute, "1"});
+  r.notes.push_back("The stated initial state (K0 0.2, sigma'_v 25 MPa) already fails clusters with S below S_c at dP = 0: "
+                    "the thesis's Fig 5.9 does not separate them from those the depletion fails.");
+  return r;
+}
+
 // Thesis §5.2-5.3: the analytic failure regimes (regime.h) against the thesis's own numbers.
 Result regime_thesis_ch5() {
   Result r;
@@ -605,6 +665,8 @@ std::vector<validation::Case> validation_cases() {
   return {
       {"mdem.injection_fractures", "thesis 5.2.1: an elliptical reservoir injected by +10 MPa fails in tension with vertical "
                                    "fractures, +8 MPa leaves it intact, as the regime (5.3) says", injection_fractures},
+      {"mdem.depletion_shear", "thesis 5.3: an elliptical reservoir (e 0.05, nu 0.1, K0 0.2, S 1-10 MPa) depleted by 10 MPa "
+                               "fails in shear, the share the regime (5.7) gives", depletion_shear},
       {"regime.thesis_ch5", "thesis 5.2-5.3: the analytic tensile (5.3) and shear (5.7) regimes against the thesis's critical aspect "
                             "ratio and its 5.2.1 test", regime_thesis_ch5},
       {"geertsma3d.table_2_2", "thesis Table 2.2 (800 x 800 x 120 m at 400 m, E 12 GPa, nu 0) as a disc: 3D Geertsma on and off the axis",
