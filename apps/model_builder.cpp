@@ -163,6 +163,7 @@ rockphys::UnitRockPhysics rock_physics(const scene::Material& mat, bool liquid) 
   u.walton_rough = mat.walton_limit != "smooth";
   u.liquid = liquid;
   u.crack_normal_vertical = mat.crack_normal != "x1";
+  u.crack_normal_from_engine = mat.crack_normal == "cracks";
   return u;
 }
 

@@ -210,6 +210,7 @@ std::vector<std::string> run_geomech(Context& c, const std::string& hash) {
     if (!st.crack_density.data.empty()) {
       w.write(g + "/crack_density", st.crack_density);
       w.write_array(g + "/cracks", st.cracks, st.cracks.size() / 6, 6, "x m, z m, normal angle rad, mode 1 tensile / 2 shear, step, length m");
+      if (!st.crack_orientation.data.empty()) w.write(g + "/crack_orientation", st.crack_orientation);
     }
   }
   std::vector<std::string> vtu;
@@ -252,6 +253,7 @@ void load_geomech(Context& c) {
     if (h5_has(f, g + "/crack_density")) {
       s.crack_density = read_field(f, g + "/crack_density");
       s.cracks = read_array(f, g + "/cracks");
+      if (h5_has(f, g + "/crack_orientation")) s.crack_orientation = read_field(f, g + "/crack_orientation");
     }
     st.steps.push_back(std::move(s));
   }
@@ -303,6 +305,18 @@ void run_rockphys(Context& c, const std::string& hash) {
       w.write(g + "/c33", (*c.models)[k].c33);
       w.write(g + "/c55", (*c.models)[k].c55);
     }
+  }
+  // With an engine's cracks and a unit that feels them: the models without the crack change,
+  // for the report's "with and without cracks" (vp_no_cracks).
+  bool cracked = false, feels = false;
+  for (const auto& st : c.geo->steps) cracked = cracked || !st.crack_density.data.empty();
+  for (const auto& u : base.units) feels = feels || u.crack != rockphys::CrackModel::none;
+  if (cracked && feels) {
+    geomech::GeomechState no = *c.geo;
+    for (auto& st : no.steps) st.crack_density = Field(), st.crack_orientation = Field();
+    const std::vector<rockphys::ElasticModel> nc = rockphys::build_velocity_models(base, no);
+    for (std::size_t k = 1; k < nc.size(); ++k) w.write(step_group(k) + "/vp_no_cracks", nc[k].vp);
+    say(c, "  rockphys: the models also without the cracks' change (vp_no_cracks), for the report");
   }
   w.commit();
 }
@@ -1019,6 +1033,17 @@ std::vector<Figure> render_all(Context& c) {
     o.diverging = true;
     render::field_png(c.file(fmt::format("dvp_step_{}.png", k)), dv, o);
     add(fmt::format("dvp_step_{}.png", k), "Relative P-velocity change on the deformed geometry, from each material's stress model and fluid (default: Hertz-Mindlin in the reservoir, R-factor outside).");
+    if (h5_has(c.file("rockphys.h5"), step_group(k) + "/vp_no_cracks")) {
+      const Field nc = read_field(c.file("rockphys.h5"), step_group(k) + "/vp_no_cracks");
+      Field dc(m0.vp.grid, "%");
+      for (std::size_t n = 0; n < dc.data.size(); ++n) dc.data[n] = 100.0 * (mk.vp.data[n] - nc.data[n]) / m0.vp.data[n];
+      render::ImageOptions oc = o;
+      oc.title = fmt::format("The cracks' part of the Vp change, {}", label);
+      const std::string name = fmt::format("dvp_cracks_step_{}.png", k);
+      render::field_png(c.file(name), dc, oc);
+      add(name, "Vp with the engine's cracks minus Vp without them (the same stress and fluid change), over the baseline: what "
+                "the fractures do to the velocity (the materials' crack_model).");
+    }
     {
       // The overburden and sideburden on their own scale: limits from the cells outside every
       // reservoir compartment (the reservoir's change, 10-100 times larger, saturates).
@@ -1345,7 +1370,7 @@ bool fourd_output_name(const std::string& name) {
       "(vp_base|subsidence|compaction|mesh_quality|mesh_material|regime_tensile|regime_envelope_h|regime_shear)\\.png|"
       "(dvp|dsigma_zz_eff|mesh_dszz|section|timeshift|timeshift_true|timeshift_trace|timeshift_overburden|"
       "timeshift_masked|timeshift_quality|timestrain|nrms|predictability|avo_crossplot|avo_profiles|timeshift_panels|"
-      "dvp_overburden|dsigma_mean_depth|dsigma_mean_horizon|cracks|crack_density)_step_[0-9]+\\.png|"
+      "dvp_overburden|dsigma_mean_depth|dsigma_mean_horizon|cracks|crack_density|dvp_cracks)_step_[0-9]+\\.png|"
       "compare\\.json|compare_synthetic\\.h5|compare_side_by_side\\.png|compare_difference\\.png");
   return std::regex_match(name, pattern);
 }

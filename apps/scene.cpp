@@ -69,7 +69,7 @@ const KeySpec kSchema[] = {
     {"materials.*", "brie_exponent", Type::quantity, D::dimensionless, "3", 1, 40, false, false, "", "Brie exponent e: K = (K_brine - K_gas) sw^e + K_gas."},
     {"materials.*", "crack_model", Type::string, D::dimensionless, "none", 0, 0, false, false, "none|budiansky_oconnell|hudson", "Crack effect for engines that report a crack density (1.88): budiansky_oconnell (isotropic, self-consistent, dry) or hudson (aligned penny cracks: VTI or HTI stiffness, c11 c13 c33 c55 in rockphys.h5). The Geertsma engine reports none."},
     {"materials.*", "crack_aspect_ratio", Type::quantity, D::dimensionless, "0.001", 0, 1, true, false, "", "Crack aspect ratio for hudson."},
-    {"materials.*", "crack_normal", Type::string, D::dimensionless, "x3", 0, 0, false, false, "x1|x3", "Crack normal for hudson: x3 = horizontal cracks (VTI), x1 = vertical cracks (HTI)."},
+    {"materials.*", "crack_normal", Type::string, D::dimensionless, "x3", 0, 0, false, false, "x1|x3|cracks", "Crack normal for hudson: x3 = horizontal cracks (VTI), x1 = vertical cracks (HTI), cracks = from the engine's cracks per node (mdem with a strength): the density split into the two sets by their <cos 2 theta>."},
     {"materials.*", "gas_gravity", Type::quantity, D::dimensionless, "0.6", 0.55, 1.8, false, false, "", "Gas gravity (air = 1), for gas and live oil."},
     {"materials.*", "E", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Drained (static) Young's modulus for geomechanics; default [geomech].E."},
     {"materials.*", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio for geomechanics; default [geomech].nu."},

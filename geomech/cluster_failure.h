@@ -89,6 +89,8 @@ std::vector<Crack> current_cracks(const ExplicitSolver& solver, const TriMesh& m
 // number per area over its mean caliper diameter 2a (stereology: N_V = N_A / D, DeHoff &
 // Rhines 1968), so epsilon = N_V a^3 = sum a^2 / (2 A_cell), the (1.88) density of pennies.
 Field crack_density_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid);
+// Per node the L^2-weighted <cos 2 theta> of the cracks in its cell (0 where none).
+Field crack_orientation_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid);
 
 // Per-cluster strengths, uniform draws between [low, high] of the materials' ranges from a
 // 64-bit Mersenne twister seeded with `seed`, three per cluster in cluster order (cohesion,

@@ -409,6 +409,7 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       for (const Crack& c : crack_steps[k])
         s.cracks.insert(s.cracks.end(), {c.x, c.z, c.angle, static_cast<double>(c.mode), static_cast<double>(c.step), c.length});
       s.crack_density = crack_density_on_grid(crack_steps[k], grid);
+      s.crack_orientation = crack_orientation_on_grid(crack_steps[k], grid);
     }
     st.steps.push_back(std::move(s));
     md.steps.push_back(MeshStep{std::move(ux), std::move(uz), std::move(sxx), std::move(szz), std::move(sxz),

@@ -31,6 +31,10 @@ struct StepState {
   // Cracks present at this step (engines that crack), n x 6 row-major: x, z (m), the normal's
   // angle from the x axis (rad), mode (1 tensile, 2 shear), the step it formed, length (m).
   std::vector<double> cracks;
+  // Per node with crack_density: the cracks' length^2-weighted <cos 2 theta> of their normals
+  // (theta from the x axis): +1 all vertical cracks (normals along x), -1 all horizontal ones,
+  // 0 isotropic or none. rockphys splits the density into the two aligned Hudson sets by it.
+  Field crack_orientation;
   // Along x on the reporting grid's columns (NaN where a column misses every reservoir):
   // compaction = uz(reservoir top) - uz(reservoir bottom), and uz at the reservoir top, m.
   Profile compaction, reservoir_top_uz;

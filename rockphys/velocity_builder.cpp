@@ -98,6 +98,7 @@ struct CellInputs {
   double p0, p1;           // pore pressure, initial and now (only with a fluid)
   double sw1;              // water saturation now (only with a fluid)
   double e0, e1;           // crack density, initial and now
+  double c0, c1;           // the cracks' <cos 2 theta>, initial and now (Hudson from the engine)
 };
 
 // The stress model, fluid substitution and cracks of one cell (see the header). Throws Error
@@ -153,10 +154,15 @@ CellElastic evaluate_cell(const CellInputs& in, std::size_t step, double dp) {
       return isotropic_cell(rho, K * (b.K / a.K), mu * (b.G / a.G));
     }
     case CrackModel::hudson: {
-      const CrackNormal normal = unit.crack_normal_vertical ? CrackNormal::x3 : CrackNormal::x1;
-      const Stiffness C = isotropic_stiffness(K, mu) +
-                          hudson_first_order(K, mu, in.e1, unit.crack_aspect_ratio, 0.0, 0.0, normal) -
-                          hudson_first_order(K, mu, in.e0, unit.crack_aspect_ratio, 0.0, 0.0, normal);
+      auto sets = [&](double e, double c) {  // the correction of density e split by <cos 2 theta> c
+        if (!unit.crack_normal_from_engine)
+          return hudson_first_order(K, mu, e, unit.crack_aspect_ratio, 0.0, 0.0,
+                                    unit.crack_normal_vertical ? CrackNormal::x3 : CrackNormal::x1);
+        const double f1 = 0.5 * (1 + std::clamp(c, -1.0, 1.0));
+        return Stiffness(hudson_first_order(K, mu, e * f1, unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x1) +
+                         hudson_first_order(K, mu, e * (1 - f1), unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x3));
+      };
+      const Stiffness C = isotropic_stiffness(K, mu) + sets(in.e1, in.c1) - sets(in.e0, in.c0);
       return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4)};
     }
   }
@@ -300,6 +306,8 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
         }
         in.e0 = has_cracks0 ? std::max(0.0, at(s0state.crack_density)) : 0.0;
         in.e1 = has_cracks ? std::max(0.0, at(s.crack_density)) : 0.0;
+        in.c0 = has_cracks0 && !s0state.crack_orientation.data.empty() ? at(s0state.crack_orientation) : 0.0;
+        in.c1 = has_cracks && !s.crack_orientation.data.empty() ? at(s.crack_orientation) : 0.0;
         try {
           CellElastic c = evaluate_cell(in, step, s.dp);
           if (w_liquid > 0) c = mixed_with_liquid(c, w_liquid, std::exp(interpolate_masked(log_vp, liquid, 1, X, Z)),

@@ -33,7 +33,8 @@
 // cell's K and mu by K_BO(e) / K_BO(e0) and mu_BO(e) / mu_BO(e0) (self-consistent, dry;
 // (1.86)-(1.90), Budiansky & O'Connell 1976); hudson adds Hudson's first-order change
 // C(e) - C(e0) to the isotropic stiffness (Hudson 1981, aligned penny cracks, dry), making the
-// cell VTI or HTI. e0 is the crack density of step 0, so the baseline is kept.
+// cell VTI or HTI (or, with the engine's orientation, both sets). e0 is the crack density of
+// step 0, so the baseline is kept.
 // Liquid cells (vs = 0: the sea above the seabed) keep their baseline and move with the
 // displacement interpolated to them (clamped at the reporting grid's top row: the seabed's), so
 // the water column thickens by the seabed's subsidence. A monitor cell whose interpolation
@@ -97,6 +98,10 @@ struct UnitRockPhysics {
   CrackModel crack = CrackModel::none;
   double crack_aspect_ratio = 1e-3;  // Hudson
   bool crack_normal_vertical = true; // Hudson: normal x3 (horizontal cracks, VTI) or x1 (HTI)
+  // Hudson with the engine's orientation (crack_normal = "cracks"): the density split into an
+  // x1 set (vertical cracks) and an x3 set by the node's <cos 2 theta> c, fractions (1 + c) / 2
+  // and (1 - c) / 2, their first-order corrections added (Hudson 1981: dilute sets superpose).
+  bool crack_normal_from_engine = false;
   // A liquid (vs = 0, the sea above the seabed): no stress model, no strain; it only moves.
   bool liquid = false;
 };

@@ -586,3 +586,34 @@ TEST_CASE("geertsma3d runs the pipeline on the section through a disc's axis and
     refused = refused || p.find("geertsma3d\": the reservoir must be a rectangle") != std::string::npos;
   CHECK(refused);
 }
+
+TEST_CASE("the injection-fractures scene: the reservoir fractures, the fractures slow Vp and delay the events below", "[apps][e2e]") {
+  const auto dir = test::temp_dir("e2e_injection_fractures");
+  std::ifstream in(std::string(FOURD_SOURCE_DIR) + "/data/scenes/injection_fractures.toml");
+  const std::string text = std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()) +
+                           "\n[outputs]\npng = false\nreport = false\n";
+  apps::RunOptions opt;
+  opt.verbose = false;
+  opt.out_dir = dir.string();
+  const apps::RunResult r = apps::run_scene(scene::load(test::write_file(dir / "s.toml", text)), opt);
+  const std::string g = (dir / "geomech.h5").string(), rp = (dir / "rockphys.h5").string();
+  std::size_t rows = 0, cols = 0;
+  const std::vector<double> cracks = read_array(g, "/step_1/cracks", &rows, &cols);
+  REQUIRE(cols == 6);
+  CHECK(rows > 500);  // most of the reservoir fractures (fourd validate mdem.injection_fractures: 1051)
+  // Vp with the cracks is lower than without them inside the reservoir, and only there.
+  const Field vp = read_field(rp, "/step_1/vp"), nc = read_field(rp, "/step_1/vp_no_cracks");
+  double lowest = 0, outside = 0;
+  for (int k = 0; k < vp.grid.nz; ++k)
+    for (int i = 0; i < vp.grid.nx; ++i) {
+      const double d = vp(k, i) / nc(k, i) - 1, x = vp.grid.x(i), z = vp.grid.z(k);
+      const bool in_res = std::pow((x - 4000) / 1000, 2) + std::pow((z - 1500) / 100, 2) <= 1.05;
+      if (in_res) lowest = std::min(lowest, d);
+      else outside = std::max(outside, std::abs(d));
+    }
+  CHECK(lowest < -0.01);
+  CHECK(outside == 0.0);
+  // The events below the reservoir are late (a slowdown), as the truth says.
+  CHECK(r.numbers.centre_below_true > 1e-3);
+  CHECK(r.numbers.centre_below_measured > 0.5 * r.numbers.centre_below_true);
+}
