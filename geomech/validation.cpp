@@ -550,6 +550,45 @@ Result injection_fractures() {
   return r;
 }
 
+// Case c's mesh dependence: the §5.2.1 injection (+10 MPa) on 50, 25 and 12.5 m clusters.
+Result failure_refinement() {
+  Result r;
+  Table t{"§5.2.1, dP +10 MPa, against the reservoir's cluster size",
+          {"cluster size", "reservoir clusters", "failed area share", "cracks", "cracks per km^2", "mean crack density", "<cos 2 theta>"},
+          {}};
+  std::vector<double> share, density;
+  for (double h : {50.0, 25.0, 12.5}) {
+    const GeomechState st = run_engine("mdem", injection_ellipse(10e6, h));
+    const MeshData& md = *st.mesh;
+    double a_res = 0, a_failed = 0;
+    std::size_t n_res = 0;
+    for (std::size_t e = 0; e < md.mesh.triangles.size(); ++e) {
+      if (md.mesh.compartment[e] < 0) continue;
+      ++n_res;
+      a_res += md.mesh.area(e);
+      if (md.steps.back().cluster_failure[e] > 0) a_failed += md.mesh.area(e);
+    }
+    const std::vector<double>& c = st.steps.back().cracks;
+    double l2 = 0, wsum = 0, csum = 0;
+    for (std::size_t i = 0; i + 5 < c.size(); i += 6) l2 += c[i + 5] * c[i + 5], wsum += c[i + 5] * c[i + 5], csum += c[i + 5] * c[i + 5] * std::cos(2 * c[i + 2]);
+    share.push_back(a_failed / a_res);
+    density.push_back(l2 / (8 * a_res));
+    t.rows.push_back({fmt::format("{:g} m", h), fmt::format("{}", n_res), fmt::format("{:.3f}", share.back()), fmt::format("{}", c.size() / 6),
+                      fmt::format("{:.0f}", c.size() / 6 / (a_res * 1e-6)), fmt::format("{:.4f}", density.back()),
+                      fmt::format("{:.3f}", wsum > 0 ? csum / wsum : 0.0)});
+  }
+  r.tables.push_back(t);
+  // The failed region's outline is resolved to a cluster: h / (the 200 m thickness) = 6 % at 12.5 m; bound 0.1.
+  r.figures.push_back({"failed area share, 12.5 m vs 25 m clusters: relative change", std::abs(share[2] / share[1] - 1), 0, 0.1,
+                       Compare::at_most, "1"});
+  // The mean density converges (its change falls by about 0.6 per halving, measured): bound 0.15.
+  r.figures.push_back({"mean crack density, 12.5 m vs 25 m clusters: relative change", std::abs(density[2] / density[1] - 1), 0, 0.15,
+                       Compare::at_most, "1"});
+  r.notes.push_back("The crack count grows as 1 / h^2 (one to three per failed cluster): a count is a property of the mesh, the "
+                    "failed area and the crack density (sum L^2 / 8 A) are the physics.");
+  return r;
+}
+
 // Thesis §5.3 (Fig 5.9) on the modified DEM: an elliptical reservoir 2000 m x 100 m (e 0.05) at
 // 2200 m, E 10 GPa, nu 0.1, K0 0.2 (sigma'_v 25 MPa, sigma'_h 5 MPa at its centre), S drawn
 // uniformly in 1-10 MPa per cluster, phi 30 deg (tan beta 1.732), T 10 MPa (no tension),
@@ -667,6 +706,8 @@ std::vector<validation::Case> validation_cases() {
                                    "fractures, +8 MPa leaves it intact, as the regime (5.3) says", injection_fractures},
       {"mdem.depletion_shear", "thesis 5.3: an elliptical reservoir (e 0.05, nu 0.1, K0 0.2, S 1-10 MPa) depleted by 10 MPa "
                                "fails in shear, the share the regime (5.7) gives", depletion_shear},
+      {"mdem.failure_refinement", "thesis 5.2.1 injection on 50, 25 and 12.5 m clusters: how mesh-dependent the failed area and "
+                                    "the cracks are", failure_refinement},
       {"regime.thesis_ch5", "thesis 5.2-5.3: the analytic tensile (5.3) and shear (5.7) regimes against the thesis's critical aspect "
                             "ratio and its 5.2.1 test", regime_thesis_ch5},
       {"geertsma3d.table_2_2", "thesis Table 2.2 (800 x 800 x 120 m at 400 m, E 12 GPa, nu 0) as a disc: 3D Geertsma on and off the axis",
