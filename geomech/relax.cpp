@@ -168,7 +168,7 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
   for (std::size_t d = 0; d < nd; ++d)
     if (constrained_[d]) res.u[d] = q.prescribed.empty() ? 0.0 : q.prescribed[d];
   std::vector<double>& u = res.u;
-  std::vector<double> v(nd, 0.0), f(nd, 0.0), corner(6 * nt, 0.0), f_start(nd, 0.0), u0 = u;
+  std::vector<double> v(nd, 0.0), f(nd, 0.0), corner(6 * nt, 0.0), f_start(nd, 0.0), u0 = u, fcon(nd, 0.0);
 
   // One force evaluation: corner forces per cluster, then the unbalanced force per dof. With
   // commit, failed contacts take their new shear state (once per cycle).
@@ -240,6 +240,8 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
       }
       f[2 * i] = constrained_[2 * i] ? 0.0 : fx;
       f[2 * i + 1] = constrained_[2 * i + 1] ? 0.0 : fz;
+      fcon[2 * i] = constrained_[2 * i] ? fx : 0.0;
+      fcon[2 * i + 1] = constrained_[2 * i + 1] ? fz : 0.0;
       r2 += f[2 * i] * f[2 * i] + f[2 * i + 1] * f[2 * i + 1];
     }
     return r2;
@@ -259,6 +261,7 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
   if (opt.monitor) opt.monitor(0, res.ratio, elapsed(), u);
   if (ref == 0 || res.ratio < opt.tolerance) {
     res.converged = true;
+    res.constrained_force = fcon;
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
   }
@@ -373,6 +376,7 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
     if (opt.monitor) opt.monitor(cycle, res.ratio, elapsed(), u);
   }
   res.seconds = elapsed();
+  res.constrained_force = fcon;
   if (!res.converged && opt.throw_on_failure) {
     std::string hist;
     const std::size_t stride = std::max<std::size_t>(1, res.history.size() / 12);

@@ -70,6 +70,9 @@ struct RelaxResult {
   double physical_dt = 0;       // s, critical step for the real masses (information)
   double seconds = 0;
   std::vector<std::pair<long, double>> history;  // (cycle, ratio)
+  // At the constrained dofs, the sum of the internal (cluster) forces and external loads at the
+  // final u, N/m: minus the reaction the support gives (0 at free dofs).
+  std::vector<double> constrained_force;
 };
 
 // Failed clusters (thesis §4.2.3, Fig 4.3): a cluster that reached its failure criterion

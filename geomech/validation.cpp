@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/error.h"
 #include "geomech/engine.h"
@@ -18,6 +19,7 @@ using validation::Compare;
 using validation::Figure;
 using validation::Result;
 using validation::Table;
+using validation::Plot;
 
 namespace {
 
@@ -550,6 +552,220 @@ Result injection_fractures() {
   return r;
 }
 
+// ---- Rock samples for §4.4-4.5: a width x height block meshed uniformly (clusters of size h),
+// loaded by prescribed vertical displacements of its top and bottom edges (ux free there, the
+// bottom's middle node fixed in x), in increments; after each, relaxed and failed in rounds.
+// No gravity, no initial stress, no pore pressure.
+struct Sample {
+  TriMesh mesh;
+  ElasticProblem p;
+  std::unique_ptr<ExplicitSolver> ex;
+  FailedContacts fc;
+  std::vector<Strength> strength;
+  std::vector<std::uint8_t> can_fail, mode;
+  std::vector<double> ks_kn, f_eff0, u;
+  std::vector<int> failed_step, crack_step;
+  std::vector<std::uint8_t> pre;  // the clusters of an initial crack
+  std::vector<int> top, bottom;   // node indices
+  double width = 0, height = 0;
+  RelaxOptions relax;
+  FailureOptions failure;
+};
+
+std::unique_ptr<Sample> make_sample(double width, double height, double h, double E, double nu, const StrengthRange& range,
+                                    unsigned seed) {
+  auto s = std::make_unique<Sample>();
+  s->width = width, s->height = height;
+  SectionGeometry g;
+  g.width = width, g.depth = height, g.layer_material = {0};
+  // A unit of the same material in the middle: Gmsh's fragmenting needs a second feature.
+  g.units = {rect(0.25 * width, 0.75 * width, 0.25 * height, 0.75 * height)};
+  g.unit_material = {0};
+  MeshOptions mo;
+  mo.size_background = mo.size_reservoir = h;
+  s->mesh = mesh_section(g, mo);
+  const std::size_t nt = s->mesh.triangles.size(), nn = s->mesh.nodes.size();
+  s->p.mesh = &s->mesh;
+  s->p.C.assign(nt, isotropic_plane_strain(E, nu).C);
+  s->p.constrained.assign(2 * nn, 0);
+  std::size_t mid = 0;
+  for (std::size_t i = 0; i < nn; ++i) {
+    const double z = s->mesh.nodes[i][1];
+    if (z < 1e-9 * height) s->top.push_back(static_cast<int>(i)), s->p.constrained[2 * i + 1] = 1;
+    if (z > height * (1 - 1e-9)) {
+      s->bottom.push_back(static_cast<int>(i)), s->p.constrained[2 * i + 1] = 1;
+      if (std::abs(s->mesh.nodes[i][0] - 0.5 * width) < std::abs(s->mesh.nodes[mid][0] - 0.5 * width) || s->mesh.nodes[mid][1] < height * (1 - 1e-9))
+        mid = i;
+    }
+  }
+  s->p.constrained[2 * mid] = 1;
+  s->ex = std::make_unique<ExplicitSolver>(s->p);
+  s->fc.resize(nt);
+  std::vector<int> material(nt, 0);
+  s->strength = draw_strengths(material, {range}, seed);
+  s->can_fail.assign(nt, 1);
+  s->mode.assign(nt, 0);
+  s->ks_kn.assign(nt, 0.5);
+  s->f_eff0.assign(3 * nt, 0.0);
+  s->failed_step.assign(nt, 0);
+  s->pre.assign(nt, 0);
+  s->u.assign(2 * nn, 0.0);
+  s->relax.damping = Damping::fire;
+  return s;
+}
+
+// Clusters whose centroid lies within h / 2 of the segment (x0, z0)-(x1, z1) start failed
+// (cohesionless contacts of friction mu, no tension): an initial crack.
+void add_initial_crack(Sample& s, double x0, double z0, double x1, double z1, double h, double mu) {
+  const double dx = x1 - x0, dz = z1 - z0, l2 = dx * dx + dz * dz;
+  for (std::size_t e = 0; e < s.mesh.triangles.size(); ++e) {
+    const Point2 c = s.mesh.centroid(e);
+    const double t = std::clamp(((c[0] - x0) * dx + (c[1] - z0) * dz) / l2, 0.0, 1.0);
+    if (std::hypot(c[0] - x0 - t * dx, c[1] - z0 - t * dz) > 0.5 * h) continue;
+    s.fc.failed[e] = 1;
+    s.fc.mu[e] = mu;
+    s.pre[e] = 1;
+    s.mode[e] = 1;
+    for (int m = 0; m < 3; ++m) {
+      s.fc.kn[3 * e + m] = s.ex->clusters()[e].K(m, m);
+      s.fc.ks[3 * e + m] = 0.5 * s.fc.kn[3 * e + m];
+    }
+  }
+}
+
+// One increment: the top at uz = -delta / 2, the bottom at +delta / 2 (delta > 0 stretches the
+// sample); returns the mean axial stress on the top, tension positive (Pa).
+double load_sample(Sample& s, double delta, int step) {
+  ElasticProblem q = s.p;
+  q.prescribed.assign(s.u.size(), 0.0);
+  for (int i : s.top) q.prescribed[2 * i + 1] = -0.5 * delta;
+  for (int i : s.bottom) q.prescribed[2 * i + 1] = 0.5 * delta;
+  const RelaxResult r = s.ex->relax(q, s.relax, s.u, &s.fc);
+  s.u = r.u;
+  fail_progressively(*s.ex, q, s.relax, s.failure, s.strength, s.can_fail, s.ks_kn, s.f_eff0, step, s.u, s.fc, s.mode, s.failed_step);
+  // The stress the top carries: the clusters' force on the top nodes, after the last relaxation.
+  const RelaxResult f = s.ex->relax(q, [&] { RelaxOptions o = s.relax; o.max_cycles = 0; o.throw_on_failure = false; return o; }(), s.u, &s.fc);
+  double fz = 0;
+  for (int i : s.top) fz += f.constrained_force[2 * i + 1];
+  return fz / s.width;
+}
+
+// The principal axes of points weighted by w: the major axis's angle from x (rad, (-pi/2, pi/2])
+// and the ratio of the minor to the major spread (0: a line, 1: isotropic).
+std::pair<double, double> principal_axis(const std::vector<std::array<double, 3>>& pts) {
+  double W = 0, mx = 0, mz = 0;
+  for (const auto& p : pts) W += p[2], mx += p[2] * p[0], mz += p[2] * p[1];
+  if (!(W > 0)) return {NAN, NAN};
+  mx /= W, mz /= W;
+  double sxx = 0, szz = 0, sxz = 0;
+  for (const auto& p : pts) sxx += p[2] * (p[0] - mx) * (p[0] - mx), szz += p[2] * (p[1] - mz) * (p[1] - mz), sxz += p[2] * (p[0] - mx) * (p[1] - mz);
+  const double c = 0.5 * (sxx + szz), r = std::hypot(0.5 * (sxx - szz), sxz);
+  return {0.5 * std::atan2(2 * sxz, sxx - szz), (c - r) / (c + r)};
+}
+
+// The cracks as line segments (NaN between them), height above the block's base upward.
+Plot crack_plot(const std::string& name, const std::string& title, const std::vector<Crack>& cracks, double height,
+                double x0, double z0, double x1, double z1) {
+  Plot p{name, title, "x (m)", "height above the base (m)", {}};
+  Plot::Curve initial{"initial crack", {x0, x1}, {height - z0, height - z1}}, tensile{"tensile cracks", {}, {}},
+      shear{"shear cracks", {}, {}};
+  for (const Crack& c : cracks) {
+    Plot::Curve& cv = c.mode == 1 ? tensile : shear;
+    const double tx = -std::sin(c.angle), tz = std::cos(c.angle), h = 0.5 * c.length;
+    cv.x.insert(cv.x.end(), {c.x - h * tx, c.x + h * tx, NAN});
+    cv.y.insert(cv.y.end(), {height - (c.z - h * tz), height - (c.z + h * tz), NAN});
+  }
+  p.curves = {initial, tensile};
+  if (!shear.x.empty()) p.curves.push_back(shear);
+  return p;
+}
+
+// §4.4.1: a 0.2 m horizontal crack in a 2 m x 2 m block (E 10 GPa, nu 0.25, T 0.1 MPa) under
+// vertical tension grows horizontally from both tips.
+Result crack_propagation() {
+  Result r;
+  constexpr double pi = 3.14159265358979323846;
+  StrengthRange sr;
+  sr.given = true;
+  sr.cohesion[0] = sr.cohesion[1] = 1e6;
+  sr.friction[0] = sr.friction[1] = 30 * pi / 180;
+  sr.tensile[0] = sr.tensile[1] = 0.1e6;
+  const double h = 0.04;
+  Table t{"§4.4: cracks grown from an initial 0.2 m crack in a 2 m x 2 m block (E 10 GPa, nu 0.25, T 0.1 MPa, 0.04 m clusters)",
+          {"initial crack", "load", "new cracks", "their major axis from x", "spread ratio", "left / right of the tips"}, {}};
+  // (a) Horizontal, under tension.
+  {
+    std::unique_ptr<Sample> s = make_sample(2, 2, h, 10e9, 0.25, sr, 1);
+    add_initial_crack(*s, 0.9, 1.0, 1.1, 1.0, h, std::tan(30 * pi / 180));
+    double peak = 0;
+    int step = 0;
+    for (double strain = 1e-6; strain <= 2.0e-5; strain += 1e-6) {
+      const double sigma = load_sample(*s, strain * 2, ++step);
+      peak = std::max(peak, sigma);
+    }
+    std::vector<std::array<double, 3>> pts;
+    std::size_t left = 0, right = 0;
+    const std::vector<Crack> cr = current_cracks(*s->ex, s->mesh, s->fc, step, s->crack_step);
+    r.plots.push_back(crack_plot("horizontal", "Horizontal 0.2 m crack under vertical tension: cracks at the end (thesis Fig 4.12)", cr, 2,
+                                 0.9, 1.0, 1.1, 1.0));
+    for (const Crack& c : cr) {
+      if (c.mode != 1) continue;
+      // New cracks: not on the initial crack's clusters' span.
+      if (std::abs(c.z - 1.0) < h && c.x > 0.9 - h && c.x < 1.1 + h) continue;
+      pts.push_back({c.x, c.z, c.length});
+      (c.x < 1.0 ? left : right) += 1;
+    }
+    const auto [angle, spread] = principal_axis(pts);
+    t.rows.push_back({"horizontal", "vertical tension", fmt::format("{}", pts.size()), fmt::format("{:.1f} deg", angle * 180 / pi),
+                      fmt::format("{:.3f}", spread), fmt::format("{} / {}", left, right)});
+    r.figures.push_back({"horizontal crack under tension: the new cracks' major axis from horizontal (deg)", std::abs(angle * 180 / pi), 0,
+                         10, Compare::at_most, "deg"});
+    r.figures.push_back({"horizontal crack: both tips grow (the fewer side's share of the new cracks, at least 0.3)",
+                         -static_cast<double>(std::min(left, right)) / std::max<std::size_t>(1, left + right), 0, -0.3,
+                         Compare::at_most, "1"});
+    t.rows.back().push_back(fmt::format("{:.3g} MPa", peak * 1e-6));
+  }
+  // (b) Dipping 70 degrees, under vertical compression: wing cracks from the tips. Loaded until
+  // the first 40 new cracks have formed (the wings' onset; further on the block splits).
+  {
+    std::unique_ptr<Sample> s = make_sample(2, 2, h, 10e9, 0.25, sr, 1);
+    const double hx = 0.1 * std::cos(70 * pi / 180), hz = 0.1 * std::sin(70 * pi / 180);
+    add_initial_crack(*s, 1.0 - hx, 1.0 + hz, 1.0 + hx, 1.0 - hz, h, std::tan(10 * pi / 180));
+    double sigma = 0;
+    int step = 0;
+    std::vector<std::array<double, 3>> wings;
+    std::size_t n_new = 0, n_tensile = 0;
+    for (double strain = 2e-5; strain <= 4e-4 && n_new < 40; strain += 2e-5) {
+      sigma = -load_sample(*s, -strain * 2, ++step);
+      wings.clear();
+      n_new = n_tensile = 0;
+      for (const Crack& c : current_cracks(*s->ex, s->mesh, s->fc, step, s->crack_step)) {
+        const double along = ((c.x - 1.0) * hx - (c.z - 1.0) * hz) / 0.1;  // along the crack from its centre, m
+        const double off = std::abs(((c.x - 1.0) * hz + (c.z - 1.0) * hx) / 0.1);
+        if (std::abs(along) <= 0.1 + h && off < h) continue;  // the initial crack
+        ++n_new;
+        if (c.mode == 1) ++n_tensile;
+        wings.push_back({c.x, c.z, c.length});
+      }
+    }
+    r.plots.push_back(crack_plot("inclined", "70 deg crack under vertical compression: cracks at the wings' onset (thesis Fig 4.14)",
+                                 current_cracks(*s->ex, s->mesh, s->fc, step, s->crack_step), 2, 1.0 - hx, 1.0 + hz, 1.0 + hx, 1.0 - hz));
+    const auto [angle, spread] = principal_axis(wings);
+    t.rows.push_back({"70 deg dip", "vertical compression", fmt::format("{} ({} tensile)", n_new, n_tensile),
+                      fmt::format("{:.1f} deg", angle * 180 / pi), fmt::format("{:.3f}", spread), "-",
+                      fmt::format("{:.3g} MPa (at the onset)", sigma * 1e-6)});
+    // Wings grow toward the compression (vertical): the new cracks' major axis steeper than the
+    // initial crack's 70 degrees is what a wing does; bound: within 25 degrees of vertical.
+    r.figures.push_back({"inclined crack under compression: the new (wing) cracks' axis from vertical (deg)",
+                         90 - std::abs(angle * 180 / pi), 0, 25, Compare::at_most, "deg"});
+    r.figures.push_back({"inclined crack: the wings' share of tensile cracks (wing cracks open)",
+                         n_new ? -static_cast<double>(n_tensile) / n_new : 0.0, 0, -0.8, Compare::at_most, "1"});
+  }
+  t.columns.push_back("peak stress");
+  r.tables.push_back(t);
+  return r;
+}
+
 // Case c's mesh dependence: the §5.2.1 injection (+10 MPa) on 50, 25 and 12.5 m clusters.
 Result failure_refinement() {
   Result r;
@@ -708,6 +924,8 @@ std::vector<validation::Case> validation_cases() {
                                "fails in shear, the share the regime (5.7) gives", depletion_shear},
       {"mdem.failure_refinement", "thesis 5.2.1 injection on 50, 25 and 12.5 m clusters: how mesh-dependent the failed area and "
                                     "the cracks are", failure_refinement},
+      {"mdem.crack_propagation", "thesis 4.4: initial cracks in a 2 m x 2 m block grow: a horizontal one under tension "
+                                   "horizontally from both tips", crack_propagation},
       {"regime.thesis_ch5", "thesis 5.2-5.3: the analytic tensile (5.3) and shear (5.7) regimes against the thesis's critical aspect "
                             "ratio and its 5.2.1 test", regime_thesis_ch5},
       {"geertsma3d.table_2_2", "thesis Table 2.2 (800 x 800 x 120 m at 400 m, E 12 GPa, nu 0) as a disc: 3D Geertsma on and off the axis",
