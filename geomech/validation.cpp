@@ -643,6 +643,7 @@ double load_sample(Sample& s, double delta, int step) {
   const RelaxResult r = s.ex->relax(q, s.relax, s.u, &s.fc);
   s.u = r.u;
   fail_progressively(*s.ex, q, s.relax, s.failure, s.strength, s.can_fail, s.ks_kn, s.f_eff0, step, s.u, s.fc, s.mode, s.failed_step);
+  current_cracks(*s.ex, s.mesh, s.fc, step, s.crack_step);  // stamps each new crack with this increment
   // The stress the top carries: the clusters' force on the top nodes, after the last relaxation.
   const RelaxResult f = s.ex->relax(q, [&] { RelaxOptions o = s.relax; o.max_cycles = 0; o.throw_on_failure = false; return o; }(), s.u, &s.fc);
   double fz = 0;
@@ -763,6 +764,80 @@ Result crack_propagation() {
   }
   t.columns.push_back("peak stress");
   r.tables.push_back(t);
+  return r;
+}
+
+// §4.5: an unconfined biaxial test, a 1 m x 2 m sample (E 10 GPa, nu 0.25), S and T drawn
+// uniformly in 0.5-3.5 MPa per cluster, phi 30 deg, compressed by its top and bottom edges.
+Result biaxial() {
+  Result r;
+  constexpr double pi = 3.14159265358979323846;
+  StrengthRange sr;
+  sr.given = true;
+  sr.cohesion[0] = 0.5e6, sr.cohesion[1] = 3.5e6;
+  sr.tensile[0] = 0.5e6, sr.tensile[1] = 3.5e6;
+  sr.friction[0] = sr.friction[1] = 30 * pi / 180;
+  const double h = 0.05;
+  std::unique_ptr<Sample> s = make_sample(1, 2, h, 10e9, 0.25, sr, 3);
+  Plot curve{"stress_strain", "Unconfined biaxial test (thesis 4.5, Fig 4.16): axial stress against axial strain", "axial strain (1e-3)",
+             "axial stress (MPa)", {{"sample", {0}, {0}}}};
+  double peak = 0, last = 0;
+  int step = 0, peak_step = 0;
+  constexpr double d_strain = 5e-5;
+  for (double strain = d_strain; strain <= 2e-3; strain += d_strain) {
+    last = -load_sample(*s, -strain * 2, ++step);
+    curve.curves[0].x.push_back(strain * 1e3);
+    curve.curves[0].y.push_back(last * 1e-6);
+    if (last > peak) peak = last, peak_step = step;
+    if (step > peak_step && last < 0.6 * peak) break;  // past the peak
+  }
+  r.plots.push_back(curve);
+  {
+    Plot cp{"cracks", "Unconfined biaxial test: the cracks before and after the peak", "x (m)", "height above the base (m)", {}};
+    Plot::Curve pre{"cracks up to the peak", {}, {}}, post{"cracks after the peak", {}, {}};
+    for (const Crack& c : current_cracks(*s->ex, s->mesh, s->fc, step, s->crack_step)) {
+      Plot::Curve& cv = c.step <= peak_step ? pre : post;
+      const double tx = -std::sin(c.angle), tz = std::cos(c.angle), hh = 0.5 * c.length;
+      cv.x.insert(cv.x.end(), {c.x - hh * tx, c.x + hh * tx, NAN});
+      cv.y.insert(cv.y.end(), {2 - (c.z - hh * tz), 2 - (c.z + hh * tz), NAN});
+    }
+    cp.curves = {pre, post};
+    r.plots.push_back(cp);
+  }
+  // Failures before and after the peak: how localised (the spread ratio of their positions,
+  // 0 a line, 1 isotropic; a 1 x 2 m rectangle filled uniformly gives 0.25) and in which mode.
+  std::vector<std::array<double, 3>> before, after;
+  std::size_t shear_before = 0, shear_after = 0;
+  for (std::size_t e = 0; e < s->mesh.triangles.size(); ++e) {
+    if (!s->fc.failed[e]) continue;
+    const Point2 c = s->mesh.centroid(e);
+    auto& v = s->failed_step[e] <= peak_step ? before : after;
+    v.push_back({c[0], c[1], s->mesh.area(e)});
+    if (s->mode[e] == 2) (s->failed_step[e] <= peak_step ? shear_before : shear_after) += 1;
+  }
+  const auto [a_before, r_before] = principal_axis(before);
+  const auto [a_after, r_after] = principal_axis(after);
+  Table t{fmt::format("§4.5 biaxial test ({} clusters of 0.05 m, S and T 0.5-3.5 MPa, phi 30 deg, no confinement)", s->mesh.triangles.size()),
+          {"", "clusters failed", "in shear", "spread ratio of their positions", "their major axis from x"}, {}};
+  t.rows.push_back({fmt::format("up to the peak ({:.3g} MPa at strain {:.3g}e-3)", peak * 1e-6, peak_step * d_strain * 1e3), fmt::format("{}", before.size()),
+                    fmt::format("{}", shear_before), fmt::format("{:.3f}", r_before), fmt::format("{:.1f} deg", a_before * 180 / pi)});
+  t.rows.push_back({"after it", fmt::format("{}", after.size()), fmt::format("{}", shear_after), fmt::format("{:.3f}", r_after),
+                    fmt::format("{:.1f} deg", a_after * 180 / pi)});
+  r.tables.push_back(t);
+  // A peak: the stress falls below 0.6 of it within the strain run (displacement control).
+  r.figures.push_back({"stress at the end over the peak stress (a peak and softening)", last / peak, 0, 0.6, Compare::at_most, "1"});
+  // Scattered before the peak: the spread ratio at least half the uniform rectangle's 0.25.
+  r.figures.push_back({"pre-peak failures scattered: -(spread ratio) (uniform: -0.25)", -r_before, 0, -0.125, Compare::at_most, "1"});
+  r.figures.push_back({"pre-peak failures mostly in shear: -(shear share)", before.empty() ? 0.0 : -static_cast<double>(shear_before) / before.size(),
+                       0, -0.5, Compare::at_most, "1"});
+  r.notes.push_back(fmt::format(
+      "Not reproduced: the thesis's localised bands after the peak. The post-peak failures spread as widely as the pre-peak ones "
+      "(spread ratio {:.3f} against {:.3f}): the sample splits axially throughout (tensile cracks in vertical columns, the "
+      "cracks plot), as a failed cluster, frictional but as stiff as an intact one, sheds too little load to its band. The "
+      "peak is mesh-dependent: on 0.07 m clusters the stress still rises at a strain of 2e-3 with every cluster failed (the "
+      "fixed contact lattice carries compression along its near-vertical contacts without confinement; the particles of a "
+      "PFC sample roll and slide apart instead).",
+      r_after, r_before));
   return r;
 }
 
@@ -926,6 +1001,8 @@ std::vector<validation::Case> validation_cases() {
                                     "the cracks are", failure_refinement},
       {"mdem.crack_propagation", "thesis 4.4: initial cracks in a 2 m x 2 m block grow: a horizontal one under tension "
                                    "horizontally from both tips", crack_propagation},
+      {"mdem.biaxial", "thesis 4.5: an unconfined biaxial test peaks and softens; failures scattered before the peak, "
+                       "localised after it", biaxial},
       {"regime.thesis_ch5", "thesis 5.2-5.3: the analytic tensile (5.3) and shear (5.7) regimes against the thesis's critical aspect "
                             "ratio and its 5.2.1 test", regime_thesis_ch5},
       {"geertsma3d.table_2_2", "thesis Table 2.2 (800 x 800 x 120 m at 400 m, E 12 GPa, nu 0) as a disc: 3D Geertsma on and off the axis",
