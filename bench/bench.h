@@ -24,6 +24,10 @@ int run_acoustic(const std::string& csv_path);
 // mdem_time_vs_error.png into out_dir. Returns 0 on success.
 int run_mdem(const std::string& out_dir);
 
+// Progressive failure on the modified DEM: rounds, cycles and time per round over 10 schedule
+// steps on 1e4-1e5 clusters (bench_failure.cpp). Writes mdem_failure.csv. Returns 0.
+int run_failure(const std::string& out_dir);
+
 // Time shifts: dynamic warping and cross-correlation run time at 1 and 2 threads with their
 // error on synthetic pairs (bench_timeshift.cpp). Writes csv_path. Returns 0 on success.
 int run_timeshift(const std::string& csv_path);

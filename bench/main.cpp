@@ -1,5 +1,5 @@
 // fourd_bench [NAME...] [--out DIR]: throughput and run time against error of FourD's solvers
-// on this machine, beside the machine's limit. NAME: acoustic, mdem, timeshift (default: all). CSV and
+// on this machine, beside the machine's limit. NAME: acoustic, mdem, failure, timeshift (default: all). CSV and
 // PNG files go to DIR (default out/bench).
 #include <exception>
 #include <iostream>
@@ -11,7 +11,7 @@
 namespace {
 
 void usage(std::ostream& out) {
-  out << "usage: fourd_bench [acoustic] [mdem] [timeshift] [--out DIR]   (default: all, DIR = out/bench)\n"
+  out << "usage: fourd_bench [acoustic] [mdem] [failure] [timeshift] [--out DIR]   (default: all, DIR = out/bench)\n"
          "  acoustic  2D acoustic FD throughput against the memory-bandwidth limit (acoustic.csv)\n"
          "  mdem      modified DEM: cluster updates per second at 1 and 2 threads, cycles and time to converge\n"
          "            against cluster count per damping, run time against error, FEM time against dofs\n"
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
         return 1;
       }
       out = argv[++i];
-    } else if (a == "acoustic" || a == "mdem" || a == "timeshift") {
+    } else if (a == "acoustic" || a == "mdem" || a == "failure" || a == "timeshift") {
       names.push_back(a);
     } else {
       std::cerr << "fourd_bench: unknown benchmark \"" << a << "\"\n";
@@ -43,11 +43,12 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (names.empty()) names = {"acoustic", "mdem", "timeshift"};
+  if (names.empty()) names = {"acoustic", "mdem", "failure", "timeshift"};
   try {
     for (const auto& n : names) {
       const int rc = n == "acoustic"    ? fourd::bench::run_acoustic(out + "/acoustic.csv")
                      : n == "mdem"      ? fourd::bench::run_mdem(out)
+                     : n == "failure"   ? fourd::bench::run_failure(out)
                                         : fourd::bench::run_timeshift(out + "/timeshift.csv");
       if (rc != 0) return rc;
     }

@@ -5,6 +5,7 @@
 // the same mesh, sampled onto the reporting grid for the contract (state.h).
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <unistd.h>
 #include <memory>
@@ -269,6 +270,7 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       q.prestress[e] = Voigt3(s, s, 0.0);
       any = any || s != 0.0;
     }
+    const auto t_step = std::chrono::steady_clock::now();
     if (!any && !failing) {
       u_steps.push_back(std::vector<double>(2 * nn, 0.0));
     } else if (failing && fc.n_failed() > 0) {
@@ -280,6 +282,7 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     } else {
       u_steps.push_back(solver.solve(q, fmt::format("step {}", k + 1), u_steps.back(), md.log));
     }
+    const double first_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step).count();
     if (failing) {
       const StepFailure sf = fail_progressively(*ex, q, in.relax, in.failure, strength, can_fail, ks_kn, f_eff0,
                                                 static_cast<int>(k + 1), u_steps.back(), fc, fail_mode, failed_step);
@@ -299,6 +302,8 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
                                       "failed state found (raise max_failure_rounds, or the load collapses the model)",
                                       sf.still_past, in.failure.max_rounds)
                         : ""));
+      md.failure.push_back({static_cast<int>(k + 1), sf.rounds.size(), nt_tensile, nt_shear, fc.n_failed(), cycles, 0, seconds,
+                            first_seconds});
       eff_steps.push_back(effective_cluster_stresses(*ex, fc, f_eff0, u_steps.back()));
       std::vector<double> modes(nt);
       for (std::size_t e = 0; e < nt; ++e) modes[e] = fail_mode[e];

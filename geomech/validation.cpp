@@ -443,11 +443,9 @@ Result geertsma3d_table_2_2() {
   return r;
 }
 
-// Thesis §5.2.1 (Fig 5.3) on the modified DEM with failure: an elliptical reservoir 2000 m x
-// 200 m at 1500 m in an 8 km x 3 km section, E 10 GPa, nu 0.3 everywhere, initial sigma'_v
-// 12 MPa and sigma'_h 4.5 MPa at its centre (pp gradient 13.582 kPa/m under rho 2200; sigma'_h
-// gradient 3 kPa/m), the reservoir with T = 0 (and S 10 MPa, phi 30 deg: no shear), injected.
-GeomechInputs injection_ellipse(double dp, double h) {
+}  // namespace
+
+GeomechInputs section_5_2_1_inputs(const std::vector<double>& dp, double h_reservoir, double h_background) {
   GeomechInputs in;
   in.grid = grid_of(8000, 3000, 80, 60);
   in.geometry.width = 8000;
@@ -463,15 +461,19 @@ GeomechInputs injection_ellipse(double dp, double h) {
   sr.friction[0] = sr.friction[1] = 30 * 3.14159265358979323846 / 180;
   in.initial.pp_gradient = 13582;
   in.initial.sh_eff = LinearStressProfile{1500, 4.5e6, 3000};
-  in.dp = {{dp}};
-  in.sw = {std::nullopt};
-  in.mesh.size_background = 300;
-  in.mesh.size_reservoir = h;
+  for (double d : dp) {
+    in.dp.push_back({d});
+    in.sw.push_back(std::nullopt);
+  }
+  in.mesh.size_background = h_background;
+  in.mesh.size_reservoir = h_reservoir;
   in.solver = StaticSolver::explicit_dem;
   in.explicit_start = ExplicitStart::previous;
   in.relax.damping = Damping::fire;
   return in;
 }
+
+namespace {
 
 // The failed share of the reservoir's clusters, the tensile share of the failures, and the
 // cracks' orientation <cos 2 theta> (length-weighted, theta the normal's angle from x: +1 all
@@ -524,7 +526,7 @@ Result injection_fractures() {
   FailureSummary at[4];
   const double dps[4] = {8e6, 0.95 * dp_c, 1.05 * dp_c, 10e6};
   for (int n = 0; n < 4; ++n) {
-    at[n] = failure_summary(run_engine("mdem", injection_ellipse(dps[n], 25)));
+    at[n] = failure_summary(run_engine("mdem", section_5_2_1_inputs({dps[n]}, 25, 300)));
     t.rows.push_back({fmt::format("{:+.3f} MPa", dps[n] * 1e-6), fmt::format("{:.1f} %", 100 * predicted_share(dps[n])),
                       fmt::format("{} ({:.1f} %)", at[n].failed, 100 * at[n].failed_share),
                       at[n].failed ? fmt::format("{:.3f}", at[n].tensile_share) : "-", fmt::format("{}", at[n].cracks),
@@ -849,7 +851,7 @@ Result failure_refinement() {
           {}};
   std::vector<double> share, density;
   for (double h : {50.0, 25.0, 12.5}) {
-    const GeomechState st = run_engine("mdem", injection_ellipse(10e6, h));
+    const GeomechState st = run_engine("mdem", section_5_2_1_inputs({10e6}, h, 300));
     const MeshData& md = *st.mesh;
     double a_res = 0, a_failed = 0;
     std::size_t n_res = 0;
@@ -885,7 +887,7 @@ Result failure_refinement() {
 // uniformly in 1-10 MPa per cluster, phi 30 deg (tan beta 1.732), T 10 MPa (no tension),
 // depleted by 10 MPa.
 GeomechInputs depletion_ellipse(double dp, double h) {
-  GeomechInputs in = injection_ellipse(dp, h);
+  GeomechInputs in = section_5_2_1_inputs({dp}, h, 300);
   in.geometry.reservoirs = {ellipse_polygon({4000, 2200}, 1000, 50, 0.5)};
   for (auto& m : in.materials) m.nu = 0.1;
   StrengthRange& sr = in.materials[1].strength;

@@ -24,4 +24,10 @@ std::vector<validation::Case> validation_cases();
 // growth 1.3; a 49 x 20 reporting grid (the middle column at x = 6 km).
 GeomechInputs section_4_3_inputs();
 
+// The thesis §5.2.1 setting with failure (fourd validate mdem.injection_fractures): an
+// elliptical reservoir 2000 m x 200 m at 1500 m in an 8 km x 3 km section, E 10 GPa, nu 0.3,
+// sigma'_v 12 and sigma'_h 4.5 MPa at its centre (sigma'_h +3 kPa/m with depth), T = 0 in the
+// reservoir; one schedule step per dp (Pa, cumulative), cluster sizes in and away from it (m).
+GeomechInputs section_5_2_1_inputs(const std::vector<double>& dp, double h_reservoir, double h_background);
+
 }  // namespace fourd::geomech
