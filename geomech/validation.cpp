@@ -666,18 +666,30 @@ std::pair<double, double> principal_axis(const std::vector<std::array<double, 3>
   return {0.5 * std::atan2(2 * sxz, sxx - szz), (c - r) / (c + r)};
 }
 
+// A strength range: S in [s_lo, s_hi], T in [t_lo, t_hi], one friction angle (rad).
+StrengthRange strength_range(double s_lo, double s_hi, double phi, double t_lo, double t_hi) {
+  StrengthRange sr;
+  sr.given = true;
+  sr.cohesion[0] = s_lo, sr.cohesion[1] = s_hi;
+  sr.friction[0] = sr.friction[1] = phi;
+  sr.tensile[0] = t_lo, sr.tensile[1] = t_hi;
+  return sr;
+}
+
+// A crack as a line segment of a plot curve (NaN after it), height above the base upward.
+void add_crack_segment(Plot::Curve& cv, const Crack& c, double height) {
+  const double tx = -std::sin(c.angle), tz = std::cos(c.angle), h = 0.5 * c.length;
+  cv.x.insert(cv.x.end(), {c.x - h * tx, c.x + h * tx, NAN});
+  cv.y.insert(cv.y.end(), {height - (c.z - h * tz), height - (c.z + h * tz), NAN});
+}
+
 // The cracks as line segments (NaN between them), height above the block's base upward.
 Plot crack_plot(const std::string& name, const std::string& title, const std::vector<Crack>& cracks, double height,
                 double x0, double z0, double x1, double z1) {
   Plot p{name, title, "x (m)", "height above the base (m)", {}};
   Plot::Curve initial{"initial crack", {x0, x1}, {height - z0, height - z1}}, tensile{"tensile cracks", {}, {}},
       shear{"shear cracks", {}, {}};
-  for (const Crack& c : cracks) {
-    Plot::Curve& cv = c.mode == 1 ? tensile : shear;
-    const double tx = -std::sin(c.angle), tz = std::cos(c.angle), h = 0.5 * c.length;
-    cv.x.insert(cv.x.end(), {c.x - h * tx, c.x + h * tx, NAN});
-    cv.y.insert(cv.y.end(), {height - (c.z - h * tz), height - (c.z + h * tz), NAN});
-  }
+  for (const Crack& c : cracks) add_crack_segment(c.mode == 1 ? tensile : shear, c, height);
   p.curves = {initial, tensile};
   if (!shear.x.empty()) p.curves.push_back(shear);
   return p;
@@ -688,11 +700,7 @@ Plot crack_plot(const std::string& name, const std::string& title, const std::ve
 Result crack_propagation() {
   Result r;
   constexpr double pi = 3.14159265358979323846;
-  StrengthRange sr;
-  sr.given = true;
-  sr.cohesion[0] = sr.cohesion[1] = 1e6;
-  sr.friction[0] = sr.friction[1] = 30 * pi / 180;
-  sr.tensile[0] = sr.tensile[1] = 0.1e6;
+  const StrengthRange sr = strength_range(1e6, 1e6, 30 * pi / 180, 0.1e6, 0.1e6);
   const double h = 0.04;
   Table t{"§4.4: cracks grown from an initial 0.2 m crack in a 2 m x 2 m block (E 10 GPa, nu 0.25, T 0.1 MPa, 0.04 m clusters)",
           {"initial crack", "load", "new cracks", "their major axis from x", "spread ratio", "left / right of the tips"}, {}};
@@ -774,11 +782,7 @@ Result crack_propagation() {
 Result biaxial() {
   Result r;
   constexpr double pi = 3.14159265358979323846;
-  StrengthRange sr;
-  sr.given = true;
-  sr.cohesion[0] = 0.5e6, sr.cohesion[1] = 3.5e6;
-  sr.tensile[0] = 0.5e6, sr.tensile[1] = 3.5e6;
-  sr.friction[0] = sr.friction[1] = 30 * pi / 180;
+  const StrengthRange sr = strength_range(0.5e6, 3.5e6, 30 * pi / 180, 0.5e6, 3.5e6);
   const double h = 0.05;
   std::unique_ptr<Sample> s = make_sample(1, 2, h, 10e9, 0.25, sr, 3);
   Plot curve{"stress_strain", "Unconfined biaxial test (thesis 4.5, Fig 4.16): axial stress against axial strain", "axial strain (1e-3)",
@@ -797,12 +801,8 @@ Result biaxial() {
   {
     Plot cp{"cracks", "Unconfined biaxial test: the cracks before and after the peak", "x (m)", "height above the base (m)", {}};
     Plot::Curve pre{"cracks up to the peak", {}, {}}, post{"cracks after the peak", {}, {}};
-    for (const Crack& c : current_cracks(*s->ex, s->mesh, s->fc, step, s->crack_step)) {
-      Plot::Curve& cv = c.step <= peak_step ? pre : post;
-      const double tx = -std::sin(c.angle), tz = std::cos(c.angle), hh = 0.5 * c.length;
-      cv.x.insert(cv.x.end(), {c.x - hh * tx, c.x + hh * tx, NAN});
-      cv.y.insert(cv.y.end(), {2 - (c.z - hh * tz), 2 - (c.z + hh * tz), NAN});
-    }
+    for (const Crack& c : current_cracks(*s->ex, s->mesh, s->fc, step, s->crack_step))
+      add_crack_segment(c.step <= peak_step ? pre : post, c, 2);
     cp.curves = {pre, post};
     r.plots.push_back(cp);
   }
