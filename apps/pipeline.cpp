@@ -252,7 +252,7 @@ void load_geomech(Context& c) {
     s.reservoir_top_uz = read_profile(f, g + "/reservoir_top_uz");
     if (h5_has(f, g + "/crack_density")) {
       s.crack_density = read_field(f, g + "/crack_density");
-      s.cracks = read_array(f, g + "/cracks");
+      if (h5_has(f, g + "/cracks")) s.cracks = read_array(f, g + "/cracks");
       if (h5_has(f, g + "/crack_orientation")) s.crack_orientation = read_field(f, g + "/crack_orientation");
     }
     st.steps.push_back(std::move(s));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <random>
 
@@ -144,13 +145,36 @@ std::vector<Crack> current_cracks(const ExplicitSolver& solver, const TriMesh& m
       double angle = std::atan2(nz, nx);
       if (angle > 0.5 * kPi) angle -= kPi;
       if (angle <= -0.5 * kPi) angle += kPi;
-      out.push_back({mx + 0.5 * h * wx, mz + 0.5 * h * wz, angle, fc.state[j] == 1 ? 1 : 2, crack_step[j], h});
+      const std::uint64_t lo = static_cast<std::uint64_t>(std::min(t[(m + 1) % 3], t[(m + 2) % 3]));
+      const std::uint64_t hi = static_cast<std::uint64_t>(std::max(t[(m + 1) % 3], t[(m + 2) % 3]));
+      out.push_back({mx + 0.5 * h * wx, mz + 0.5 * h * wz, angle, fc.state[j] == 1 ? 1 : 2, crack_step[j], h, (lo << 32) | hi});
     }
   }
   return out;
 }
 
-Field crack_density_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid) {
+std::vector<Crack> merge_crack_shares(const std::vector<Crack>& cracks) {
+  std::map<std::uint64_t, std::pair<Crack, int>> by_edge;
+  std::vector<Crack> out;
+  for (const Crack& c : cracks) {
+    if (c.edge == 0) {
+      out.push_back(c);
+      continue;
+    }
+    auto [it, fresh] = by_edge.try_emplace(c.edge, c, 1);
+    if (fresh) continue;
+    Crack& m = it->second.first;
+    const int n = ++it->second.second;
+    m.x += (c.x - m.x) / n;
+    m.z += (c.z - m.z) / n;
+    m.length += c.length;
+  }
+  for (const auto& [e, cn] : by_edge) out.push_back(cn.first);
+  return out;
+}
+
+Field crack_density_on_grid(const std::vector<Crack>& cracks_in, const Grid2D& grid) {
+  const std::vector<Crack> cracks = merge_crack_shares(cracks_in);
   Field f(grid, "1", 0.0);
   const double area = grid.dx * grid.dz;
   for (const Crack& c : cracks) {
@@ -162,7 +186,8 @@ Field crack_density_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid
   return f;
 }
 
-Field crack_orientation_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid) {
+Field crack_orientation_on_grid(const std::vector<Crack>& cracks_in, const Grid2D& grid) {
+  const std::vector<Crack> cracks = merge_crack_shares(cracks_in);
   Field num(grid, "1", 0.0), den(grid, "1", 0.0);
   for (const Crack& c : cracks) {
     const int i = static_cast<int>(std::lround((c.x - grid.x0) / grid.dx));

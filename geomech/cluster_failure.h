@@ -43,6 +43,7 @@ struct Crack {
   int mode;        // 1 tensile, 2 shear
   int step;        // schedule step where it formed (1-based)
   double length;   // m
+  std::uint64_t edge = 0;  // the mesh edge (its sorted node pair), shared by the two clusters' shares
 };
 
 struct FailureOptions {
@@ -83,13 +84,21 @@ StepFailure fail_progressively(const ExplicitSolver& solver, const ElasticProble
 std::vector<Crack> current_cracks(const ExplicitSolver& solver, const TriMesh& mesh, const FailedContacts& fc, int step,
                                   std::vector<int>& crack_step);
 
-// Crack density on a grid: per node, cracks whose midpoint lies in the node's cell
-// (dx x dz around it), epsilon = sum L^2 / (8 A_cell): each crack trace of length L taken as
-// the section through a penny crack of radius a = L / 2, whose number per volume is the
-// number per area over its mean caliper diameter 2a (stereology: N_V = N_A / D, DeHoff &
-// Rhines 1968), so epsilon = N_V a^3 = sum a^2 / (2 A_cell), the (1.88) density of pennies.
+// The cracks of one mesh edge (its two clusters' shares) as one: summed length, mean position
+// (a crack with edge 0 is left alone).
+std::vector<Crack> merge_crack_shares(const std::vector<Crack>& cracks);
+
+// Crack density on a grid. The cracks on one mesh edge (its two clusters' shares of the facet)
+// are one crack of their summed length L, at their mean position; per node, the cracks whose
+// position lies in the node's cell (dx x dz around it) give epsilon = sum L^2 / (8 A_cell):
+// each trace of length L taken as the section through a penny crack of radius a = L / 2 (the
+// trace a diameter), whose number per volume is the number per area over its mean caliper
+// diameter 2a (stereology: N_V = N_A / D, DeHoff & Rhines 1968), so epsilon = N_V a^3 =
+// sum a^2 / (2 A_cell), the (1.88) density of pennies. A convention to calibrate (as the
+// thesis says of its crack-to-velocity step): taking the trace as a random chord (mean pi a / 2)
+// would give 1.6 times more, plane-strain ribbons sum L^2 / (4 A).
 Field crack_density_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid);
-// Per node the L^2-weighted <cos 2 theta> of the cracks in its cell (0 where none).
+// Per node the L^2-weighted <cos 2 theta> of the (merged) cracks in its cell (0 where none).
 Field crack_orientation_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid);
 
 // Per-cluster strengths, uniform draws between [low, high] of the materials' ranges from a

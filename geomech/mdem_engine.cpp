@@ -275,7 +275,12 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       u_steps.push_back(std::vector<double>(2 * nn, 0.0));
     } else if (failing && fc.n_failed() > 0) {
       // Failed clusters are not linear: the explicit cycle from the previous step's answer.
-      const RelaxResult r = ex->relax(q, in.relax, u_steps.back(), &fc);
+      RelaxResult r;
+      try {
+        r = ex->relax(q, in.relax, u_steps.back(), &fc);
+      } catch (const NumericalError& e) {
+        throw NumericalError(fmt::format("mdem engine, step {} (with {} failed clusters): {}", k + 1, fc.n_failed(), e.what()));
+      }
       md.log.push_back(fmt::format("step {}: explicit DEM cycle with {} failed clusters from the previous step, {} cycles to "
                                    "unbalanced-force ratio {:.2e}, {:.3g} s", k + 1, fc.n_failed(), r.cycles, r.ratio, r.seconds));
       u_steps.push_back(r.u);
@@ -284,8 +289,13 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     }
     const double first_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step).count();
     if (failing) {
-      const StepFailure sf = fail_progressively(*ex, q, in.relax, in.failure, strength, can_fail, ks_kn, f_eff0,
-                                                static_cast<int>(k + 1), u_steps.back(), fc, fail_mode, failed_step);
+      StepFailure sf;
+      try {
+        sf = fail_progressively(*ex, q, in.relax, in.failure, strength, can_fail, ks_kn, f_eff0, static_cast<int>(k + 1),
+                                u_steps.back(), fc, fail_mode, failed_step);
+      } catch (const NumericalError& e) {
+        throw NumericalError(fmt::format("mdem engine, step {}, failure rounds: {}", k + 1, e.what()));
+      }
       std::size_t nt_tensile = 0, nt_shear = 0;
       long cycles = 0;
       double seconds = 0;
@@ -302,7 +312,7 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
                                       "failed state found (raise max_failure_rounds, or the load collapses the model)",
                                       sf.still_past, in.failure.max_rounds)
                         : ""));
-      md.failure.push_back({static_cast<int>(k + 1), sf.rounds.size(), nt_tensile, nt_shear, fc.n_failed(), cycles, 0, seconds,
+      md.failure.push_back({static_cast<int>(k + 1), sf.rounds.size(), nt_tensile, nt_shear, fc.n_failed(), cycles, seconds,
                             first_seconds});
       eff_steps.push_back(effective_cluster_stresses(*ex, fc, f_eff0, u_steps.back()));
       std::vector<double> modes(nt);

@@ -27,18 +27,23 @@ double regime_gamma_v(const RegimeInputs& in, double e) {
 
 RegimeState regime_at(const RegimeInputs& in, double e) {
   validate(in.strength, "regime");
+  if (!(in.biot > 0 && in.biot <= 1))
+    throw InputError(fmt::format("regime: biot = {:g}: must be in (0, 1]", in.biot));
   if (!std::isfinite(in.sh0) || !std::isfinite(in.sv0) || !std::isfinite(in.dp))
     throw InputError(fmt::format("regime: sigma'_h,ini = {:g}, sigma'_v,ini = {:g} and dP = {:g} Pa must be finite", in.sh0,
                                  in.sv0, in.dp));
   RegimeState r{};
   r.gamma_h = regime_gamma_h(in, e);
   r.gamma_v = regime_gamma_v(in, e);
-  r.sh = in.sh0 + (r.gamma_h - 1) * in.dp;  // (5.1)
-  r.sv = in.sv0 + (r.gamma_v - 1) * in.dp;
+  // (5.1) with Biot's alpha: sigma' = sigma - alpha p, so d sigma' = (gamma - alpha) dP (the
+  // thesis writes alpha = 1).
+  const double a = in.biot;
+  r.sh = in.sh0 + (r.gamma_h - a) * in.dp;
+  r.sv = in.sv0 + (r.gamma_v - a) * in.dp;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double T = in.strength.tensile_strength;
-  r.f_h = in.dp > 0 ? (in.sh0 + T) / in.dp - (1 - r.gamma_h) : nan;  // (5.3), T added
-  r.f_v = in.dp > 0 ? (in.sv0 + T) / in.dp - (1 - r.gamma_v) : nan;
+  r.f_h = in.dp > 0 ? (in.sh0 + T) / in.dp - (a - r.gamma_h) : nan;  // (5.3), T and alpha added
+  r.f_v = in.dp > 0 ? (in.sv0 + T) / in.dp - (a - r.gamma_v) : nan;
   const double s1 = std::max(r.sh, r.sv), s3 = std::min(r.sh, r.sv);
   r.f_shear = shear_margin(s1, s3, in.strength);  // (5.5)
   r.mode = failure_mode({s1, s3, 0.0}, in.strength);

@@ -4,13 +4,14 @@
 // reservoir (rudnicki.h: the spheroid (1.82)-(1.83), 3D; or the plane-strain elliptic
 // cylinder, the 2D section's inclusion).
 //
-// The effective stresses after a change dP (5.1):
-//   sigma'_i = sigma'_i,ini + (gamma_i - 1) dP,   i = h (horizontal), v (vertical),
+// The effective stresses after a change dP (5.1), with Biot's alpha (sigma' = sigma - alpha p;
+// the thesis writes alpha = 1):
+//   sigma'_i = sigma'_i,ini + (gamma_i - alpha) dP,   i = h (horizontal), v (vertical),
 // compression positive, Pa; dP > 0 injection. Then
-//  - tensile (5.2)-(5.3), injection: sigma'_i reaches -T when sigma'_i,ini / dP = (1 - gamma_i)
-//    - T / dP; the thesis's envelope f_i = (sigma'_i,ini + T) / dP - (1 - gamma_i) (with T = 0,
-//    (5.3)) is negative where it fails: f_h < 0 opens vertical fractures (the horizontal stress
-//    goes tensile), f_v < 0 horizontal ones. Defined for dP > 0 only.
+//  - tensile (5.2)-(5.3), injection: sigma'_i reaches -T when sigma'_i,ini / dP = (alpha -
+//    gamma_i) - T / dP; the envelope f_i = (sigma'_i,ini + T) / dP - (alpha - gamma_i) (with
+//    T = 0 and alpha = 1, (5.3)) is negative where it fails: f_h < 0 opens vertical fractures
+//    (the horizontal stress goes tensile), f_v < 0 horizontal ones. Defined for dP > 0 only.
 //  - shear (5.5)-(5.7): Mohr-Coulomb on the final stresses, f = 2 S tan(beta) + s3 tan^2(beta)
 //    - s1, s1 = max(sigma'_v, sigma'_h), s3 the other (the thesis writes sigma'_v > sigma'_h,
 //    (5.5), and with sigma'_v,ini = sigma'_h,ini / K0 (5.6) obtains (5.7); the two agree
@@ -50,7 +51,7 @@ RegimeState regime_at(const RegimeInputs& in, double e);
 
 // (5.7) exactly as printed: 2 S tan(beta) + dP (tan^2(beta) (gamma_h - 1) - (gamma_v - 1)) +
 // sigma'_h,ini (tan^2(beta) - 1 / K0), K0 = sigma'_h,ini / sigma'_v,ini. Equals f_shear where
-// the final sigma'_v >= sigma'_h.
+// the final sigma'_v >= sigma'_h and alpha = 1 (the thesis's).
 double thesis_shear_envelope(const RegimeInputs& in, double e);
 
 // The aspect ratios in [e_lo, e_hi] where f(e) changes sign (scanned on 400 log-spaced points,

@@ -83,9 +83,12 @@ struct RelaxResult {
 //        tension has separated: F_n = 0, the gap open; it closes again in compression)
 //   F_s = fs + ks (U_s - us),  |F_s| <= mu |F_n|               (incremental; Coulomb slip (1.9)-(1.10))
 // (fs, us committed once per cycle). At failure fn_ref is the contact's effective force and
-// un_ref, us its relative displacements then, fs = 0: the cluster's stress is continuous, only
-// its stiffness changes (kn, ks) and shear force builds from there (the thesis's "a value for
-// k_s will be introduced just after the cluster has failed"). In the step problem (which
+// un_ref, us its relative displacements then, fs = 0: the stress of a cluster in compression is
+// continuous, only its stiffness changes (kn, ks) and shear force builds from there (the
+// thesis's "a value for k_s will be introduced just after the cluster has failed"); a contact
+// in tension opens at once (tensile failure releases the tension). The normal forces are not
+// capped in compression, so a cluster failed in shear keeps a stress beyond Mohr-Coulomb and
+// sheds only what its softer, frictional response lets go (the thesis's scheme; docs/geomech.md). In the step problem (which
 // carries only changes since the initial state, elastic_problem.h) the contact pushes on its
 // nodes with F_n - f_eff0 + f_pp along n and F_s along t, f_eff0 its initial effective force
 // (the part the omitted gravity balanced) and f_pp the problem's pore-pressure prestress term.

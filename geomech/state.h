@@ -55,11 +55,11 @@ struct MeshData {
   std::vector<MeshStep> steps;              // steps[0]: the initial (equilibrated) state
   std::vector<std::string> log;             // solver lines for the report (one per solve)
   // Progressive failure per schedule step (failing engines): rounds, clusters failed in them,
-  // relaxation cycles and seconds of the rounds, and those of the step's first relaxation.
+  // relaxation cycles and seconds of the rounds, and the seconds of the step's first solve.
   struct FailureLog {
     int step = 0;
     std::size_t rounds = 0, tensile = 0, shear = 0, failed_total = 0;
-    long cycles = 0, first_cycles = 0;
+    long cycles = 0;
     double seconds = 0, first_seconds = 0;
   };
   std::vector<FailureLog> failure;

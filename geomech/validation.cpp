@@ -544,7 +544,8 @@ Result injection_fractures() {
   // Past it most of the reservoir fails, all in tension, with vertical fractures. The regime
   // (before any redistribution) has the whole of it past T = 0 at +10 MPa; the failed upper
   // part's opened contacts shed its tension and shadow the lower part (measured: two thirds).
-  r.figures.push_back({"dP +10 MPa: reservoir share left intact", 1 - at[3].failed_share, 0, 0.5, Compare::at_most, "1"});
+  r.figures.push_back({"dP +10 MPa: reservoir share left intact (the default rounds rule, 0.5)", 1 - at[3].failed_share, 0, 0.5,
+                       Compare::at_most, "1"});
   r.figures.push_back({"dP +10 MPa: share of the failures in shear (sigma'_h goes tensile first)", 1 - at[3].tensile_share, 0, 0,
                        Compare::at_most, "1"});
   // Vertical fractures: the opened contacts' normals near the x axis. Isotropic 0, all vertical
@@ -765,10 +766,10 @@ Result crack_propagation() {
     t.rows.push_back({"70 deg dip", "vertical compression", fmt::format("{} ({} tensile)", n_new, n_tensile),
                       fmt::format("{:.1f} deg", angle * 180 / pi), fmt::format("{:.3f}", spread), "-",
                       fmt::format("{:.3g} MPa (at the onset)", sigma * 1e-6)});
-    // Wings grow toward the compression (vertical): the new cracks' major axis steeper than the
-    // initial crack's 70 degrees is what a wing does; bound: within 25 degrees of vertical.
+    // Wings grow toward the compression (vertical), out of the crack's own plane (20 deg from
+    // vertical, which an extension of the crack along itself would follow): bound 10 deg, half way.
     r.figures.push_back({"inclined crack under compression: the new (wing) cracks' axis from vertical (deg)",
-                         90 - std::abs(angle * 180 / pi), 0, 25, Compare::at_most, "deg"});
+                         90 - std::abs(angle * 180 / pi), 0, 10, Compare::at_most, "deg"});
     r.figures.push_back({"inclined crack: the wings' share of tensile cracks (wing cracks open)",
                          n_new ? -static_cast<double>(n_tensile) / n_new : 0.0, 0, -0.8, Compare::at_most, "1"});
   }
@@ -863,7 +864,10 @@ Result failure_refinement() {
     }
     const std::vector<double>& c = st.steps.back().cracks;
     double l2 = 0, wsum = 0, csum = 0;
-    for (std::size_t i = 0; i + 5 < c.size(); i += 6) l2 += c[i + 5] * c[i + 5], wsum += c[i + 5] * c[i + 5], csum += c[i + 5] * c[i + 5] * std::cos(2 * c[i + 2]);
+    for (std::size_t i = 0; i + 5 < c.size(); i += 6) wsum += c[i + 5] * c[i + 5], csum += c[i + 5] * c[i + 5] * std::cos(2 * c[i + 2]);
+    // The density counts a facet opened in both its clusters once (crack_density_on_grid).
+    const Field& cd = st.steps.back().crack_density;
+    for (double v : cd.data) l2 += 8 * v * cd.grid.dx * cd.grid.dz;
     share.push_back(a_failed / a_res);
     density.push_back(l2 / (8 * a_res));
     t.rows.push_back({fmt::format("{:g} m", h), fmt::format("{}", n_res), fmt::format("{:.3f}", share.back()), fmt::format("{}", c.size() / 6),
@@ -874,7 +878,8 @@ Result failure_refinement() {
   // The failed region's outline is resolved to a cluster: h / (the 200 m thickness) = 6 % at 12.5 m; bound 0.1.
   r.figures.push_back({"failed area share, 12.5 m vs 25 m clusters: relative change", std::abs(share[2] / share[1] - 1), 0, 0.1,
                        Compare::at_most, "1"});
-  // The mean density converges (its change falls by about 0.6 per halving, measured): bound 0.15.
+  // The mean density changes by -3 % and -6 % per halving (measured): scattered cracks converge,
+  // but a through-going fracture's N facets of size h count N h^2 ~ h (docs/geomech.md); bound 0.15.
   r.figures.push_back({"mean crack density, 12.5 m vs 25 m clusters: relative change", std::abs(density[2] / density[1] - 1), 0, 0.15,
                        Compare::at_most, "1"});
   r.notes.push_back("The crack count grows as 1 / h^2 (one to three per failed cluster): a count is a property of the mesh, the "

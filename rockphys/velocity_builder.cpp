@@ -241,6 +241,14 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
     const geomech::StepState& s = state.steps[step];
     const Field sm = mean_effective_field(s, state);
     const bool has_cracks = !s.crack_density.data.empty();
+    auto product = [](const Field& e, const Field& c) {
+      if (e.data.empty() || c.data.size() != e.data.size()) return Field();
+      Field f = e;
+      for (std::size_t n = 0; n < f.data.size(); ++n) f.data[n] *= c.data[n];
+      return f;
+    };
+    const Field oriented = product(s.crack_density, s.crack_orientation);
+    const Field oriented0 = product(s0state.crack_density, s0state.crack_orientation);
     ElasticModel m{Field(g, "m/s"), Field(g, "m/s"), Field(g, "kg/m^3"), {}, {}, {}, {}};
     if (anisotropic) m.c11 = m.c13 = m.c33 = m.c55 = Field(g, "Pa");
     std::string failure;
@@ -306,8 +314,11 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
         }
         in.e0 = has_cracks0 ? std::max(0.0, at(s0state.crack_density)) : 0.0;
         in.e1 = has_cracks ? std::max(0.0, at(s.crack_density)) : 0.0;
-        in.c0 = has_cracks0 && !s0state.crack_orientation.data.empty() ? at(s0state.crack_orientation) : 0.0;
-        in.c1 = has_cracks && !s.crack_orientation.data.empty() ? at(s.crack_orientation) : 0.0;
+        // <cos 2 theta> weighted by the density: interpolate e c and divide by the interpolated e
+        // (the orientation alone is 0 where no crack is, and would pull its neighbours to 50/50).
+        const double e0raw = has_cracks0 ? at(s0state.crack_density) : 0.0, e1raw = has_cracks ? at(s.crack_density) : 0.0;
+        in.c0 = e0raw > 0 && !oriented0.data.empty() ? at(oriented0) / e0raw : 0.0;
+        in.c1 = e1raw > 0 && !oriented.data.empty() ? at(oriented) / e1raw : 0.0;
         try {
           CellElastic c = evaluate_cell(in, step, s.dp);
           if (w_liquid > 0) c = mixed_with_liquid(c, w_liquid, std::exp(interpolate_masked(log_vp, liquid, 1, X, Z)),

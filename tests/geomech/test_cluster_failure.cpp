@@ -93,6 +93,10 @@ TEST_CASE("cracks lie on the cluster's share of the contact facet; their density
   const Field d = crack_density_on_grid(cr, g);
   CHECK(d(0, 1) == Approx((1.0 / 9) / (8 * 0.25)));
   CHECK(d(0, 0) == 0.0);
+  // The two clusters' shares of one opened edge are one crack of their summed length.
+  std::vector<Crack> two = {cr[0], cr[0]};
+  two[1].z = 0.2, two[1].length = 0.25;
+  CHECK(crack_density_on_grid(two, g)(0, 1) == Approx((1.0 / 3 + 0.25) * (1.0 / 3 + 0.25) / (8 * 0.25)));
 }
 
 TEST_CASE("strength draws are uniform in their ranges and the same for the same seed", "[geomech][failure]") {

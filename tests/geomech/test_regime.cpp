@@ -93,6 +93,13 @@ TEST_CASE("the shear regime: (5.7) as printed equals Mohr-Coulomb on the final s
   RegimeInputs stiffer = in;
   stiffer.nu = 0.3;
   CHECK(regime_at(stiffer, 0.1).f_shear > regime_at(in, 0.1).f_shear);
-  // The uniaxial limit e -> 0: gamma_v -> 0, sigma'_v grows by -dP.
+  // The uniaxial limit e -> 0: gamma_v -> 0, the total vertical stress (the overburden) does not
+  // change, so sigma'_v = sigma_v - alpha p grows by -alpha dP, for alpha 1 and 0.8.
   CHECK(regime_at(in, 1e-6).sv == Approx(in.sv0 - in.dp).epsilon(1e-5));
+  RegimeInputs soft = in;
+  soft.biot = 0.8;
+  CHECK(regime_at(soft, 1e-6).sv == Approx(in.sv0 - 0.8 * in.dp).epsilon(1e-5));
+  // And laterally: gamma_h -> alpha (1 - 2 nu) / (1 - nu) (uniaxial strain), so sigma'_h
+  // changes by (gamma_h - alpha) dP = -alpha nu / (1 - nu) dP = nu / (1 - nu) d sigma'_v.
+  CHECK(regime_at(soft, 1e-6).sh == Approx(in.sh0 - 0.8 * 0.1 / 0.9 * in.dp).epsilon(1e-5));
 }
