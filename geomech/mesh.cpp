@@ -202,6 +202,12 @@ RawMesh gmsh_mesh(const SectionGeometry& geometry, const MeshOptions& options) {
   const std::size_t first_reservoir_tool = tools.size();
   for (const Polygon& reservoir : geometry.reservoirs)
     tools.push_back({2, add_polygon_surface(reservoir)});
+  const std::size_t first_fault_tool = tools.size();
+  for (const auto& fault : geometry.faults) {
+    std::vector<int> points;
+    for (const Point2& p : fault) points.push_back(occ::addPoint(p[0], p[1], 0.0));
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) tools.push_back({1, occ::addLine(points[i], points[i + 1])});
+  }
 
   gmsh::vectorpair fragments;
   std::vector<gmsh::vectorpair> fragment_map;  // object first, then the tools in order
@@ -210,7 +216,12 @@ RawMesh gmsh_mesh(const SectionGeometry& geometry, const MeshOptions& options) {
 
   const double hb = options.size_background, hr = options.size_reservoir;
   int size_field = 0;
-  if (geometry.reservoirs.empty()) {
+  // The fault curves after fragmenting (refined like the reservoir outlines).
+  std::vector<double> fault_curves;
+  for (std::size_t t = first_fault_tool; t < tools.size(); ++t)
+    for (const auto& dt : fragment_map.at(1 + t))
+      if (dt.first == 1) fault_curves.push_back(dt.second);
+  if (geometry.reservoirs.empty() && fault_curves.empty()) {
     size_field = field::add("MathEval");
     field::setString(size_field, "F", num(hb));
   } else {
@@ -219,8 +230,8 @@ RawMesh gmsh_mesh(const SectionGeometry& geometry, const MeshOptions& options) {
       for (const auto& dt : fragment_map.at(1 + first_reservoir_tool + r))
         if (dt.first == 2) reservoir_surfaces.push_back(dt);
     gmsh::vectorpair outline;
-    gmsh::model::getBoundary(reservoir_surfaces, outline, true, false, false);
-    std::vector<double> curves, surfaces;
+    if (!reservoir_surfaces.empty()) gmsh::model::getBoundary(reservoir_surfaces, outline, true, false, false);
+    std::vector<double> curves = fault_curves, surfaces;
     for (const auto& dt : outline) curves.push_back(std::abs(dt.second));
     for (const auto& dt : reservoir_surfaces) surfaces.push_back(dt.second);
     // The Distance field samples each curve at evenly spaced points; a spacing of a quarter
@@ -243,11 +254,15 @@ RawMesh gmsh_mesh(const SectionGeometry& geometry, const MeshOptions& options) {
     // Inside the compartments the distance to the outline would grow the size again.
     const int constant = field::add("MathEval");
     field::setString(constant, "F", num(hr));
-    const int inside = field::add("Restrict");
-    field::setNumber(inside, "IField", constant);
-    field::setNumbers(inside, "SurfacesList", surfaces);
-    size_field = field::add("Min");
-    field::setNumbers(size_field, "FieldsList", {double(graded), double(inside)});
+    if (surfaces.empty()) {
+      size_field = graded;
+    } else {
+      const int inside = field::add("Restrict");
+      field::setNumber(inside, "IField", constant);
+      field::setNumbers(inside, "SurfacesList", surfaces);
+      size_field = field::add("Min");
+      field::setNumbers(size_field, "FieldsList", {double(graded), double(inside)});
+    }
   }
   field::setAsBackgroundMesh(size_field);
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
@@ -486,6 +501,36 @@ void validate(const SectionGeometry& geometry, const MeshOptions& options) {
     throw InputError(fmt::format(
         "reservoir_material has {} entries for {} reservoirs: it needs one per reservoir",
         geometry.reservoir_material.size(), res.size()));
+
+  const auto& faults = geometry.faults;
+  const double size_tol = 1e-9 * std::max(width, depth);
+  for (std::size_t f = 0; f < faults.size(); ++f) {
+    if (faults[f].size() < 2)
+      throw InputError(fmt::format("faults[{}]: {} point(s): a fault needs at least two points", f, faults[f].size()));
+    for (std::size_t i = 0; i < faults[f].size(); ++i) {
+      const Point2& p = faults[f][i];
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+        throw InputError(fmt::format("faults[{}]: point {} {} m: coordinates must be finite", f, i, point_text(p)));
+      if (p[0] < 0.0 || p[0] > width || p[1] < 0.0 || p[1] > depth)
+        throw InputError(fmt::format("faults[{}]: point {} {} m leaves the section [0, {}] x [0, {}] m: faults must lie inside "
+                                     "it (on its boundary is allowed); move the point or enlarge the section",
+                                     f, i, point_text(p), width, depth));
+      if (i > 0 && std::hypot(p[0] - faults[f][i - 1][0], p[1] - faults[f][i - 1][1]) <= size_tol)
+        throw InputError(fmt::format("faults[{}]: points {} and {} coincide at {} m: remove one", f, i - 1, i, point_text(p)));
+    }
+  }
+  for (std::size_t f = 0; f < faults.size(); ++f)
+    for (std::size_t g = f + 1; g < faults.size(); ++g)
+      for (std::size_t i = 0; i + 1 < faults[f].size(); ++i)
+        for (std::size_t j = 0; j + 1 < faults[g].size(); ++j) {
+          const Point2 &a = faults[f][i], &b = faults[f][i + 1], &c = faults[g][j], &d = faults[g][j + 1];
+          const double scale = std::max(std::hypot(b[0] - a[0], b[1] - a[1]), std::hypot(d[0] - c[0], d[1] - c[1]));
+          if (segments_cross_properly(a, b, c, d, 1e-12 * scale * scale))
+            throw InputError(fmt::format(
+                "faults[{}]: segment {} {}-{} m crosses segment {} {}-{} m of faults[{}]: crossing faults have no rule for "
+                "which one offsets the other; end one at the other (touching is allowed)",
+                g, j, point_text(c), point_text(d), i, point_text(a), point_text(b), f));
+        }
 }
 
 namespace {

@@ -29,6 +29,10 @@ struct SectionGeometry {
   std::vector<int> unit_material;
   std::vector<Polygon> reservoirs;  // compartments: simple, pairwise disjoint interiors
   std::vector<int> reservoir_material;
+  // Faults: polylines (at least two points) inside the section, meshed as chains of mesh edges
+  // and refined to size_reservoir like the reservoir outlines. Faults must not cross each
+  // other (touching at a point is allowed); they may cross horizons and outlines.
+  std::vector<std::vector<Point2>> faults;
 };
 
 // Element size: size_reservoir inside the reservoirs, growing away from them by the

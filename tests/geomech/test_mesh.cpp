@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <set>
 #include <limits>
 #include <omp.h>
 #include <thread>
@@ -521,4 +522,44 @@ TEST_CASE("ellipse polygon keeps every chord within the error and runs counter-c
   }
   REQUIRE_THROWS_WITH(ellipse_polygon({0, 100}, 0, 10, 1), Contains("semi-axes (0, 10) m"));
   REQUIRE_THROWS_WITH(ellipse_polygon({0, 100}, 10, 10, 0), Contains("max_chord_error = 0 m"));
+}
+
+TEST_CASE("a fault is a chain of mesh edges, refined like the reservoir; crossing faults are refused", "[geomech]") {
+  SectionGeometry g = plain_scene();
+  // A two-segment fault through the reservoir and the horizon, and one ending on it.
+  g.faults = {{{4000, 1000}, {4600, 2500}, {4900, 3500}}, {{6500, 2000}, {6000, 3000}}};
+  const TriMesh mesh = mesh_section(g, plain_options());
+  for (const auto& fault : g.faults)
+    for (std::size_t s = 0; s + 1 < fault.size(); ++s) {
+      const Point2 a = fault[s], b = fault[s + 1];
+      const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+      auto on_segment = [&](const Point2& p) {
+        const double t = ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / (len * len);
+        const double d = std::abs((p[0] - a[0]) * (b[1] - a[1]) - (p[1] - a[1]) * (b[0] - a[0])) / len;
+        return t >= -1e-9 && t <= 1 + 1e-9 && d < 1e-6 * len;
+      };
+      // Each mesh edge counted once (edges shared by two triangles appear twice).
+      std::set<std::pair<int, int>> edges;
+      double covered = 0, longest = 0;
+      for (const auto& tri : mesh.triangles)
+        for (int m = 0; m < 3; ++m) {
+          const int i = tri[m], j = tri[(m + 1) % 3];
+          if (!on_segment(mesh.nodes[i]) || !on_segment(mesh.nodes[j])) continue;
+          if (!edges.insert({std::min(i, j), std::max(i, j)}).second) continue;
+          const double l = std::hypot(mesh.nodes[i][0] - mesh.nodes[j][0], mesh.nodes[i][1] - mesh.nodes[j][1]);
+          covered += l;
+          longest = std::max(longest, l);
+        }
+      INFO("fault segment " << s << " of length " << len << " m");
+      CHECK(covered == Approx(len).epsilon(1e-9));
+      // Refined to size_reservoir (75 m) along the fault, within Gmsh's sizing (1.5 x).
+      CHECK(longest < 1.5 * 75);
+    }
+  SectionGeometry crossing = plain_scene();
+  crossing.faults = {{{4000, 1000}, {5000, 3000}}, {{4000, 3000}, {5000, 1000}}};
+  REQUIRE_THROWS_WITH(mesh_section(crossing, plain_options()), Contains("faults[1]") && Contains("crosses") &&
+                                                                   Contains("no rule"));
+  SectionGeometry outside = plain_scene();
+  outside.faults = {{{4000, 1000}, {5000, 5000}}};
+  REQUIRE_THROWS_WITH(mesh_section(outside, plain_options()), Contains("faults[0]") && Contains("leaves the section"));
 }
