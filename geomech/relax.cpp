@@ -31,6 +31,7 @@ void FailedContacts::resize(std::size_t n) {
   mu.assign(n, 0.0);
   for (auto* v : {&kn, &ks, &fn_ref, &un_ref, &fs, &us, &f_eff0, &fn, &fs_now}) v->assign(3 * n, 0.0);
   state.assign(3 * n, 0);
+  normal_override.clear();
 }
 
 std::size_t FailedContacts::n_failed() const {
@@ -184,7 +185,10 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
         for (int m = 0; m < 3; ++m) {
           const std::size_t j = 3 * e + m;
           const int a = (m + 1) % 3, b = (m + 2) % 3;
-          const double nx = n[2 * m], nz = n[2 * m + 1], tx = -nz, tz = nx;
+          // The contact law's normal: the interface's where overridden (a fault), else the edge's.
+          const bool over = !fc->normal_override.empty() && std::isfinite(fc->normal_override[2 * j]);
+          const double nx = over ? fc->normal_override[2 * j] : n[2 * m], nz = over ? fc->normal_override[2 * j + 1] : n[2 * m + 1];
+          const double tx = -nz, tz = nx;
           const double dx = uu[2 * nd3[b]] - uu[2 * nd3[a]], dz = uu[2 * nd3[b] + 1] - uu[2 * nd3[a] + 1];
           const double Un = nx * dx + nz * dz, Us = tx * dx + tz * dz;
           double Fn = fc->fn_ref[j] + fc->kn[j] * (Un - fc->un_ref[j]);
@@ -203,11 +207,14 @@ RelaxResult ExplicitSolver::relax(const ElasticProblem& q, const RelaxOptions& o
             fc->fn[j] = Fn;
             fc->fs_now[j] = Fs;
           }
-          const double Fv = Fn - fc->f_eff0[j] + f0[j];
-          out[2 * a] += Fv * nx + Fs * tx;
-          out[2 * a + 1] += Fv * nz + Fs * tz;
-          out[2 * b] -= Fv * nx + Fs * tx;
-          out[2 * b + 1] -= Fv * nz + Fs * tz;
+          // The contact's force, less its initial effective force and plus the step's pore-pressure
+          // term, both along the edge (the intact law's directions).
+          const double Fx = Fn * nx + Fs * tx + (f0[j] - fc->f_eff0[j]) * n[2 * m];
+          const double Fz = Fn * nz + Fs * tz + (f0[j] - fc->f_eff0[j]) * n[2 * m + 1];
+          out[2 * a] += Fx;
+          out[2 * a + 1] += Fz;
+          out[2 * b] -= Fx;
+          out[2 * b + 1] -= Fz;
         }
         continue;
       }

@@ -31,6 +31,7 @@
 // Threads: OpenMP. The cluster loop writes only its own six corner forces, and the node loop
 // reads the corner forces of its clusters through a node -> (cluster, corner) list: no
 // atomics, no races, and the same result for any thread count (sums in a fixed order).
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -100,6 +101,11 @@ struct FailedContacts {
   std::vector<double> fn_ref, un_ref;     // per contact, N/m and m
   std::vector<double> fs, us;             // per contact: committed shear force and U_s
   std::vector<double> f_eff0;             // per contact, N/m (tension positive)
+  // Interface contacts (thesis Fig 4.6, Ivars et al. 2008): the contact law's unit normal
+  // replaced by the interface's (a fault's), 2 per contact (nx, nz), NaN where not replaced;
+  // empty: none. U_n, U_s and the forces F_n, F_s then follow that normal; the stress branch
+  // stays the edge (cluster_failure.h), and so do the f_eff0 and pore-pressure terms.
+  std::vector<double> normal_override;
   // After relax: per contact 0 closed and sticking, 1 open (separated), 2 sliding; and the
   // effective normal and shear forces.
   std::vector<std::uint8_t> state;
@@ -126,6 +132,8 @@ class ExplicitSolver {
   // U_n and U_s of every contact at u (3 per cluster each), m.
   void contact_displacements(const std::vector<double>& u, std::vector<double>& un, std::vector<double>& us) const;
   const std::vector<Cluster>& clusters() const { return clusters_; }
+  // The mesh nodes of cluster e (its corners, counter-clockwise).
+  std::array<int, 3> nodes_of(std::size_t e) const { return {node_[3 * e], node_[3 * e + 1], node_[3 * e + 2]}; }
   // The prestress term's contact forces A M^-T s0 of q (3 per cluster), N/m.
   std::vector<double> prestress_forces(const ElasticProblem& q) const;
 
