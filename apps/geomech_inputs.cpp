@@ -48,6 +48,12 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
     g.reservoir_material.push_back(index.at(r.material));
     in.compartment_names.push_back(r.name);
   }
+  for (const auto& f : s.faults) {
+    std::vector<geomech::Point2> line;
+    for (const auto& p : f.points) line.push_back({p[0], p[1]});
+    g.faults.push_back(line);
+    in.faults.push_back({f.name, f.friction_angle, f.sliding, f.from_step});
+  }
   for (const auto& st : s.schedule) {
     in.dp.push_back(st.dp_by_compartment);
     in.sw.push_back(st.sw);

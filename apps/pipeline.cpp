@@ -213,6 +213,14 @@ std::vector<std::string> run_geomech(Context& c, const std::string& hash) {
       if (!st.crack_orientation.data.empty()) w.write(g + "/crack_orientation", st.crack_orientation);
     }
   }
+  for (const auto& f : c.geo->faults) {
+    const std::string g = "/faults/" + f.name;
+    w.write_array(g + "/x", f.x, f.x.size(), 0, "m");
+    w.write_array(g + "/z", f.z, f.z.size(), 0, "m");
+    std::vector<double> r;
+    for (const auto& step : f.rsd) r.insert(r.end(), step.begin(), step.end());
+    w.write_array(g + "/rsd", r, f.rsd.size(), f.x.size(), "m");
+  }
   std::vector<std::string> vtu;
   if (c.geo->mesh) {
     write_mesh_data(w, *c.geo->mesh);
@@ -256,6 +264,18 @@ void load_geomech(Context& c) {
       if (h5_has(f, g + "/crack_orientation")) s.crack_orientation = read_field(f, g + "/crack_orientation");
     }
     st.steps.push_back(std::move(s));
+  }
+  for (const auto& fault : c.s.faults) {
+    const std::string g = "/faults/" + fault.name;
+    if (!h5_has(f, g + "/rsd")) continue;
+    geomech::FaultProfile p;
+    p.name = fault.name;
+    p.x = read_array(f, g + "/x");
+    p.z = read_array(f, g + "/z");
+    std::size_t rows = 0, cols = 0;
+    const std::vector<double> r = read_array(f, g + "/rsd", &rows, &cols);
+    for (std::size_t k = 0; k < rows; ++k) p.rsd.emplace_back(r.begin() + k * cols, r.begin() + (k + 1) * cols);
+    st.faults.push_back(std::move(p));
   }
   if (h5_has(f, "/mesh") && h5_has(f, "/mesh/nodes")) {
     geomech::MeshData md;
@@ -1342,6 +1362,24 @@ std::vector<Figure> render_all(Context& c) {
       add(fmt::format("timeshift_overburden_step_{}.png", k), "The overburden time shift (stretch and R-factor slowdown) down to the reservoir-top reflection; measured values between reflectors are interpolated.");
     }
   }
+  // Relative shear displacement along the faults, the last step (thesis Figs 2.14, 5.13).
+  if (!c.geo->faults.empty() && c.n_steps() > 1) {
+    std::vector<render::Curve> cv;
+    for (const auto& f : c.geo->faults) {
+      render::Curve k{f.name, {}, f.z};
+      for (double v : f.rsd.back()) k.x.push_back(v);
+      cv.push_back(std::move(k));
+    }
+    render::CurveOptions o;
+    o.title = fmt::format("Relative shear displacement along the faults, {}", s.schedule.back().name);
+    o.x_label = "RSD (mm), along the fault from its first point";
+    o.x_scale = 1e3;
+    o.y_label = "z (m)";
+    o.invert_y = true;
+    render::curves_png(c.file("fault_rsd.png"), cv, o);
+    add("fault_rsd.png", "Relative shear displacement across each fault (the displacement 1.5 mesh sizes either side, along the "
+                         "fault) against depth: how far it slid (docs/geomech.md \"Faults\").");
+  }
   // The analytic failure regimes of the reservoir (thesis §5.2-5.3; `fourd regime`).
   for (const Figure& f : render_regime(regime_report(s), c.dir)) figs.push_back(f);
   return figs;
@@ -1367,7 +1405,7 @@ bool fourd_output_name(const std::string& name) {
   static const std::regex pattern(
       "(geomech|rockphys|seismic|attributes)\\.h5|report\\.html|render\\.hash|"
       "(zero_offset|timeshift|timestrain|angle_[0-9.]+)_step_[0-9]+\\.sgy|mesh_step_[0-9]+\\.vtu|"
-      "(vp_base|subsidence|compaction|mesh_quality|mesh_material|regime_tensile|regime_envelope_h|regime_shear)\\.png|"
+      "(vp_base|subsidence|compaction|mesh_quality|mesh_material|regime_tensile|regime_envelope_h|regime_shear|fault_rsd)\\.png|"
       "(dvp|dsigma_zz_eff|mesh_dszz|section|timeshift|timeshift_true|timeshift_trace|timeshift_overburden|"
       "timeshift_masked|timeshift_quality|timestrain|nrms|predictability|avo_crossplot|avo_profiles|timeshift_panels|"
       "dvp_overburden|dsigma_mean_depth|dsigma_mean_horizon|cracks|crack_density|dvp_cracks)_step_[0-9]+\\.png|"

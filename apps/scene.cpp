@@ -86,6 +86,11 @@ const KeySpec kSchema[] = {
     {"reservoir", "name", Type::string, D::dimensionless, "", 0, 0, false, false, "", "Name of the compartment (default reservoir_<i>). [[reservoirs]] entries take the keys of [reservoir], one compartment each."},
     {"reservoir", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Material of the reservoir (it overrides layers and units)."},
     {"reservoir", "shape", Type::string, D::dimensionless, "", 0, 0, false, false, "polygon|rectangle|ellipse", "Geometry form; default: from the keys given (polygon, or x_left/x_right/top/bottom)."},
+    {"faults[]", "name", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "A fault's name (geomech.h5 /faults/<name>)."},
+    {"faults[]", "points", Type::points, D::length, nullptr, 0, kInf, false, false, "", "The fault's polyline [[x, z], ...] (at least 2 points, inside the section; faults must not cross each other), meshed as mesh edges (engine = mdem)."},
+    {"faults[]", "friction_angle", Type::quantity, D::angle, "30 deg", 0, 1.5707963267948966, false, true, "", "Friction angle of the fault's interface contacts (Coulomb, no cohesion)."},
+    {"faults[]", "state", Type::string, D::dimensionless, "sliding", 0, 0, false, false, "sliding|locked", "sliding: from from_step the clusters along the fault become interface clusters (thesis Fig 4.6) that slide at its friction; locked: the fault is only mesh edges (the rock continuous)."},
+    {"faults[]", "from_step", Type::quantity, D::dimensionless, "1", 1, 100000, false, false, "", "The schedule step (1-based) from which a sliding fault slides (before it: locked, as in the initial state)."},
     {"reservoir", "polygon", Type::points, D::length, "", 0, kInf, false, false, "", "Vertices [[x, z], ...] of the reservoir; or give the rectangle or ellipse keys instead."},
     {"reservoir", "centre", Type::pair, D::length, "", 0, kInf, false, false, "", "Ellipse form: centre [x, z]."},
     {"reservoir", "semi_axes", Type::pair, D::length, "", 0, kInf, true, false, "", "Ellipse form: semi-axes [a_x, a_z] (> 0); meshed as a polygon whose chords deviate by at most 1 % of the smaller semi-axis."},
@@ -176,7 +181,7 @@ const KeySpec kSchema[] = {
     {"outputs", "report", Type::boolean, D::dimensionless, "true", 0, 0, false, false, "", "Write report.html (needs png)."},
 };
 
-const char* kTables[] = {"section", "grid", "materials", "layers", "units", "reservoir", "reservoirs",
+const char* kTables[] = {"section", "grid", "materials", "layers", "units", "faults", "reservoir", "reservoirs",
                          "geomech", "mesh", "schedule", "seismic_grid", "survey", "water", "timeshift", "compare", "outputs"};
 
 struct Value {
@@ -867,6 +872,33 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     }
   }
 
+  // faults
+  if (const toml::node* faults = root.get("faults")) {
+    if (!faults->is_array_of_tables()) {
+      r.problem(line_of(*faults), "faults", "must be an array of tables [[faults]]");
+    } else {
+      const toml::array& arr = *faults->as_array();
+      for (std::size_t i = 0; i < arr.size(); ++i) {
+        const std::string prefix = fmt::format("faults[{}]", i);
+        const Values v = r.read(*arr[i].as_table(), "faults[]", prefix, line_of(arr[i]));
+        Fault f;
+        if (has(v, "name")) f.name = v.at("name").text;
+        if (has(v, "points")) {
+          f.points = v.at("points").points;
+          check_inside(f.points, prefix + ".points", v.at("points").line);
+          if (f.points.size() < 2)
+            r.problem(v.at("points").line, prefix + ".points", fmt::format("has {} point(s): a fault needs at least 2", f.points.size()));
+        }
+        f.friction_angle = num(v, "friction_angle");
+        f.sliding = v.at("state").text == "sliding";
+        f.from_step = static_cast<int>(num(v, "from_step"));
+        for (const Fault& g : sc.faults)
+          if (g.name == f.name) r.problem(line_of(arr[i]), prefix + ".name", fmt::format("= \"{}\": two faults have this name", f.name));
+        sc.faults.push_back(f);
+      }
+    }
+  }
+
   // reservoir compartments: [reservoir] or [[reservoirs]] (each entry takes [reservoir]'s keys)
   auto parse_reservoir = [&](const toml::table& t, const std::string& prefix, std::size_t index) {
     Reservoir res;
@@ -1004,6 +1036,13 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     }
     sc.geomech.bottom = v.at("bottom").text;
     sc.geomech.solver = v.at("solver").text;
+    if (!sc.faults.empty() && sc.geomech.engine != "mdem")
+      r.problem(has(v, "engine") ? v.at("engine").line : 0, "geomech.engine",
+                fmt::format("= \"{}\" with [[faults]]: faults need the modified DEM (engine = \"mdem\")", sc.geomech.engine));
+    bool sliding = false;
+    for (const Fault& f : sc.faults) sliding = sliding || f.sliding;
+    if (sliding && sc.geomech.engine == "mdem" && sc.geomech.solver == "fem")
+      r.problem(v.at("solver").line, "geomech.solver", "= \"fem\" with a sliding fault: sliding needs the explicit DEM cycle (solver = \"explicit\")");
     sc.geomech.damping = v.at("damping").text;
     sc.geomech.seed = static_cast<unsigned>(num(v, "seed"));
     sc.geomech.failure_round_fraction = num(v, "failure_round_fraction");
@@ -1410,6 +1449,8 @@ std::string geomech_inputs(const Scene& s) {
     t += fmt::format("mdem {} {} {} {} {:.17g} {:.17g} {:.17g}|mesh {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}|", g.bottom,
                      g.solver, g.explicit_start, g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
                      s.mesh.growth, s.mesh.min_angle, s.mesh.max_triangles);
+  for (const auto& f : s.faults)
+    t += fmt::format("fault {} {:.17g} {} {}{}|", f.name, f.friction_angle, f.sliding, f.from_step, points_text(f.points));
   if (g.engine == "mdem") {
     t += strength_inputs(s) + fmt::format("failure {:.17g} {}|", g.failure_round_fraction, g.max_failure_rounds);
     for (const auto& [n, m] : s.materials) t += fmt::format("ks_kn {} {:.17g}|", n, m.ks_kn_ratio);

@@ -58,6 +58,15 @@ struct PolygonUnit {
   std::vector<Point> polygon;
 };
 
+// A fault (the mdem engine): a polyline meshed as mesh edges, locked or sliding from a step.
+struct Fault {
+  std::string name;
+  std::vector<Point> points;
+  double friction_angle = 0.5235987755982988;  // rad
+  bool sliding = true;
+  int from_step = 1;
+};
+
 // A reservoir compartment. The ellipse form is stored as its polygon (geomech::ellipse_polygon).
 struct Reservoir {
   std::string name;
@@ -172,6 +181,7 @@ struct Scene {
   std::map<std::string, Material> materials;
   std::vector<Layer> layers;
   std::vector<PolygonUnit> units;
+  std::vector<Fault> faults;
   Reservoir reservoir;                // the first compartment (reservoirs[0])
   std::vector<Reservoir> reservoirs;  // every compartment: [reservoir], or the [[reservoirs]]
   Geomech geomech;

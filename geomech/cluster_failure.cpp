@@ -139,6 +139,8 @@ void switch_to_contacts(const ExplicitSolver& solver, std::size_t e, const std::
     fc.f_eff0[j] = f_eff0[j];
     fc.fn[j] = std::min(0.0, fc.fn_ref[j]);
     fc.fs_now[j] = fc.fs[j];
+    fc.us0[j] = fc.us[j];
+    fc.fs0[j] = fc.fs[j];
     if (over) {
       if (fc.normal_override.empty()) fc.normal_override.assign(2 * fc.failed.size() * 3, NAN);
       fc.normal_override[2 * j] = n(0);
@@ -159,6 +161,7 @@ std::vector<Crack> current_cracks(const ExplicitSolver& solver, const TriMesh& m
     for (int m = 0; m < 3; ++m) {
       const std::size_t j = 3 * e + m;
       if (fc.state[j] == 0) continue;
+      if (!fc.normal_override.empty() && std::isfinite(fc.normal_override[2 * j])) continue;  // a fault's slip, not a crack
       if (crack_step[j] == 0) crack_step[j] = step;
       const Point2& a = mesh.nodes[t[(m + 1) % 3]];
       const Point2& b = mesh.nodes[t[(m + 2) % 3]];

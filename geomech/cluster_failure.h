@@ -88,8 +88,8 @@ StepFailure fail_progressively(const ExplicitSolver& solver, const ElasticProble
 void switch_to_contacts(const ExplicitSolver& solver, std::size_t e, const std::array<Eigen::Vector2d, 3>& normals, double friction,
                         double ks_kn, const std::vector<double>& f_eff0, const std::vector<double>& u, FailedContacts& fc);
 
-// The cracks of the failed clusters' contacts now (state open or sliding), in cluster and
-// contact order; crack_step[j] per contact (0: not yet a crack) is updated to `step` for new ones,
+// The cracks of the failed clusters' contacts now (state open or sliding; an interface contact,
+// a fault's, is slip, not a crack), in cluster and contact order; crack_step[j] per contact (0: not yet a crack) is updated to `step` for new ones,
 // which keeps each crack's first step.
 std::vector<Crack> current_cracks(const ExplicitSolver& solver, const TriMesh& mesh, const FailedContacts& fc, int step,
                                   std::vector<int>& crack_step);

@@ -56,6 +56,15 @@ struct GeomechInputs {
   // (fem; the intact model is then already in equilibrium, and the cycle only confirms it),
   // or from the previous step's answer (previous; the relaxation does all the work).
   ExplicitStart explicit_start = ExplicitStart::fem;
+  // Faults (geometry.faults holds their polylines, in this order): friction (rad), sliding or
+  // locked, and the schedule step (1-based) from which a sliding one slides.
+  struct FaultProperties {
+    std::string name;
+    double friction = 0.5235987755982988;
+    bool sliding = true;
+    int from_step = 1;
+  };
+  std::vector<FaultProperties> faults;
   // Progressive failure (materials with a strength): the rounds rule and the draws' seed.
   FailureOptions failure;
   unsigned seed = 1;

@@ -168,6 +168,9 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
   p.constrained = box_constraints(mesh, g.width, g.depth, in.bottom, far_field);
   bool failing = false;
   for (const auto& m : in.materials) failing = failing || m.strength.given;
+  for (const auto& f : in.faults) failing = failing || f.sliding;
+  if (in.faults.size() != g.faults.size())
+    throw InputError(fmt::format("mdem engine: {} fault polylines but {} fault property sets", g.faults.size(), in.faults.size()));
   if (failing && in.solver == StaticSolver::fem)
     throw InputError("mdem engine: materials with a strength (cohesion, friction_angle) fail only in the explicit DEM cycle: "
                      "set geomech.solver = \"explicit\" (the FEM reference is linear elastic)");
@@ -229,6 +232,7 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
   std::vector<std::vector<Voigt3>> eff_steps;       // effective stress per cluster per step (compression +)
   std::vector<std::vector<Crack>> crack_steps{{}};  // cracks present at each step
   std::vector<std::vector<double>> mode_steps{std::vector<double>(nt, 0.0)};
+  std::vector<std::vector<double>> slip_steps{std::vector<double>(3 * nt, 0.0)};  // per step, per contact
   if (failing) {
     std::vector<StrengthRange> ranges;
     for (const auto& m : in.materials) {
@@ -252,6 +256,45 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     fc.resize(nt);
     eff_steps.push_back(effective_cluster_stresses(*ex, fc, f_eff0, std::vector<double>(2 * nn, 0.0)));
   }
+  // Interface clusters of the sliding faults (thesis Fig 4.6): the triangles with an edge on the
+  // fault; their contacts from a fault node to the node off it take the fault's normal.
+  struct Interface {
+    std::size_t e;
+    std::array<Eigen::Vector2d, 3> normals;
+  };
+  std::vector<std::vector<Interface>> interfaces(g.faults.size());
+  const double on_tol = 1e-6 * in.mesh.size_reservoir;
+  auto fault_normal_at = [&](const std::vector<Point2>& f, const Point2& p, Eigen::Vector2d& normal) {
+    for (std::size_t i = 0; i + 1 < f.size(); ++i) {
+      const Eigen::Vector2d a(f[i][0], f[i][1]), b(f[i + 1][0], f[i + 1][1]), q(p[0], p[1]);
+      const Eigen::Vector2d t = (b - a).normalized();
+      const double s = (q - a).dot(t);
+      if (s < -on_tol || s > (b - a).norm() + on_tol) continue;
+      if (std::abs(t(0) * (q - a)(1) - t(1) * (q - a)(0)) > on_tol) continue;
+      normal = Eigen::Vector2d(-t(1), t(0));
+      return true;
+    }
+    return false;
+  };
+  for (std::size_t fi = 0; fi < g.faults.size(); ++fi) {
+    if (!in.faults[fi].sliding) continue;
+    for (std::size_t e = 0; e < nt; ++e) {
+      const auto& t = mesh.triangles[e];
+      bool on[3];
+      Eigen::Vector2d nrm[3];
+      int count = 0;
+      for (int c = 0; c < 3; ++c) count += (on[c] = fault_normal_at(g.faults[fi], mesh.nodes[t[c]], nrm[c])) ? 1 : 0;
+      if (count < 2) continue;
+      Interface itf{e, {}};
+      for (int m = 0; m < 3; ++m) {
+        const int a = (m + 1) % 3, b = (m + 2) % 3;
+        itf.normals[m] = on[a] != on[b] ? (on[a] ? nrm[a] : nrm[b]) : Eigen::Vector2d(NAN, NAN);
+      }
+      interfaces[fi].push_back(itf);
+    }
+    md.log.push_back(fmt::format("fault {}: {} interface clusters, sliding from step {} at friction {:.3g} deg", in.faults[fi].name,
+                                 interfaces[fi].size(), in.faults[fi].from_step, in.faults[fi].friction * 180 / 3.14159265358979323846));
+  }
 
   // ---- Production steps: the pore-pressure term -alpha dp (1, 1, 0) in each compartment.
   std::vector<std::vector<double>> u_steps{std::vector<double>(2 * nn, 0.0)};
@@ -269,6 +312,14 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       const double s = -biot[e] * in.dp[k][c];
       q.prestress[e] = Voigt3(s, s, 0.0);
       any = any || s != 0.0;
+    }
+    // Sliding faults start to slide at their step: their interface clusters switch to contacts
+    // at the previous step's displacement, forces continuous.
+    for (std::size_t fi = 0; fi < g.faults.size(); ++fi) {
+      if (!in.faults[fi].sliding || in.faults[fi].from_step != static_cast<int>(k + 1)) continue;
+      for (const Interface& itf : interfaces[fi])
+        if (!fc.failed[itf.e])
+          switch_to_contacts(*ex, itf.e, itf.normals, in.faults[fi].friction, ks_kn[itf.e], f_eff0, u_steps.back(), fc);
     }
     const auto t_step = std::chrono::steady_clock::now();
     if (!any && !failing) {
@@ -315,6 +366,25 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       md.failure.push_back({static_cast<int>(k + 1), sf.rounds.size(), nt_tensile, nt_shear, fc.n_failed(), cycles, seconds,
                             first_seconds});
       eff_steps.push_back(effective_cluster_stresses(*ex, fc, f_eff0, u_steps.back()));
+      {
+        std::vector<double> slip(3 * nt, 0.0);
+        if (!fc.normal_override.empty()) {
+          std::vector<double> un_now, us_now;
+          for (std::size_t e = 0; e < nt; ++e) {
+            if (!fc.failed[e]) continue;
+            const auto& t = mesh.triangles[e];
+            for (int m = 0; m < 3; ++m) {
+              const std::size_t j = 3 * e + m;
+              if (!std::isfinite(fc.normal_override[2 * j])) continue;
+              const int a = t[(m + 1) % 3], b = t[(m + 2) % 3];
+              const double nx = fc.normal_override[2 * j], nz = fc.normal_override[2 * j + 1];
+              const double Us = -nz * (u_steps.back()[2 * b] - u_steps.back()[2 * a]) + nx * (u_steps.back()[2 * b + 1] - u_steps.back()[2 * a + 1]);
+              slip[j] = (Us - fc.us0[j]) - (fc.fs_now[j] - fc.fs0[j]) / fc.ks[j];
+            }
+          }
+        }
+        slip_steps.push_back(std::move(slip));
+      }
       std::vector<double> modes(nt);
       for (std::size_t e = 0; e < nt; ++e) modes[e] = fail_mode[e];
       mode_steps.push_back(std::move(modes));
@@ -338,6 +408,57 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
     }
   std::vector<MeshSampler::Location> surface(grid.nx);
   for (int i = 0; i < grid.nx; ++i) surface[i] = sampler.locate(grid.x(i), 0.0);
+  // RSD along each fault (state.h FaultProfile): sample points every size_reservoir; each
+  // interface contact (a fault node to the node off it) adds its slip, U_s - us0 - (F_s - fs0) /
+  // ks along the fault direction t, signed as the off node's motion relative to the fault node
+  // on the + side (n = (-t_z, t_x)) and the reverse on the - side, to the nearest point; per
+  // point the mean of each side's contacts, summed over the two sides: u+ - u- across the band.
+  struct SlipContact {
+    std::size_t j;      // contact index 3 e + m
+    double sign;        // +1 or -1: (off - on) . t on the + side, (on - off) . t on the - side
+    std::size_t point;  // nearest sample point
+    int side;           // 0: +, 1: -
+  };
+  std::vector<std::vector<SlipContact>> slip_contacts(g.faults.size());
+  std::vector<FaultProfile> profiles(g.faults.size());
+  std::vector<std::vector<Eigen::Vector2d>> point_t(g.faults.size());
+  for (std::size_t fi = 0; fi < g.faults.size(); ++fi) {
+    profiles[fi].name = in.faults[fi].name;
+    const auto& f = g.faults[fi];
+    for (std::size_t i = 0; i + 1 < f.size(); ++i) {
+      const Eigen::Vector2d a(f[i][0], f[i][1]), b(f[i + 1][0], f[i + 1][1]);
+      const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / in.mesh.size_reservoir)));
+      for (int q = 0; q < pieces; ++q) {
+        const Eigen::Vector2d p = a + (b - a) * ((q + 0.5) / pieces);
+        profiles[fi].x.push_back(p(0));
+        profiles[fi].z.push_back(p(1));
+        point_t[fi].push_back((b - a).normalized());
+      }
+    }
+    for (const Interface& itf : interfaces[fi]) {
+      const auto& t = mesh.triangles[itf.e];
+      for (int m = 0; m < 3; ++m) {
+        if (!std::isfinite(itf.normals[m](0))) continue;
+        const int a = t[(m + 1) % 3], b = t[(m + 2) % 3];
+        Eigen::Vector2d dummy;
+        const bool a_on = fault_normal_at(f, mesh.nodes[a], dummy);
+        const int on = a_on ? a : b, off = a_on ? b : a;
+        const Eigen::Vector2d x_on(mesh.nodes[on][0], mesh.nodes[on][1]), x_off(mesh.nodes[off][0], mesh.nodes[off][1]);
+        std::size_t best = 0;
+        double dbest = 1e300;
+        for (std::size_t q = 0; q < profiles[fi].x.size(); ++q) {
+          const double d = std::hypot(profiles[fi].x[q] - x_on(0), profiles[fi].z[q] - x_on(1));
+          if (d < dbest) dbest = d, best = q;
+        }
+        const Eigen::Vector2d tf = point_t[fi][best], nf(-tf(1), tf(0));
+        const int side = nf.dot(x_off - x_on) > 0 ? 0 : 1;
+        // The contact's U_s is along t' = (-n'_z, n'_x) for a -> b, n' = itf.normals[m] (= +-nf).
+        const Eigen::Vector2d np = itf.normals[m], tp(-np(1), np(0));
+        const double dir = (a_on ? 1.0 : -1.0) * tp.dot(tf);  // (off - on) . t per unit of U_s
+        slip_contacts[fi].push_back({3 * itf.e + m, (side == 0 ? 1.0 : -1.0) * dir, best, side});
+      }
+    }
+  }
 
   GeomechState st;
   st.grid = grid;
@@ -426,11 +547,25 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       s.crack_density = crack_density_on_grid(crack_steps[k], grid);
       s.crack_orientation = crack_orientation_on_grid(crack_steps[k], grid);
     }
+    for (std::size_t fi = 0; fi < g.faults.size(); ++fi) {
+      const std::size_t np = profiles[fi].x.size();
+      std::vector<double> sum(2 * np, 0.0), count(2 * np, 0.0), r(np, 0.0);
+      if (k < slip_steps.size())
+        for (const SlipContact& sc : slip_contacts[fi]) {
+          sum[2 * sc.point + sc.side] += sc.sign * slip_steps[k][sc.j];
+          count[2 * sc.point + sc.side] += 1;
+        }
+      for (std::size_t q = 0; q < np; ++q)
+        for (int side = 0; side < 2; ++side)
+          if (count[2 * q + side] > 0) r[q] += sum[2 * q + side] / count[2 * q + side];
+      profiles[fi].rsd.push_back(std::move(r));
+    }
     st.steps.push_back(std::move(s));
     md.steps.push_back(MeshStep{std::move(ux), std::move(uz), std::move(sxx), std::move(szz), std::move(sxz),
                                 failing ? mode_steps[k] : std::vector<double>{}});
   }
   st.mesh = std::move(md);
+  st.faults = std::move(profiles);
   tick();
   return st;
 }

@@ -29,7 +29,7 @@ const char* damping_name(Damping d) {
 void FailedContacts::resize(std::size_t n) {
   failed.assign(n, 0);
   mu.assign(n, 0.0);
-  for (auto* v : {&kn, &ks, &fn_ref, &un_ref, &fs, &us, &f_eff0, &fn, &fs_now}) v->assign(3 * n, 0.0);
+  for (auto* v : {&kn, &ks, &fn_ref, &un_ref, &fs, &us, &f_eff0, &fn, &fs_now, &us0, &fs0}) v->assign(3 * n, 0.0);
   state.assign(3 * n, 0);
   normal_override.clear();
 }

@@ -106,6 +106,9 @@ struct FailedContacts {
   // empty: none. U_n, U_s and the forces F_n, F_s then follow that normal; the stress branch
   // stays the edge (cluster_failure.h), and so do the f_eff0 and pore-pressure terms.
   std::vector<double> normal_override;
+  // At the switch to contacts: U_s and F_s then (per contact), for the slip since, U_s - us0 -
+  // (F_s - fs0) / ks (the tangential relative displacement less its elastic part).
+  std::vector<double> us0, fs0;
   // After relax: per contact 0 closed and sticking, 1 open (separated), 2 sliding; and the
   // effective normal and shear forces.
   std::vector<std::uint8_t> state;

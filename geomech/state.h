@@ -65,6 +65,17 @@ struct MeshData {
   std::vector<FailureLog> failure;
 };
 
+// Relative shear displacement along a fault (thesis Figs 2.14, 5.13): at points every mesh
+// size along its polyline, the slip across the fault's interface clusters (the + side's, n =
+// (-t_z, t_x), and the - side's), along t, the unit vector from its first point toward its
+// last: u+ - u- from the interface contacts' slip (their tangential relative displacement less
+// its elastic part), m; per step (step 0 and a locked fault: 0).
+struct FaultProfile {
+  std::string name;
+  std::vector<double> x, z;               // m, the sample points
+  std::vector<std::vector<double>> rsd;   // [step][point], m
+};
+
 struct GeomechState {
   Grid2D grid;                       // reporting grid (depth)
   std::vector<std::uint8_t> region;  // Region per node, row-major like the fields
@@ -72,6 +83,7 @@ struct GeomechState {
   Field biot_field;                  // per node when materials differ; empty: `biot` everywhere
   std::vector<StepState> steps;      // steps[0] is the initial state (zero change)
   std::optional<MeshData> mesh;      // mesh-based engines only
+  std::vector<FaultProfile> faults;  // mesh-based engines with faults
 };
 
 }  // namespace fourd::geomech

@@ -617,3 +617,87 @@ TEST_CASE("the injection-fractures scene: the reservoir fractures, the fractures
   CHECK(r.numbers.centre_below_true > 1e-3);
   CHECK(r.numbers.centre_below_measured > 0.5 * r.numbers.centre_below_true);
 }
+
+TEST_CASE("a sliding fault slips along its length and writes its RSD; a locked one does not; faults need the modified DEM", "[apps][e2e]") {
+  const auto dir = test::temp_dir("e2e_fault");
+  const std::string text = R"([section]
+width = "12 km"
+depth = "5 km"
+
+[grid]
+dx = "100 m"
+dz = "50 m"
+
+[materials.rock]
+vp = "3000 m/s"
+vs = "1600 m/s"
+rho = "2200 kg/m^3"
+
+[[layers]]
+material = "rock"
+
+[reservoir]
+material = "rock"
+x_left = "5000 m"
+x_right = "7000 m"
+top = "2500 m"
+bottom = "2700 m"
+
+[[faults]]
+name = "east"
+points = [[7200, 1500], [6800, 3700]]
+friction_angle = "20 deg"
+
+[geomech]
+engine = "mdem"
+solver = "explicit"
+explicit_start = "previous"
+damping = "fire"
+E = "10 GPa"
+nu = 0.25
+k0 = 0.6
+
+[mesh]
+size_background = "500 m"
+size_reservoir = "50 m"
+
+[[schedule]]
+name = "depleted"
+dp = "-20 MPa"
+
+[outputs]
+seismic = false
+timeshift = false
+png = false
+report = false
+)";
+  std::map<std::string, double> largest;
+  for (const char* state : {"sliding", "locked"}) {
+    apps::RunOptions opt;
+    opt.verbose = false;
+    opt.out_dir = (dir / state).string();
+    const std::string t = test::replace_once(text, "friction_angle = \"20 deg\"", std::string("friction_angle = \"20 deg\"\nstate = \"") + state + "\"");
+    apps::run_scene(scene::load(test::write_file(dir / (std::string(state) + ".toml"), t)), opt);
+    const std::string g = (dir / state / "geomech.h5").string();
+    std::size_t rows = 0, cols = 0;
+    const std::vector<double> rsd = read_array(g, "/faults/east/rsd", &rows, &cols);
+    const std::vector<double> z = read_array(g, "/faults/east/z");
+    REQUIRE(rows == 2);  // step 0 and the depletion
+    REQUIRE(cols == z.size());
+    CHECK(cols > 40);  // every 50 m along the 2.2 km fault
+    double m = 0;
+    for (std::size_t q = 0; q < cols; ++q) {
+      CHECK(rsd[q] == 0.0);  // step 0
+      m = std::max(m, std::abs(rsd[cols + q]));
+    }
+    largest[state] = m;
+  }
+  // The depletion's 0.3 m of compaction beside it drives slip of centimetres on the sliding
+  // fault; the locked fault is continuous rock: no slip.
+  CHECK(largest["sliding"] > 0.01);
+  CHECK(largest["locked"] == 0.0);
+  std::string all;
+  for (const auto& p : scene::check(test::write_file(dir / "geertsma.toml", test::replace_once(text, "engine = \"mdem\"", "engine = \"geertsma\""))))
+    all += p + "\n";
+  CHECK_THAT(all, Catch::Contains("faults need the modified DEM"));
+}
