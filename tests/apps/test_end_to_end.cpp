@@ -700,4 +700,8 @@ report = false
   for (const auto& p : scene::check(test::write_file(dir / "geertsma.toml", test::replace_once(text, "engine = \"mdem\"", "engine = \"geertsma\""))))
     all += p + "\n";
   CHECK_THAT(all, Catch::Contains("faults need the modified DEM"));
+  all.clear();
+  for (const auto& p : scene::check(test::write_file(dir / "fem.toml", test::replace_once(text, "solver = \"explicit\"", "solver = \"fem\""))))
+    all += p + "\n";
+  CHECK_THAT(all, Catch::Contains("geomech.solver") && Catch::Contains("sliding needs the explicit DEM cycle"));
 }
