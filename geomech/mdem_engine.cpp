@@ -369,7 +369,6 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       {
         std::vector<double> slip(3 * nt, 0.0);
         if (!fc.normal_override.empty()) {
-          std::vector<double> un_now, us_now;
           for (std::size_t e = 0; e < nt; ++e) {
             if (!fc.failed[e]) continue;
             const auto& t = mesh.triangles[e];

@@ -568,7 +568,6 @@ struct Sample {
   std::vector<std::uint8_t> can_fail, mode;
   std::vector<double> ks_kn, f_eff0, u;
   std::vector<int> failed_step, crack_step;
-  std::vector<std::uint8_t> pre;  // the clusters of an initial crack
   std::vector<int> top, bottom;   // node indices
   double width = 0, height = 0;
   RelaxOptions relax;
@@ -611,7 +610,6 @@ std::unique_ptr<Sample> make_sample(double width, double height, double h, doubl
   s->ks_kn.assign(nt, 0.5);
   s->f_eff0.assign(3 * nt, 0.0);
   s->failed_step.assign(nt, 0);
-  s->pre.assign(nt, 0);
   s->u.assign(2 * nn, 0.0);
   s->relax.damping = Damping::fire;
   return s;
@@ -627,7 +625,6 @@ void add_initial_crack(Sample& s, double x0, double z0, double x1, double z1, do
     if (std::hypot(c[0] - x0 - t * dx, c[1] - z0 - t * dz) > 0.5 * h) continue;
     s.fc.failed[e] = 1;
     s.fc.mu[e] = mu;
-    s.pre[e] = 1;
     s.mode[e] = 1;
     for (int m = 0; m < 3; ++m) {
       s.fc.kn[3 * e + m] = s.ex->clusters()[e].K(m, m);
