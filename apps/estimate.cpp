@@ -1,12 +1,15 @@
 #include "apps/estimate.h"
+#include "apps/shots.h"
 
 #include <fmt/format.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "apps/geomech_inputs.h"
+#include "apps/shots.h"
 #include "apps/model_builder.h"
 #include "geomech/engine.h"
 
@@ -68,6 +71,29 @@ RunEstimate estimate_run(const scene::Scene& s) {
                                     e.fd_cell_updates, s.schedule.size() + 1, e.fd_steps, dt * 1e3, cells)});
     if (s.outputs.timeshift)
       e.stages.push_back({"attributes", 2 * 8 * traces * samples * (n_models - 1), "time shifts per trace sample"});
+  }
+  if (s.outputs.seismic && s.survey.type == "shots") {
+    // apps/shots.h: each shot on its window (spread + 2 aperture_margin, full depth) with 20
+    // CPML cells a side, the elastic solver's 11 float32 arrays (the acoustic one's 6), one
+    // solver per thread at once; the gathers of every model in memory; dt 0.9 of the elastic
+    // CFL limit of the 4th-order stencil (sum 7/6; order 8's is 1.35) for the fastest vp, made
+    // a divisor of the sample interval.
+    const scene::Shots& sh = s.survey.shots;
+    const double n_shots = static_cast<double>(sh.shot_x().size()), n_rec = static_cast<double>(sh.offsets().size());
+    const double width = std::min(s.width, std::max(sh.offset_max, 0.0) - std::min(sh.offset_min, 0.0) + 2 * sh.aperture_margin);
+    const double cells = (width / sg.dx + 40) * (sg.nz + 40);
+    const bool el = shots_elastic(s);
+    const double sum = !el || sh.order <= 4 ? 7.0 / 6.0 : 1.35;
+    const double dt_max = 0.9 * sg.dx / (std::max(vmax, 1.0) * std::sqrt(2.0) * sum);
+    const double dt = s.survey.sample_interval / std::max(1.0, std::ceil(s.survey.sample_interval / dt_max));  // divides it
+    const double steps = std::ceil(s.survey.record_length / dt);
+    const double samples = std::ceil(s.survey.record_length / s.survey.sample_interval) + 1;
+    const double comps = el ? 3 : 1;
+    const double threads = std::max(1, omp_get_max_threads());
+    e.fd_cell_updates += cells * steps * n_shots * n_models;
+    e.stages.push_back({"seismic", threads * cells * 4 * (el ? 11 : 6) + 4 * comps * n_shots * n_rec * (samples * n_models + steps),
+                        fmt::format("shots: {:.3g} cell updates ({:g} shots x {} models x {:.3g} steps on {:.3g} cells)",
+                                    cells * steps * n_shots * n_models, n_shots, s.schedule.size() + 1, steps, cells)});
   }
   if (s.outputs.png) e.stages.push_back({"render", 4 * 1500 * 1000, "image buffers"});
   for (const auto& st : e.stages) e.peak_bytes += st.bytes;

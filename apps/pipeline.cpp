@@ -25,6 +25,7 @@
 #include "apps/regime.h"
 #include "apps/render.h"
 #include "apps/report.h"
+#include "apps/shots.h"
 #include "core/error.h"
 #include "core/h5io.h"
 #include "core/hash.h"
@@ -444,6 +445,43 @@ void write_angle_stacks(Context& c, H5Writer& w) {
   }
 }
 
+std::string shots_segy_name(const std::string& component, std::size_t k) { return segy_name("shots_" + component, k); }
+
+// The shots survey (apps/shots.h): /step_<k>/shots/<component> (traces x samples, shot-major)
+// with the positions per trace, and one SEG-Y per component and step.
+void write_shots(Context& c, H5Writer& w) {
+  if (c.s.survey.type != "shots") return;
+  Progress prog("seismic: shot gathers", 1, c.verbose);
+  const ShotGathers g = model_shot_gathers(c.s, *c.models, [&prog](long done, long total) {
+    prog.set_total(total);
+    prog.update(done);
+  });
+  prog.done();
+  say(c, fmt::format("  seismic: {} shots x {} receivers for each of {} models, {} (dt {:.4g} ms, output every {:g} ms): {}", g.n_shots,
+                     g.n_receivers, c.models->size(), g.solver, g.fd_dt * 1e3, g.dt * 1e3, g.why));
+  for (const std::string& n : g.notes) say(c, "  seismic: warning: " + n);
+  const std::vector<seismic::TraceHeader> headers = shot_trace_headers(g);
+  const std::size_t nt = static_cast<std::size_t>(g.n_traces());
+  for (std::size_t k = 0; k < c.models->size(); ++k) {
+    const std::string grp = step_group(k) + "/shots";
+    for (std::size_t q = 0; q < g.components.size(); ++q) {
+      const std::string ds = grp + "/" + g.components[q];
+      w.write_array(ds, g.data[k][q], nt, static_cast<std::size_t>(g.n_samples), g.components[q] == "p" ? "Pa" : "m/s");
+      w.number_attribute(ds, "dt", g.dt);
+      w.number_attribute(ds, "t0", 0.0);
+      w.attribute(ds, "solver", g.solver);
+      if (c.s.outputs.segy) seismic::write_segy_gathers(c.file(shots_segy_name(g.components[q], k)), shot_section(g, k, q), headers);
+    }
+    w.write_array(grp + "/source_x", g.source_x, nt, 0, "m");
+    w.write_array(grp + "/source_z", g.source_z, nt, 0, "m");
+    w.write_array(grp + "/receiver_x", g.receiver_x, nt, 0, "m");
+    w.write_array(grp + "/receiver_z", g.receiver_z, nt, 0, "m");
+    w.write_array(grp + "/offset", g.offset, nt, 0, "m");
+    w.write_array(grp + "/shot", g.shot, nt, 0, "1");
+  }
+  w.root_attribute("shots_solver", g.solver);
+}
+
 // The convolutional fast path (seismic/convolution.h): zero offset and the angle stacks.
 void run_convolution(Context& c, const std::string& hash) {
   const seismic::ConvolutionSurvey cs = convolution_survey(c);
@@ -462,6 +500,7 @@ void run_convolution(Context& c, const std::string& hash) {
   say(c, fmt::format("  seismic: convolution ({}) for {} models{}", c.s.survey.reflectivity, c.models->size(),
                      c.s.survey.angles.empty() ? "" : fmt::format(", zero offset and {} angle stacks", c.s.survey.angles.size())));
   c.sections = std::move(out);
+  write_shots(c, w);
   w.commit();
 }
 
@@ -503,6 +542,7 @@ void run_seismic(Context& c, const std::string& hash) {
     write_angle_stacks(c, w);
     say(c, fmt::format("  seismic: {} angle stacks per model by convolution ({})", c.s.survey.angles.size(), c.s.survey.reflectivity));
   }
+  write_shots(c, w);
   w.commit();
 }
 
@@ -1027,6 +1067,53 @@ void render_cracks(Context& c, const geomech::MeshData& md, std::size_t k, Add a
                                                    "(penny cracks of the trace length's diameter; docs/geomech.md).");
 }
 
+// The middle shot's gather of the base and each monitor's difference from it (vz for the
+// elastic solver, p for the acoustic), on one colour scale, with a gain of t (s) so that the
+// deep reflections show beside the direct wave.
+template <class Add>
+void render_shot_gathers(Context& c, Add add) {
+  const scene::Shots& sh = c.s.survey.shots;
+  const std::string comp = shots_elastic(c.s) ? "vz" : "p";
+  const std::vector<double> xs = sh.shot_x(), h = sh.offsets();
+  const std::size_t nr = h.size(), mid = xs.size() / 2;
+  std::vector<Section> g;
+  for (std::size_t k = 0; k < c.n_steps(); ++k) {
+    std::size_t rows = 0, cols = 0;
+    const std::string ds = step_group(k) + "/shots/" + comp;
+    const std::vector<double> d = read_array(c.file("seismic.h5"), ds, &rows, &cols);
+    const double dt = read_dataset_number(c.file("seismic.h5"), ds, "dt");
+    Grid2D tg;
+    tg.vertical = VerticalAxis::time;
+    tg.nx = static_cast<int>(nr), tg.nz = static_cast<int>(cols), tg.x0 = h.front(), tg.dx = nr > 1 ? h[1] - h[0] : 1, tg.z0 = 0, tg.dz = dt;
+    Section s(tg, comp == "p" ? "Pa" : "m/s");
+    for (std::size_t r = 0; r < nr; ++r)
+      for (std::size_t n = 0; n < cols; ++n) s(static_cast<int>(n), static_cast<int>(r)) = static_cast<float>(d[(mid * nr + r) * cols + n] * (n * dt));
+    g.push_back(std::move(s));
+  }
+  std::vector<float> mag;
+  for (float v : g[0].data) mag.push_back(std::abs(v));
+  std::nth_element(mag.begin(), mag.begin() + static_cast<long>(0.995 * (mag.size() - 1)), mag.end());
+  const double clip = std::max(static_cast<double>(mag[static_cast<std::size_t>(0.995 * (mag.size() - 1))]), 1e-30);
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    render::ImageOptions o;
+    o.seismic_gray = true;
+    o.x_label = "offset (km)";
+    o.vmin = -clip, o.vmax = clip;
+    o.colorbar_label = fmt::format("{} x t ({} s)", comp, comp == "p" ? "Pa" : "m/s");
+    Section shown = g[k];
+    if (k == 0) {
+      o.title = fmt::format("Base shot gather at x = {:g} km, {}", xs[mid] * 1e-3, comp);
+    } else {
+      for (std::size_t q = 0; q < shown.data.size(); ++q) shown.data[q] -= g[0].data[q];
+      o.title = fmt::format("Monitor - base, shot at x = {:g} km, {} ({}; base's scale)", xs[mid] * 1e-3, comp, c.s.schedule[k - 1].name);
+    }
+    const std::string name = fmt::format("shot_gather_step_{}.png", k);
+    render::section_png(c.file(name), shown, o);
+    add(name, k == 0 ? fmt::format("Base prestack shot gather of the middle shot ({} of {}), gain t.", mid + 1, xs.size())
+                     : "Difference of the monitor's gather from the base's on the base's colour scale: the 4D signal at offset.");
+  }
+}
+
 std::vector<Figure> render_all(Context& c) {
   load_geomech(c);
   load_rockphys(c);
@@ -1210,6 +1297,7 @@ std::vector<Figure> render_all(Context& c) {
       render::section_png(c.file(fmt::format("section_step_{}.png", k)), (*c.sections)[k], o);
       add(fmt::format("section_step_{}.png", k), k == 0 ? "Base exploding-reflector section." : "Monitor exploding-reflector section.");
     }
+    if (s.survey.type == "shots") render_shot_gathers(c, add);
   }
   if (s.outputs.timeshift) {
     load_attributes(c);
@@ -1404,11 +1492,11 @@ namespace {
 bool fourd_output_name(const std::string& name) {
   static const std::regex pattern(
       "(geomech|rockphys|seismic|attributes)\\.h5|report\\.html|render\\.hash|"
-      "(zero_offset|timeshift|timestrain|angle_[0-9.]+)_step_[0-9]+\\.sgy|mesh_step_[0-9]+\\.vtu|"
+      "(zero_offset|timeshift|timestrain|angle_[0-9.]+|shots_(vx|vz|p))_step_[0-9]+\\.sgy|mesh_step_[0-9]+\\.vtu|"
       "(vp_base|subsidence|compaction|mesh_quality|mesh_material|regime_tensile|regime_envelope_h|regime_shear|fault_rsd)\\.png|"
       "(dvp|dsigma_zz_eff|mesh_dszz|section|timeshift|timeshift_true|timeshift_trace|timeshift_overburden|"
       "timeshift_masked|timeshift_quality|timestrain|nrms|predictability|avo_crossplot|avo_profiles|timeshift_panels|"
-      "dvp_overburden|dsigma_mean_depth|dsigma_mean_horizon|cracks|crack_density|dvp_cracks)_step_[0-9]+\\.png|"
+      "dvp_overburden|dsigma_mean_depth|dsigma_mean_horizon|cracks|crack_density|dvp_cracks|shot_gather)_step_[0-9]+\\.png|"
       "compare\\.json|compare_synthetic\\.h5|compare_side_by_side\\.png|compare_difference\\.png");
   return std::regex_match(name, pattern);
 }
@@ -1487,6 +1575,8 @@ RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
     for (std::size_t k = 0; k < c.n_steps(); ++k) {
       seis_files.push_back(segy_name("zero_offset", k));
       for (double a : s.survey.angles) seis_files.push_back(segy_name(angle_name(a), k));
+      if (s.survey.type == "shots")
+        for (const std::string& q : shot_components(s)) seis_files.push_back(shots_segy_name(q, k));
     }
   stage(c, "seismic", hs, seis_files, s.outputs.seismic, "outputs.seismic = false", [&] { run_seismic(c, hs); return Names{}; });
   Names attr_files{"attributes.h5"};
@@ -1591,8 +1681,8 @@ RunResult run_scene(const scene::Scene& s, const RunOptions& opt) {
     std::string parts;
     for (const auto& st : est.stages) parts += fmt::format("{}{} {}", parts.empty() ? "" : ", ", st.stage, format_bytes(st.bytes));
     fmt::print("estimate: {} of memory ({}){}\n", format_bytes(est.peak_bytes), parts,
-               est.fd_cell_updates > 0 ? fmt::format("; FD {:.2g} cell updates, {:.0f} steps per model", est.fd_cell_updates,
-                                                     est.fd_steps)
+               est.fd_cell_updates > 0 ? fmt::format("; FD {:.2g} cell updates{}", est.fd_cell_updates,
+                                                     est.fd_steps > 0 ? fmt::format(", {:.0f} steps per model", est.fd_steps) : "")
                                        : "");
   }
   // A run that fails before its first stage is written leaves no output directory behind

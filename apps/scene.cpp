@@ -125,17 +125,29 @@ const KeySpec kSchema[] = {
     {"schedule[]", "sw", Type::quantity, D::dimensionless, "", 0, 1, false, false, "", "Reservoir water saturation at this step (the reservoir material needs fluid = oil or gas); default: unchanged."},
     {"seismic_grid", "dx", Type::quantity, D::length, "5 m", 0, kInf, true, true, "", "Spacing of the square cells of the velocity model and the FD solver."},
     {"seismic_grid", "depth", Type::quantity, D::length, "", 0, kInf, true, false, "", "Depth of the velocity model (default: section depth)."},
-    {"survey", "type", Type::string, D::dimensionless, "zero_offset", 0, 0, false, false, "zero_offset", "Survey type: exploding-reflector zero-offset section."},
+    {"survey", "type", Type::string, D::dimensionless, "zero_offset", 0, 0, false, false, "zero_offset|shots", "zero_offset: the zero-offset section (by survey.method) that the time shifts are measured on; shots: that section and prestack shot gathers of every model besides it (seismic.h5 /step_<k>/shots, SEG-Y shots_<component>_step_<k>.sgy; docs/seismic.md \"Shot gathers\")."},
     {"survey", "f_peak", Type::quantity, D::frequency, "20 Hz", 0, 200, true, false, "", "Peak frequency of the Ricker wavelet."},
     {"survey", "trace_spacing", Type::quantity, D::length, "25 m", 0, kInf, true, true, "", "Distance between traces (a multiple of seismic_grid.dx)."},
     {"survey", "record_length", Type::quantity, D::time, "3 s", 0, 30, true, false, "", "Record length (two-way time)."},
     {"survey", "sample_interval", Type::quantity, D::time, "4 ms", 0, 0.1, true, false, "", "Output sample interval (below 0.15 / f_peak)."},
     {"survey", "method", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|fd|convolution", "How sections are modelled: fd = acoustic FD exploding reflector (waveforms: diffractions, multiples, the free surface); convolution = the wavelet convolved with the models' reflectivity along vertical rays, in each model's own time (the fast path, docs/seismic.md); auto = convolution unless the scene needs waveforms (free_surface)."},
     {"survey", "reflectivity", Type::string, D::dimensionless, "zoeppritz", 0, 0, false, false, "zoeppritz|aki_richards|shuey", "convolution: the PP reflection coefficient, exact (Zoeppritz) or linearised (Aki-Richards, Shuey two-term)."},
-    {"survey", "angles", Type::quantities, D::angle, "", 0, 1.3962634015954636, false, true, "", "Incidence angles of angle-stack sections (besides zero offset), e.g. [10, 20, 30] degrees, modelled by convolution whatever the method (the elastic prestack solver is issue 11); seismic.h5 /step_<k>/angle_<deg>; with them the AVO of avo_horizon (attributes.h5 /step_<k>/avo)."},
+    {"survey", "angles", Type::quantities, D::angle, "", 0, 1.3962634015954636, false, true, "", "Incidence angles of angle-stack sections (besides zero offset), e.g. [10, 20, 30] degrees, modelled by convolution whatever the method (prestack gathers by the elastic solver: type = \"shots\"); seismic.h5 /step_<k>/angle_<deg>; with them the AVO of avo_horizon (attributes.h5 /step_<k>/avo)."},
     {"survey", "avo_horizon", Type::string, D::dimensionless, "reservoir_top", 0, 0, false, false, "", "With angles: the interface whose AVO intercept and gradient (1.103) are fitted per trace: reservoir_top, reservoir_base or layer_<n>_base (n from 1)."},
     {"survey", "datum", Type::string, D::dimensionless, "sea_level", 0, 0, false, false, "sea_level|ground|fixed", "Where the receivers are as the ground moves: sea_level (marine: receivers at the sea surface, [water] depth above the seabed z = 0; the water thickens by the seabed's subsidence), ground (land: the receivers move with the surface, the ground's own displacement leaves the times) or fixed (receivers fixed at z = 0 in space, the rock at the surface filling the subsidence). t = 0 is the sea surface with a water column (water.depth > 0), else the seabed or the ground (docs/seismic.md \"The datum\")."},
     {"survey", "free_surface", Type::boolean, D::dimensionless, "false", 0, 0, false, false, "", "Free surface (p = 0) at the top of the seismic models instead of an absorbing top: z = 0, or the sea surface with a water column."},
+    {"survey", "shot_first", Type::quantity, D::length, "", -kInf, kInf, false, false, "", "shots: x of the first shot (the section's x, 0 at its left edge)."},
+    {"survey", "shot_last", Type::quantity, D::length, "", -kInf, kInf, false, false, "", "shots: x of the last shot (default shot_first): shots every shot_spacing from shot_first up to it."},
+    {"survey", "shot_spacing", Type::quantity, D::length, "100 m", 0, kInf, true, true, "", "shots: distance between shots."},
+    {"survey", "shot_depth", Type::quantity, D::length, "10 m", 0, kInf, false, true, "", "shots: source depth below the models' top (the sea surface with a water column, else z = 0)."},
+    {"survey", "receiver_spacing", Type::quantity, D::length, "25 m", 0, kInf, true, true, "", "shots: distance between receivers of a shot (anywhere: interpolated)."},
+    {"survey", "offset_min", Type::quantity, D::length, "0 m", -kInf, kInf, false, false, "", "shots: the spread's first signed offset, receiver x - shot x (negative: receivers on the shot's left; a split spread is offset_min = -offset_max)."},
+    {"survey", "offset_max", Type::quantity, D::length, "2 km", -kInf, kInf, false, false, "", "shots: the spread's last signed offset (receivers every receiver_spacing from offset_min up to it)."},
+    {"survey", "receiver_depth", Type::quantity, D::length, "10 m", 0, kInf, false, true, "", "shots: receiver depth below the models' top (as shot_depth)."},
+    {"survey", "solver", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|elastic|acoustic", "shots: the wave solver: elastic (P-SV velocity-stress, seismic/elastic_fd.h: converted waves, the AVO of the shear contrast, VTI from an anisotropic unit's c_ij), acoustic (vp, rho only) or auto: elastic when the models carry shear, acoustic otherwise; the run says which and why."},
+    {"survey", "order", Type::quantity, D::dimensionless, "4", 2, 8, false, false, "", "shots: spatial order of the elastic solver, 2, 4, 6 or 8 (the acoustic one is 4th order)."},
+    {"survey", "source", Type::string, D::dimensionless, "explosive", 0, 0, false, false, "explosive|force_z", "shots: the elastic solver's source, an explosion (moment M0 = w(t), N m/m) or a vertical force (F = w(t), N/m), w the unit-peak Ricker at f_peak centred at 1.5 / f_peak; the acoustic solver's is a volume source q = w(t) in m^2/s."},
+    {"survey", "aperture_margin", Type::quantity, D::length, "1 km", 0, kInf, false, true, "", "shots: each shot is modelled on the models' window from its leftmost to its rightmost source or receiver widened by this on each side (clipped to the section), with absorbing layers outside it: scattering from farther out is left out."},
     {"water", "depth", Type::quantity, D::length, "0 m", 0, 11000, false, false, "", "Water depth above the seabed (z = 0), m (datum = sea_level). > 0: the seismic models gain the water column above the seabed (a whole number of seismic_grid.dx cells, rounded, with a warning when it is not), t = 0 is the sea surface, the seabed subsides into the water and its reflection is modelled; 0: t = 0 is the seabed and the water filling the subsidence is a static per trace."},
     {"water", "velocity", Type::quantity, D::velocity, "", 0, kInf, true, true, "", "Sound speed of the sea water; default Batzle & Wang (1992) brine at temperature, salinity and the column's mid-depth pressure (1468 m/s at 5 degC, 3.5 %, shallow water)."},
     {"water", "density", Type::quantity, D::density, "", 0, 25000, true, false, "", "Density of the sea water; default Batzle & Wang (1992) brine as for velocity (1028 kg/m^3 at 5 degC, 3.5 %)."},
@@ -261,6 +273,27 @@ void cross_checks(const Scene& sc, Reader& r) {
     r.problem(r.line("survey.trace_spacing"), "survey.trace_spacing",
               fmt::format("= {:g} m: reservoir {} is {:g} m wide; at most {:g} m puts two traces over it",
                           sv.trace_spacing, sc.reservoirs[i_narrow].name, narrowest, 0.5 * narrowest));
+  if (sv.type == "shots") {
+    // Every receiver of every shot inside the section, the depths inside the models (below the
+    // models' top: the sea surface with a water column).
+    const Shots& sh = sv.shots;
+    const std::vector<double> xs = sh.shot_x(), h = sh.offsets();
+    if (!xs.empty() && !h.empty()) {
+      const double lo = std::min(xs.front(), xs.front() + h.front()), hi = std::max(xs.back(), xs.back() + h.back());
+      if (lo < 0 || hi > sc.width)
+        r.problem(r.line(lo < 0 ? "survey.shot_first" : "survey.shot_last"), lo < 0 ? "survey.shot_first" : "survey.shot_last",
+                  fmt::format("= {:g} m: with offsets [{:g}, {:g}] m the spread reaches x = {:g} m, outside the section [0, {:g}] m",
+                              lo < 0 ? sh.first : xs.back(), sh.offset_min, sh.offset_max, lo < 0 ? lo : hi, sc.width));
+    }
+    const double top_depth = model_depth + sc.water.cells * sc.seismic_grid.dx;
+    for (const char* key : {"shot_depth", "receiver_depth"}) {
+      const double d = std::string(key) == "shot_depth" ? sh.depth : sh.receiver_depth;
+      if (d > top_depth - 0.5 * sc.seismic_grid.dx || d < 0.5 * sc.seismic_grid.dx)
+        r.problem(r.line(std::string("survey.") + key), std::string("survey.") + key,
+                  fmt::format("= {:g} m: must lie on the models' cell centres, {:g} to {:g} m below their top (half a seismic cell "
+                              "inside)", d, 0.5 * sc.seismic_grid.dx, top_depth - 0.5 * sc.seismic_grid.dx));
+    }
+  }
   const double n_samples = sv.record_length / sv.sample_interval;
   if (n_samples < 16)
     r.problem(r.line("survey.record_length"), "survey.record_length",
@@ -872,6 +905,48 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
   {
     const Values v = values("survey", false);
     sc.survey.type = v.at("type").text;
+    {
+      auto given = [](const Values& vals, const char* k) { return vals.count(k) > 0 && vals.at(k).present; };
+      Shots& sh = sc.survey.shots;
+      sh.first = num(v, "shot_first");
+      sh.last = given(v, "shot_last") ? num(v, "shot_last") : sh.first;
+      sh.spacing = num(v, "shot_spacing");
+      sh.depth = num(v, "shot_depth");
+      sh.receiver_spacing = num(v, "receiver_spacing");
+      sh.offset_min = num(v, "offset_min");
+      sh.offset_max = num(v, "offset_max");
+      sh.receiver_depth = num(v, "receiver_depth");
+      sh.solver = v.at("solver").text;
+      sh.order = static_cast<int>(num(v, "order"));
+      sh.source = v.at("source").text;
+      sh.aperture_margin = num(v, "aperture_margin");
+      const bool shots = sc.survey.type == "shots";
+      static const char* const shot_keys[] = {"shot_first", "shot_last", "shot_spacing", "shot_depth", "receiver_spacing", "offset_min",
+                                              "offset_max", "receiver_depth", "solver", "order", "source", "aperture_margin"};
+      if (!shots)
+        for (const char* k : shot_keys)
+          if (given(v, k))
+            r.problem(v.at(k).line, std::string("survey.") + k, fmt::format("is for type = \"shots\" (type is \"{}\")", sc.survey.type));
+      if (shots) {
+        if (!given(v, "shot_first")) r.problem(v.at("type").line, "survey.shot_first", "is missing: type = \"shots\" needs the first shot's x");
+        if (sh.last < sh.first)
+          r.problem(v.at("shot_last").line, "survey.shot_last", fmt::format("= {:g} m: must be at least shot_first = {:g} m", sh.last, sh.first));
+        if (!(sh.offset_max >= sh.offset_min))
+          r.problem(v.at("offset_max").line, "survey.offset_max", fmt::format("= {:g} m: must be at least offset_min = {:g} m", sh.offset_max, sh.offset_min));
+        if (sh.order != 2 && sh.order != 4 && sh.order != 6 && sh.order != 8)
+          r.problem(v.at("order").line, "survey.order", fmt::format("= {:g}: must be 2, 4, 6 or 8", num(v, "order")));
+        if (sh.solver == "acoustic" && given(v, "order") && sh.order != 4)
+          r.problem(v.at("order").line, "survey.order", fmt::format("= {}: the acoustic solver is 4th order only", sh.order));
+        if (sh.solver == "acoustic" && given(v, "source"))
+          r.problem(v.at("source").line, "survey.source", "is for the elastic solver (the acoustic one fires a volume source)");
+        const double n_shots = std::floor((sh.last - sh.first) / sh.spacing + 1e-9) + 1;
+        if (n_shots > 10000)
+          r.problem(v.at("shot_spacing").line, "survey.shot_spacing", fmt::format("= {:g} m gives {:g} shots: at most 10000", sh.spacing, n_shots));
+        const double n_rec = std::floor((sh.offset_max - sh.offset_min) / sh.receiver_spacing + 1e-9) + 1;
+        if (n_rec > 100000)
+          r.problem(v.at("receiver_spacing").line, "survey.receiver_spacing", fmt::format("= {:g} m gives {:g} receivers per shot: at most 100000", sh.receiver_spacing, n_rec));
+      }
+    }
     sc.survey.f_peak = num(v, "f_peak");
     sc.survey.trace_spacing = num(v, "trace_spacing");
     sc.survey.record_length = num(v, "record_length");
@@ -1028,6 +1103,22 @@ std::string points_text(const std::vector<Point>& pts) {
 }  // namespace
 
 double horizon_depth(const std::vector<Point>& horizon, double x) { return horizon_depth_impl(horizon, x); }
+
+std::vector<double> Shots::shot_x() const {
+  std::vector<double> x;
+  if (!(spacing > 0)) return x;
+  const long n = static_cast<long>(std::floor((last - first) / spacing + 1e-9)) + 1;
+  for (long i = 0; i < n; ++i) x.push_back(first + i * spacing);
+  return x;
+}
+
+std::vector<double> Shots::offsets() const {
+  std::vector<double> h;
+  if (!(receiver_spacing > 0)) return h;
+  const long n = static_cast<long>(std::floor((offset_max - offset_min) / receiver_spacing + 1e-9)) + 1;
+  for (long i = 0; i < n; ++i) h.push_back(offset_min + i * receiver_spacing);
+  return h;
+}
 
 std::vector<std::string> check(const std::string& path) {
   Reader r = scene_reader(path);
@@ -1191,6 +1282,7 @@ std::string survey_method(const Scene& s) {
 }
 
 std::string seismic_inputs(const Scene& s) {
+  const Shots& sh = s.survey.shots;
   std::string angles;
   for (double a : s.survey.angles) angles += fmt::format("{:.17g},", a);
   return rockphys_inputs(s) +
@@ -1198,7 +1290,11 @@ std::string seismic_inputs(const Scene& s) {
                      s.survey.trace_spacing, s.survey.record_length, s.survey.sample_interval,
                      s.survey.free_surface, survey_method(s), s.survey.reflectivity, angles, s.survey.datum,
                      s.water.velocity) +
-         fmt::format("water v1|{} {:.17g} {:.17g} {}|", s.water.cells, s.water.velocity, s.water.density, s.water.seabed_reflection);
+         fmt::format("water v1|{} {:.17g} {:.17g} {}|", s.water.cells, s.water.velocity, s.water.density, s.water.seabed_reflection) +
+         (s.survey.type != "shots" ? std::string()
+                                   : fmt::format("shots v1|{:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {} {} {:.17g}|", sh.first,
+                                                 sh.last, sh.spacing, sh.depth, sh.receiver_spacing, sh.offset_min, sh.offset_max,
+                                                 sh.receiver_depth, sh.solver, sh.order, sh.source, sh.aperture_margin));
 }
 
 std::string strength_inputs(const Scene& s) {

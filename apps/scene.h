@@ -115,8 +115,25 @@ struct SeismicGrid {
   double depth = 0.0;  // m, modelled depth (default: the section depth)
 };
 
+// [survey] type = "shots": a line of shots, each with its spread of receivers (m, the section's x;
+// depths below the models' top).
+struct Shots {
+  double first = 0, last = 0, spacing = 100;
+  double depth = 10;
+  double receiver_spacing = 25, offset_min = 0, offset_max = 2000;
+  double receiver_depth = 10;
+  std::string solver = "auto";    // auto | elastic | acoustic
+  int order = 4;
+  std::string source = "explosive";  // explosive | force_z (elastic)
+  double aperture_margin = 1000;
+  // The shots' x and one shot's signed offsets.
+  std::vector<double> shot_x() const;
+  std::vector<double> offsets() const;
+};
+
 struct Survey {
-  std::string type = "zero_offset";
+  std::string type = "zero_offset";  // zero_offset | shots (zero offset and shot gathers)
+  Shots shots;
   double f_peak = 20.0;           // Hz
   double trace_spacing = 25.0;    // m
   double record_length = 3.0;     // s

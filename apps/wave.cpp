@@ -18,11 +18,10 @@
 #include "core/progress.h"
 #include "seismic/acoustic_fd.h"
 #include "seismic/elastic_fd.h"
+#include "seismic/shot.h"
 #include "seismic/fd_accuracy.h"
 #include "seismic/fd_coefficients.h"
 #include "seismic/segy.h"
-#include "seismic/time_dispersion.h"
-#include "seismic/wavelet.h"
 
 namespace fourd::apps {
 
@@ -374,61 +373,35 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
   const double limit = available_memory();
   log << fmt::format("fourd wave: {} solver, order {} ({}), {} x {} cells of {:g} m (+{} CPML cells), memory ~{:.3g} MB\n",
                      e.type, acoustic ? 4 : e.order, acoustic ? "taylor" : e.coefficients, g.nx, g.nz, g.dx, pad, bytes / 1e6);
-  // Sampling: the slowest wave (vs where the rock carries shear, vp in fluids) at the top of the
-  // Ricker band, 2.5 f0 (|W(2.5 f0)| = 0.24 of its peak), against the points per wavelength the
-  // order's coefficients need for 0.1 % derivative error (fd_coefficients.h).
+  const seismic::ElasticModel em{g, m.vp, m.vs, m.rho, m.c11, m.c13, m.c33, m.c55};
+  seismic::ShotOptions so;
+  so.acoustic = acoustic, so.remove_time_dispersion = e.remove_time_dispersion;
+  seismic::ElasticOptions& o = so.solver;
+  o.t_max = e.length, o.order = e.order, o.coefficients = seismic::parse_fd_coefficients(e.coefficients);
+  o.free_surface = e.free_surface, o.n_pml = e.cpml_width, o.pml_reflection = e.cpml_reflection, o.f_dominant = e.sources.front().f0;
+  // Sampling: the slowest wave at the top of the Ricker band, 2.5 f0 (|W(2.5 f0)| = 0.24 of its
+  // peak), against the points per wavelength the order's coefficients need for 0.1 %.
   {
-    double v_min = kInf, f_max = 0;
-    for (std::size_t c = 0; c < m.vp.size(); ++c) v_min = std::min<double>(v_min, m.vs[c] > 0 && !acoustic ? m.vs[c] : m.vp[c]);
+    double f_max = 0;
     for (const WaveSource& src : e.sources) f_max = std::max(f_max, 2.5 * src.f0);
-    const int order = acoustic ? 4 : e.order;
-    const auto kind = acoustic ? seismic::FdCoefficients::taylor : seismic::parse_fd_coefficients(e.coefficients);
-    const double ppw = v_min / f_max / g.dx, needed = 2 * 3.14159265358979323846 / seismic::accurate_band(order, kind);
+    const seismic::Sampling sm = seismic::wave_sampling(em, so, f_max);
     log << fmt::format("  {:.3g} points per wavelength at {:.3g} m/s and {:.3g} Hz (2.5 f0); the order-{} {} scheme needs {:.3g} for 0.1 %\n",
-                       ppw, v_min, f_max, order, seismic::fd_coefficients_name(kind), needed);
-    if (ppw < needed)
+                       sm.points_per_wavelength, sm.v_min, f_max, acoustic ? 4 : e.order, acoustic ? "taylor" : e.coefficients, sm.needed);
+    if (sm.points_per_wavelength < sm.needed)
       log << fmt::format("  warning: the slowest waves are undersampled: expect grid dispersion (refine grid.dx to {:.3g} m, or raise the order)\n",
-                         v_min / f_max / needed);
+                         sm.v_min / f_max / sm.needed);
   }
   // A slow shear layer reaching the side or bottom absorbing layers under a fast rock can make
   // the CPML unstable (docs/seismic.md "Known limitation": measured unstable at vp_max / vs of
   // 6 and more, stable at 4 and less).
-  if (!acoustic && e.cpml_width > 0) {
-    double vs_edge = kInf, vp_max = 0;
-    for (int k = 0; k < g.nz; ++k)
-      for (int i : {0, g.nx - 1}) {
-        const float v = m.vs[g.index(k, i)];
-        if (v > 0) vs_edge = std::min<double>(vs_edge, v);
-      }
-    for (int i = 0; i < g.nx; ++i)
-      for (int k : {g.nz - 1, 0}) {
-        if (k == 0 && e.free_surface) continue;  // the top is absorbing only without a free surface
-        const float v = m.vs[g.index(k, i)];
-        if (v > 0) vs_edge = std::min<double>(vs_edge, v);
-      }
-    for (float v : m.vp) vp_max = std::max<double>(vp_max, v);
-    if (vp_max / vs_edge > 5)
-      log << fmt::format("  warning: vs = {:.4g} m/s reaches the absorbing layers with vp_max = {:.4g} m/s (ratio {:.3g} > 5): the CPML may "
-                         "grow an unstable mode of the slow layer (docs/seismic.md); widen the model so the slow layer ends inside it, or "
-                         "watch the traces' late times\n",
-                         vs_edge, vp_max, vp_max / vs_edge);
-  }
+  if (const double ratio = seismic::cpml_shear_ratio(em, so); ratio > 5)
+    log << fmt::format("  warning: vp_max / vs = {:.3g} > 5 over the cells at the absorbing layers: the CPML may grow an unstable mode of "
+                       "the slow layer (docs/seismic.md); widen the model so the slow layer ends inside it, or watch the traces' late times\n",
+                       ratio);
   if (limit > 0 && bytes > 0.8 * limit)
     throw InputError(fmt::format("{}: the run needs about {:.3g} GB, more than 80 % of this machine's {:.3g} GB: coarsen grid.dx or shrink the grid",
                                  e.path, bytes / 1e9, limit / 1e9));
-  // The output opens once the solver has accepted the model and options: a refused run
-  // leaves nothing behind.
-  const std::string h5 = (fs::path(out_dir) / "traces.h5").string();
-  std::unique_ptr<H5Writer> writer;
-  auto open_output = [&] {
-    fs::create_directories(out_dir);
-    writer = std::make_unique<H5Writer>(h5);
-  };
   const std::size_t nr = e.receiver_x.size();
-  std::vector<std::pair<std::string, std::vector<float>>> traces;
-  int n_samples = 0;
-  double dt = 0;
-  long n_steps = 0;
   // The snapshot drawn as a PNG: the one with the largest RMS (the wavefield in full flight).
   std::vector<float> shown;
   double shown_rms = -1, shown_t = 0;
@@ -437,112 +410,43 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
     for (float v : f) s2 += static_cast<double>(v) * v;
     if (s2 > shown_rms) shown_rms = s2, shown = f, shown_t = t;
   };
-  auto ricker = [](const WaveSource& s) { return [s](double t) { return s.amplitude * seismic::ricker(t - s.t0, s.f0); }; };
-  // The band the time-dispersion transforms keep: 4 f0 (|W(4 f0)| = 5e-6 of the Ricker's peak),
-  // below where the leapfrog's frequency map turns over.
-  double f_band = 0;
-  for (const WaveSource& src : e.sources) f_band = std::max(f_band, 4 * src.f0);
-  // A source's time function: the Ricker, or its pre-distorted samples (t_offset: dt / 2 for the
-  // acoustic solver, which evaluates sources at the half steps).
-  auto band = [&] { return std::min(f_band, 0.9 / (3.14159265358979323846 * dt)); };
-  auto wavelet_for = [&](const WaveSource& src, double t_offset) -> seismic::Wavelet {
-    if (!e.remove_time_dispersion) return ricker(src);
-    return seismic::sampled_wavelet(seismic::predistort_source(ricker(src), dt, static_cast<int>(n_steps) + 2, band(), t_offset), dt, t_offset);
-  };
-  auto place = [&](const std::string& what, auto&& add) {
-    try {
-      add();
-    } catch (const InputError& err) {
-      throw InputError(fmt::format("{}: {}: {}", e.path, what, err.what()));
-    }
-  };
+  if (!acoustic && !m.c11.empty()) log << "  VTI: the model file's c11, c13, c33, c55\n";
+  o.dt = e.dt > 0 ? e.dt : seismic::default_shot_dt(em, so);
+  const double dt = o.dt;
   int snapshot_every = 0, n_snap = 0;  // steps between snapshots (0: none), snapshots written
-  // Steps a solver to the end (seismic::run_steps: NaN checks, progress), calling snapshot()
-  // every snapshot_every steps.
-  auto drive = [&](auto& solver, const std::string& label, int check_interval, auto&& snapshot) {
-    if (e.snapshot_interval > 0) snapshot_every = std::max(1, static_cast<int>(std::lround(e.snapshot_interval / dt)));
-    Progress prog(label, solver.n_steps());
-    seismic::run_steps(solver, check_interval, [&](long n, long) {
-      prog.update(n);
-      if (snapshot_every > 0 && n % snapshot_every == 0) snapshot();
-    });
-    prog.done();
+  if (e.snapshot_interval > 0) snapshot_every = std::max(1, static_cast<int>(std::lround(e.snapshot_interval / dt)));
+  // The output opens once the solver has accepted the model and options (at its first step): a
+  // refused run leaves nothing behind.
+  const std::string h5 = (fs::path(out_dir) / "traces.h5").string();
+  std::unique_ptr<H5Writer> writer;
+  auto open_output = [&] {
+    fs::create_directories(out_dir);
+    writer = std::make_unique<H5Writer>(h5);
   };
-  if (acoustic) {
-    seismic::AcousticModel am{g, m.vp, m.rho};
-    seismic::AcousticOptions o;
-    // The default dt: 0.9 of the stable limit, rounded down to whole microseconds (SEG-Y).
-    o.dt = e.dt > 0 ? e.dt : std::floor(0.9 * seismic::max_stable_dt(am) * 1e6) * 1e-6;
-    o.t_max = e.length, o.free_surface = e.free_surface, o.n_pml = e.cpml_width, o.pml_reflection = e.cpml_reflection;
-    o.f_dominant = e.sources.front().f0;
-    seismic::AcousticSolver solver(am, o);
-    dt = solver.dt(), n_steps = solver.n_steps();
-    for (std::size_t j = 0; j < e.sources.size(); ++j) {
-      const WaveSource& s = e.sources[j];
-      // f = K q in (1/K) p_t = -div v + q delta: K at the source's nearest cell.
-      const int i = std::clamp(static_cast<int>(std::lround((s.x - g.x0) / g.dx)), 0, g.nx - 1);
-      const int k = std::clamp(static_cast<int>(std::lround((s.z - g.z0) / g.dz)), 0, g.nz - 1);
-      const double K = static_cast<double>(m.rho[g.index(k, i)]) * m.vp[g.index(k, i)] * m.vp[g.index(k, i)];
-      place(fmt::format("sources[{}]", j), [&] {
-        solver.add_point_source(s.x, s.z, [K, wv = wavelet_for(s, 0.5 * dt)](double t) { return K * wv(t); });
-      });
-    }
-    place("receivers", [&] { solver.add_receivers(e.receiver_x, e.receiver_z); });
-    open_output();
-    drive(solver, "wave: acoustic", o.nan_check_interval, [&] {
-      const Section p = solver.pressure();
-      writer->write(fmt::format("/snapshots/p/{}", n_snap++), p);
-      keep(p.data, solver.time());
-    });
-    const seismic::Recording& rec = solver.recording();
-    n_samples = rec.n_samples;
-    traces.push_back({"p", rec.samples});
-  } else {
-    seismic::ElasticModel em{g, m.vp, m.vs, m.rho, m.c11, m.c13, m.c33, m.c55};
-    if (!m.c11.empty()) log << "  VTI: the model file's c11, c13, c33, c55\n";
-    seismic::ElasticOptions o;
-    o.t_max = e.length, o.order = e.order, o.coefficients = seismic::parse_fd_coefficients(e.coefficients);
-    o.free_surface = e.free_surface, o.n_pml = e.cpml_width, o.pml_reflection = e.cpml_reflection, o.f_dominant = e.sources.front().f0;
-    o.dt = e.dt > 0 ? e.dt : std::floor(0.9 * seismic::elastic_max_stable_dt(em, o) * 1e6) * 1e-6;
-    seismic::ElasticSolver solver(em, o);
-    dt = solver.dt(), n_steps = solver.n_steps();
-    for (std::size_t j = 0; j < e.sources.size(); ++j) {
-      const WaveSource& s = e.sources[j];
-      place(fmt::format("sources[{}]", j), [&] {
-        if (s.type == "force_x" || s.type == "force_z")
-          solver.add_force(s.x, s.z, s.type == "force_x" ? seismic::ForceDirection::x : seismic::ForceDirection::z, wavelet_for(s, 0));
-        else if (s.type == "explosive")
-          solver.add_moment(s.x, s.z, 1, 1, 0, wavelet_for(s, 0));
-        else
-          solver.add_moment(s.x, s.z, s.mxx, s.mzz, s.mxz, wavelet_for(s, 0));
-      });
-    }
-    place("receivers", [&] { solver.add_receivers(e.receiver_x, e.receiver_z); });
-    open_output();
-    drive(solver, fmt::format("wave: elastic order {}", e.order), o.nan_check_interval, [&] {
-      const Section vz = solver.vz_field(), p = solver.pressure();
-      writer->write(fmt::format("/snapshots/vz/{}", n_snap), vz);
-      writer->write(fmt::format("/snapshots/p/{}", n_snap++), p);
-      keep(vz.data, solver.time());
-    });
-    const seismic::ElasticRecording& rec = solver.recording();
-    n_samples = rec.n_samples;
-    traces.push_back({"vx", rec.vx});
-    traces.push_back({"vz", rec.vz});
-    traces.push_back({"p", rec.p});
-  }
-  // The traces' time dispersion removed (vx, vz recorded as means of half steps).
-  if (e.remove_time_dispersion)
-    for (auto& [name, data] : traces) {
-      const bool mean = name != "p";
-      const double f_top = band();
-#pragma omp parallel for schedule(dynamic)
-      for (std::size_t j = 0; j < nr; ++j) {
-        float* tr = data.data() + j * n_samples;
-        const std::vector<double> u = seismic::remove_time_dispersion(tr, n_samples, dt, f_top, mean);
-        for (int n = 0; n < n_samples; ++n) tr[n] = static_cast<float>(u[n]);
+  std::unique_ptr<Progress> prog;
+  seismic::ShotRecord rec;
+  try {
+    rec = seismic::model_shot(em, so, e.sources, e.receiver_x, e.receiver_z, [&](long n, long total, double t, const seismic::ShotFields& fields) {
+      if (!prog) {
+        open_output();
+        prog = std::make_unique<Progress>(acoustic ? std::string("wave: acoustic") : fmt::format("wave: elastic order {}", e.order), total);
       }
-    }
+      prog->update(n);
+      if (snapshot_every > 0 && n % snapshot_every == 0) {
+        const auto f = fields();
+        for (const auto& [name, s] : f) writer->write(fmt::format("/snapshots/{}/{}", name, n_snap), s);
+        ++n_snap;
+        keep(f.front().second.data, t);
+      }
+    });
+  } catch (const InputError& err) {
+    throw InputError(fmt::format("{}: {}", e.path, err.what()));
+  }
+  if (prog) prog->done();
+  if (!writer) open_output();
+  const int n_samples = rec.n_samples;
+  const long n_steps = rec.n_steps;
+  const auto& traces = rec.traces;
   // Traces: n_receivers x n_samples, sample n at t = n dt.
   for (const auto& [name, data] : traces) {
     const std::string path = "/" + name;
@@ -558,7 +462,7 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
   writer->commit();
   log << fmt::format("  dt {:.4g} ms ({}), {} steps, {} receivers x {} samples, time dispersion {} -> {}\n", dt * 1e3,
                      e.dt > 0 ? "given" : "0.9 of the stable limit, in whole microseconds", n_steps, nr, n_samples,
-                     e.remove_time_dispersion ? fmt::format("removed (band 0-{:.3g} Hz)", band()) : "kept", h5);
+                     e.remove_time_dispersion ? fmt::format("removed (band 0-{:.3g} Hz)", rec.band) : "kept", h5);
   // SEG-Y per component: traces along x at the receivers' spacing when regular (else index).
   for (const auto& [name, data] : traces) {
     Grid2D tg;

@@ -17,15 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "seismic/shot.h"
+
 namespace fourd::apps {
 
-struct WaveSource {
-  std::string type;          // explosive | force_x | force_z | moment | acoustic
-  double x = 0, z = 0;       // m
-  double f0 = 0, t0 = 0;     // Hz, s
-  double amplitude = 1;      // N m/m, N/m or m^2/s by type
-  double mxx = 0, mzz = 0, mxz = 0;
-};
+// A source (seismic/shot.h: explosive | force_x | force_z | moment | acoustic).
+using WaveSource = seismic::ShotSource;
 
 struct WaveLayer {
   double base = 0;  // m, depth of the layer's base (the last reaches the grid's bottom)

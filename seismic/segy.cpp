@@ -22,6 +22,7 @@ constexpr int ieee_format = SEGY_IEEE_FLOAT_4_BYTE;  // 5
 constexpr int ibm_format = SEGY_IBM_FLOAT_4_BYTE;    // 1
 constexpr int revision_1 = 0x0100;                   // SEG-Y rev 1.0, bytes 3501-3502
 constexpr int sorting_stacked = 4;                   // horizontally stacked
+constexpr int sorting_as_recorded = 1;               // as recorded (shot order)
 constexpr int units_metres = 1;
 constexpr int trace_id_seismic = 1;
 constexpr int coordinate_units_length = 1;
@@ -42,18 +43,22 @@ struct SegyFile {
 };
 
 // A 3200-character textual header of 40 card images "C nn ..." of 80 characters.
-std::string textual_header(const Section& s) {
+std::string textual_header(const Section& s, const std::vector<TraceHeader>* gathers) {
   const Grid2D& g = s.grid;
-  std::vector<std::string> lines = {
-      "FourD 4D seismic forward modelling: 2D zero-offset time section",
-      "SEG-Y REV 1, IEEE FLOAT32 SAMPLES (FORMAT 5), BIG-ENDIAN",
-      fmt::format("TRACES: {}  X0 = {} M  DX = {} M (CDP X, BYTES 181-184, SCALAR 71-72)", g.nx,
-                  g.x0, g.dx),
-      fmt::format("SAMPLES: {}  T0 = {} S  DT = {} S (VERTICAL AXIS: TWO-WAY TIME)", g.nz, g.z0,
-                  g.dz),
-      std::string(units_tag) + (s.units.empty() ? "1" : s.units),
-      "X TO THE RIGHT, TIME DOWNWARD; TRACE N AT X = X0 + (N-1) DX",
-  };
+  std::vector<std::string> lines;
+  if (!gathers) {
+    lines = {"FourD 4D seismic forward modelling: 2D zero-offset time section", "SEG-Y REV 1, IEEE FLOAT32 SAMPLES (FORMAT 5), BIG-ENDIAN",
+             fmt::format("TRACES: {}  X0 = {} M  DX = {} M (CDP X, BYTES 181-184, SCALAR 71-72)", g.nx, g.x0, g.dx)};
+  } else {
+    lines = {"FourD 4D seismic forward modelling: 2D prestack shot gathers", "SEG-Y REV 1, IEEE FLOAT32 SAMPLES (FORMAT 5), BIG-ENDIAN",
+             fmt::format("TRACES: {}, SHOT ORDER: FIELD RECORD (9) = SHOT, CHANNEL (13) = RECEIVER", g.nx),
+             "SOURCE X (73), GROUP X (81), CDP X (181) = MIDPOINT, SCALAR 71; OFFSET (37) M",
+             "CDP (21) = MIDPOINT BIN OF HALF THE RECEIVER SPACING; SOURCE DEPTH (49) AND",
+             "RECEIVER GROUP ELEVATION (41, = -DEPTH) SCALED BY THE ELEVATION SCALAR (69)"};
+  }
+  lines.push_back(fmt::format("SAMPLES: {}  T0 = {} S  DT = {} S (VERTICAL AXIS: {})", g.nz, g.z0, g.dz, gathers ? "TIME" : "TWO-WAY TIME"));
+  lines.push_back(std::string(units_tag) + (s.units.empty() ? "1" : s.units));
+  if (!gathers) lines.push_back("X TO THE RIGHT, TIME DOWNWARD; TRACE N AT X = X0 + (N-1) DX");
   std::string text;
   for (int card = 1; card <= 40; ++card) {
     std::string line = fmt::format("C{:2d} ", card);
@@ -67,8 +72,7 @@ std::string textual_header(const Section& s) {
 }
 
 // Negative scalar (a divisor) that keeps every |x| * divisor inside int32.
-int coordinate_scalar(const Grid2D& g) {
-  const double x_max = std::max(std::abs(g.x0), std::abs(g.x(g.nx - 1)));
+int coordinate_scalar(double x_max) {
   for (int divisor : {1000, 100, 10})
     if (x_max * divisor < 2.0e9) return -divisor;
   return 1;
@@ -87,7 +91,9 @@ void check(int err, const std::string& path, const char* what) {
 
 }  // namespace
 
-void write_segy(const std::string& path, const Section& s) {
+// Writes s (traces along x) with one header per trace; gathers: prestack (sorting as recorded),
+// otherwise a stacked section.
+static void write_traces(const std::string& path, const Section& s, const std::vector<TraceHeader>& headers, bool gathers) {
   const Grid2D& g = s.grid;
   if (g.vertical != VerticalAxis::time)
     throw InputError(fmt::format("{}: cannot write a depth section as SEG-Y; FourD writes time "
@@ -116,7 +122,7 @@ void write_segy(const std::string& path, const Section& s) {
       throw InputError(fmt::format("{}: cannot open {} for writing ({})", path, tmp,
                                    std::strerror(errno)));
     try {
-      std::string text = textual_header(s);
+      std::string text = textual_header(s, gathers ? &headers : nullptr);
       check(segy_write_textheader(file.fp, 0, text.c_str()), path, "textual header write");
 
       char bin[SEGY_BINARY_HEADER_SIZE];
@@ -128,7 +134,7 @@ void write_segy(const std::string& path, const Section& s) {
       check(segy_set_bfield(bin, SEGY_BIN_SAMPLES_ORIG, g.nz), path, "binary header");
       check(segy_set_bfield(bin, SEGY_BIN_FORMAT, ieee_format), path, "binary header");
       check(segy_set_bfield(bin, SEGY_BIN_ENSEMBLE_FOLD, 1), path, "binary header");
-      check(segy_set_bfield(bin, SEGY_BIN_SORTING_CODE, sorting_stacked), path, "binary header");
+      check(segy_set_bfield(bin, SEGY_BIN_SORTING_CODE, gathers ? sorting_as_recorded : sorting_stacked), path, "binary header");
       check(segy_set_bfield(bin, SEGY_BIN_MEASUREMENT_SYSTEM, units_metres), path, "binary header");
       check(segy_set_bfield(bin, SEGY_BIN_SEGY_REVISION, revision_1), path, "binary header");
       check(segy_set_bfield(bin, SEGY_BIN_TRACE_FLAG, 1), path, "binary header");
@@ -138,24 +144,35 @@ void write_segy(const std::string& path, const Section& s) {
 
       const long trace0 = segy_trace0(bin);
       const int trace_bsize = segy_trsize(ieee_format, g.nz);
-      const int scalar = coordinate_scalar(g);
+      double x_max = 0, z_max = 0;
+      for (const TraceHeader& h : headers) {
+        x_max = std::max({x_max, std::abs(h.source_x), std::abs(h.group_x), std::abs(h.cdp_x)});
+        z_max = std::max({z_max, std::abs(h.source_depth), std::abs(h.group_depth)});
+      }
+      const int scalar = coordinate_scalar(x_max), elev_scalar = coordinate_scalar(z_max);
+      const double elev_multiplier = elev_scalar < 0 ? -elev_scalar : 1.0 / elev_scalar;
       const double multiplier = scalar < 0 ? -scalar : 1.0 / scalar;
       std::vector<float> samples(g.nz);
       for (int j = 0; j < g.nx; ++j) {
         char header[SEGY_TRACE_HEADER_SIZE];
         std::memset(header, 0, sizeof header);
-        const int x = static_cast<int>(std::lround(g.x(j) * multiplier));
+        const TraceHeader& h = headers[j];
+        auto scaled = [&](double v, double m) { return static_cast<int>(std::lround(v * m)); };
         check(segy_set_field(header, SEGY_TR_SEQ_LINE, j + 1), path, "trace header");
         check(segy_set_field(header, SEGY_TR_SEQ_FILE, j + 1), path, "trace header");
-        check(segy_set_field(header, SEGY_TR_FIELD_RECORD, 1), path, "trace header");
-        check(segy_set_field(header, SEGY_TR_NUMBER_ORIG_FIELD, j + 1), path, "trace header");
-        check(segy_set_field(header, SEGY_TR_ENSEMBLE, j + 1), path, "trace header");
-        check(segy_set_field(header, SEGY_TR_NUM_IN_ENSEMBLE, 1), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_FIELD_RECORD, h.field_record), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_NUMBER_ORIG_FIELD, h.channel), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_ENSEMBLE, h.cdp), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_NUM_IN_ENSEMBLE, h.trace_in_cdp), path, "trace header");
         check(segy_set_field(header, SEGY_TR_TRACE_ID, trace_id_seismic), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_OFFSET, static_cast<int>(std::lround(h.offset))), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_ELEV_SCALAR, elev_scalar), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_RECV_GROUP_ELEV, scaled(-h.group_depth, elev_multiplier)), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_SOURCE_DEPTH, scaled(h.source_depth, elev_multiplier)), path, "trace header");
         check(segy_set_field(header, SEGY_TR_SOURCE_GROUP_SCALAR, scalar), path, "trace header");
-        check(segy_set_field(header, SEGY_TR_SOURCE_X, x), path, "trace header");
-        check(segy_set_field(header, SEGY_TR_GROUP_X, x), path, "trace header");
-        check(segy_set_field(header, SEGY_TR_CDP_X, x), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_SOURCE_X, scaled(h.source_x, multiplier)), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_GROUP_X, scaled(h.group_x, multiplier)), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_CDP_X, scaled(h.cdp_x, multiplier)), path, "trace header");
         check(segy_set_field(header, SEGY_TR_COORD_UNITS, coordinate_units_length), path,
               "trace header");
         check(segy_set_field(header, SEGY_TR_DELAY_REC_TIME, static_cast<int>(t0_int)), path,
@@ -164,7 +181,7 @@ void write_segy(const std::string& path, const Section& s) {
         check(segy_set_field(header, SEGY_TR_SAMPLE_INTER, static_cast<int>(dt_int)), path,
               "trace header");
         check(segy_set_field(header, SEGY_TR_INLINE, 1), path, "trace header");
-        check(segy_set_field(header, SEGY_TR_CROSSLINE, j + 1), path, "trace header");
+        check(segy_set_field(header, SEGY_TR_CROSSLINE, gathers ? h.cdp : j + 1), path, "trace header");
         check(segy_write_traceheader(file.fp, j, header, trace0, trace_bsize), path,
               "trace header write");
         for (int n = 0; n < g.nz; ++n) samples[n] = s(n, j);
@@ -184,6 +201,22 @@ void write_segy(const std::string& path, const Section& s) {
     std::remove(tmp.c_str());
     throw InputError(fmt::format("{}: cannot rename {} to it ({})", path, tmp, reason));
   }
+}
+
+void write_segy(const std::string& path, const Section& s) {
+  std::vector<TraceHeader> headers(s.grid.nx > 0 ? s.grid.nx : 0);
+  for (int j = 0; j < s.grid.nx; ++j) {
+    TraceHeader& h = headers[j];
+    h.source_x = h.group_x = h.cdp_x = s.grid.x(j);
+    h.field_record = 1, h.channel = j + 1, h.cdp = j + 1, h.trace_in_cdp = 1;
+  }
+  write_traces(path, s, headers, false);
+}
+
+void write_segy_gathers(const std::string& path, const Section& traces, const std::vector<TraceHeader>& headers) {
+  if (headers.size() != static_cast<std::size_t>(std::max(traces.grid.nx, 0)))
+    throw InputError(fmt::format("{}: {} trace headers for {} traces", path, headers.size(), traces.grid.nx));
+  write_traces(path, traces, headers, true);
 }
 
 Section read_segy(const std::string& path, const SegyReadOptions& o) {

@@ -8,7 +8,7 @@
 //    stacked, measurement system 1 = metres, SEG-Y revision 1 = 0x0100 (3501-3502), fixed
 //    trace length flag 1;
 //  - per trace 240-byte header: trace sequence number in line and file (bytes 1, 5), CDP
-//    (ensemble) number (21), trace id 1, coordinate scalar (71), source X (73), group X (81)
+//    (ensemble) number (21), trace id 1, elevation scalar (69), coordinate scalar (71), source X (73), group X (81)
 //    and CDP X (181) in metres times the scalar's inverse, coordinate units 1 = length,
 //    delay recording time t0 in ms (109), number of samples (115), sample interval in us (117),
 //    inline 1 and crossline = trace number (189, 193);
@@ -29,6 +29,25 @@ namespace fourd::seismic {
 // samples per trace; t0 a whole number of milliseconds. InputError naming the file otherwise,
 // or when the file cannot be written.
 void write_segy(const std::string& path, const Section& s);
+
+// One trace's geometry in a prestack file (m; depths below the datum, positive down).
+struct TraceHeader {
+  double source_x = 0, group_x = 0, cdp_x = 0;  // cdp_x: the midpoint (source_x + group_x) / 2
+  double offset = 0;                            // group_x - source_x, signed
+  double source_depth = 0, group_depth = 0;
+  int field_record = 1;   // shot number, from 1
+  int channel = 1;        // receiver number in the shot, from 1
+  int cdp = 1;            // midpoint bin number, from 1
+  int trace_in_cdp = 1;   // the trace's number within its CDP ensemble, from 1
+};
+
+// Prestack shot gathers: traces.grid's columns are the traces in shot order (x0, dx unused),
+// one header each. Beside write_segy's layout: sorting code 1 (as recorded); per trace field
+// record (bytes 9-12), channel (13-16), CDP (21-24) and its trace number (25-28), offset in
+// whole metres (37-40), receiver group elevation = -depth (41-44) and source depth (49-52) with
+// the elevation scalar (69-70), source X (73), group X (81), CDP X (181) with the coordinate
+// scalar (71), crossline (193) = CDP.
+void write_segy_gathers(const std::string& path, const Section& traces, const std::vector<TraceHeader>& headers);
 
 // Where a foreign file keeps its trace positions. Byte positions are 1-based trace-header
 // positions of SEG-Y rev 1 fields (segyio knows each standard field's width; a position that

@@ -1,0 +1,231 @@
+// The shots survey in the pipeline ([survey] type = "shots"): prestack gathers of base and
+// monitor by the elastic solver, their layout in seismic.h5 and SEG-Y, their kinematics
+// against the models, and their 4D shift against the models' vertical time shift.
+#include <catch2/catch.hpp>
+
+#include <segyio/segy.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "apps/pipeline.h"
+#include "apps/scene.h"
+#include "core/error.h"
+#include "core/h5io.h"
+#include "tests/support/scenes.h"
+
+using namespace fourd;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One shot over the reservoir's centre (x = 2 km), a split spread of +-1 km, order 8; the
+// reservoir widened to 3.6 km so that its edges' diffractions arrive after the record at zero
+// offset; datum fixed, the gathers' frame (they carry no datum static).
+std::string shots_scene(const std::string& dx = "10 m") {
+  std::string t = test::small_scene_text();
+  t = test::replace_once(t, "x_left = \"1200 m\"\nx_right = \"2800 m\"", "x_left = \"200 m\"\nx_right = \"3800 m\"");
+  t = test::replace_once(t, "[seismic_grid]\ndx = \"10 m\"", "[seismic_grid]\ndx = \"" + dx + "\"");
+  return test::replace_once(t, "[survey]\nmethod = \"fd\"",
+                            "[survey]\ntype = \"shots\"\nshot_first = \"2000 m\"\noffset_min = \"-1000 m\"\noffset_max = \"1000 m\"\n"
+                            "receiver_spacing = \"50 m\"\norder = 8\ndatum = \"fixed\"\nmethod = \"convolution\"");
+}
+
+struct Gather {
+  std::vector<double> data;  // traces x samples
+  std::size_t traces = 0, samples = 0;
+  double dt = 0;
+  const double* trace(std::size_t j) const { return data.data() + j * samples; }
+};
+
+Gather read_gather(const std::string& file, const std::string& ds) {
+  Gather g;
+  g.data = read_array(file, ds, &g.traces, &g.samples);
+  g.dt = read_dataset_number(file, ds, "dt");
+  return g;
+}
+
+// Lag (s) of b against a that maximises their cross-correlation over samples [n0, n1) of a,
+// searched over [lag_lo, lag_hi] samples, refined by a parabola through the peak.
+double xcorr_lag(const double* a, const double* b, std::size_t n, int n0, int n1, int lag_lo, int lag_hi, double dt) {
+  auto cc = [&](int lag) {
+    double s = 0;
+    for (int i = n0; i < n1; ++i)
+      if (i + lag >= 0 && i + lag < static_cast<int>(n)) s += a[i] * b[i + lag];
+    return s;
+  };
+  int best = lag_lo;
+  for (int l = lag_lo; l <= lag_hi; ++l)
+    if (cc(l) > cc(best)) best = l;
+  const double cm = cc(best - 1), c0 = cc(best), cp = cc(best + 1);
+  const double den = cm - 2 * c0 + cp;
+  return (best + (den != 0 ? 0.5 * (cm - cp) / den : 0.0)) * dt;
+}
+
+int segy_int(const char* header, int field) {
+  int v = 0;
+  REQUIRE(segy_get_field(header, field, &v) == SEGY_OK);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("a shots survey writes base and monitor gathers whose reflections follow the models and whose 4D shift is the models'", "[apps][shots]") {
+  const fs::path dir = test::temp_dir("shots");
+  const fs::path out = dir / "out";
+  apps::RunOptions opt;
+  opt.out_dir = out.string();
+  opt.verbose = false;
+  const scene::Scene sc = scene::load(test::write_file(dir / "shots.toml", shots_scene(std::getenv("FOURD_DX") ? std::getenv("FOURD_DX") : "10 m")));
+  apps::run_scene(sc, opt);
+  const std::string se = (out / "seismic.h5").string();
+  REQUIRE(read_root_attribute(se, "shots_solver") == "elastic order 8");
+
+  // 1 shot x 41 receivers; every component at the survey's sample interval from t = 0.
+  const std::size_t nr = 41;
+  for (int k = 0; k <= 1; ++k)
+    for (const char* q : {"vx", "vz", "p"}) {
+      const std::string ds = "/step_" + std::to_string(k) + "/shots/" + q;
+      INFO(ds);
+      const Gather g = read_gather(se, ds);
+      CHECK(g.traces == nr);
+      CHECK(g.samples == static_cast<std::size_t>(std::lround(1.6 / 0.004)) + 1);
+      CHECK(g.dt == Approx(0.004));
+      CHECK(read_dataset_number(se, ds, "t0") == 0.0);
+      CHECK(read_dataset_attribute(se, ds, "units") == (std::string(q) == "p" ? "Pa" : "m/s"));
+    }
+  const std::vector<double> sx = read_array(se, "/step_1/shots/source_x"), rx = read_array(se, "/step_1/shots/receiver_x"),
+                            off = read_array(se, "/step_1/shots/offset"), rz = read_array(se, "/step_1/shots/receiver_z");
+  REQUIRE(rx.size() == nr);
+  for (std::size_t j = 0; j < nr; ++j) {
+    CHECK(sx[j] == Approx(2000));
+    CHECK(off[j] == Approx(-1000 + 50.0 * j));
+    CHECK(rx[j] == Approx(sx[j] + off[j]));
+    CHECK(rz[j] == Approx(10));
+  }
+
+  {  // the SEG-Y trace headers carry source x, receiver x, offset and the midpoint's CDP
+    const std::string path = (out / "shots_vz_step_1.sgy").string();
+    segy_file* fp = segy_open(path.c_str(), "rb");
+    REQUIRE(fp);
+    char bin[SEGY_BINARY_HEADER_SIZE];
+    REQUIRE(segy_binheader(fp, bin) == SEGY_OK);
+    const int ns = segy_samples(bin);
+    CHECK(ns == 401);
+    const long trace0 = segy_trace0(bin);
+    const int bsize = segy_trsize(SEGY_IEEE_FLOAT_4_BYTE, ns);
+    for (int j : {0, 20, 40}) {
+      char h[SEGY_TRACE_HEADER_SIZE];
+      REQUIRE(segy_traceheader(fp, j, h, trace0, bsize) == SEGY_OK);
+      const int scalar = segy_int(h, SEGY_TR_SOURCE_GROUP_SCALAR);
+      REQUIRE(scalar < 0);
+      const double unit = -1.0 / scalar;
+      CHECK(segy_int(h, SEGY_TR_SOURCE_X) * unit == Approx(2000));
+      CHECK(segy_int(h, SEGY_TR_GROUP_X) * unit == Approx(1000 + 50.0 * j));
+      CHECK(segy_int(h, SEGY_TR_OFFSET) == -1000 + 50 * j);
+      CHECK(segy_int(h, SEGY_TR_CDP_X) * unit == Approx(1500 + 25.0 * j));
+      CHECK(segy_int(h, SEGY_TR_ENSEMBLE) == j + 1);  // bins of half the receiver spacing
+      CHECK(segy_int(h, SEGY_TR_FIELD_RECORD) == 1);
+      CHECK(segy_int(h, SEGY_TR_NUMBER_ORIG_FIELD) == j + 1);
+    }
+    segy_close(fp);
+  }
+
+  {  // the first interface's reflection moves out as the hyperbola of the model's velocity above it
+    // Shale (vp from the base model, uniform above 500 m) over shale2: source and receivers at
+    // 10 m, so t(h) = sqrt((2 (500 - 10))^2 + h^2) / vp + const. Moveout measured by
+    // cross-correlating each trace with the zero-offset one in a window around the event.
+    const Field vp = read_field((out / "rockphys.h5").string(), "/step_0/vp");
+    const int col = static_cast<int>(std::lround((2000 - vp.grid.x0) / vp.grid.dx));
+    const double v = vp(static_cast<int>(std::lround((250 - vp.grid.z0) / vp.grid.dz)), col);
+    CHECK(vp(5, col) == Approx(v).epsilon(1e-9));  // uniform above the interface
+    const Gather p = read_gather(se, "/step_0/shots/vz");
+    const double d2 = 2 * (500.0 - 10.0), t00 = d2 / v;
+    for (std::size_t j : {20u, 28u, 34u, 40u, 0u}) {
+      const double h = -1000 + 50.0 * j;
+      const double expected = std::sqrt(d2 * d2 + h * h) / v - t00;
+      // The window: the zero-offset event +- 60 ms (its source t0 is 0.1 s); the lag searched
+      // within 20 ms of the hyperbola's (the direct wave and the S events lie farther off).
+      const int n0 = static_cast<int>((t00 + 0.1 - 0.06) / p.dt), n1 = static_cast<int>((t00 + 0.1 + 0.06) / p.dt);
+      const int centre = static_cast<int>(std::lround(expected / p.dt));
+      const double lag = xcorr_lag(p.trace(20), p.trace(j), p.samples, n0, n1, centre - 5, centre + 5, p.dt);
+      INFO("offset " << h << " m: moveout " << lag * 1e3 << " ms, hyperbola " << expected * 1e3 << " ms");
+      // Measured 0.16, 0.52 and 0.96 ms short of the hyperbola at 400, 700 and 1000 m, the same
+      // at dx = 10 and 5 m and orders 4 and 8 (FOURD_DX="5 m" reruns this at 5 m): not the
+      // solver's discretisation error; we attribute it to the finite-frequency reflection's (kr about 60, up to 46 degrees of
+      // incidence, 60 the critical angle) departure from the ray's image-source time. The bound,
+      // 1 % of the moveout + 0.2 ms, fails for a velocity 1 % off, a reflector a cell off
+      // (1.5 ms at 1 km) or a receiver misplaced by one spacing (15 ms).
+      CHECK(lag == Approx(expected).margin(0.01 * expected + 2e-4));
+    }
+  }
+
+  {  // the 4D shift of the reflection below the reservoir at zero offset is the models' vertical time shift
+    // The base of shale2 (1300 m), under the reservoir's centre: its zero-offset delay in the
+    // gathers (monitor against base, by cross-correlation) against timeshift_true there.
+    const Gather b = read_gather(se, "/step_0/shots/p"), m = read_gather(se, "/step_1/shots/p");
+    const Field tt = read_field((out / "attributes.h5").string(), "/step_1/timeshift_true");
+    const int col = static_cast<int>(std::lround((2000 - tt.grid.x0) / tt.grid.dx));
+    // The event's base time from the zero-offset convolution section: the largest |amplitude|
+    // between 1.08 and 1.3 s on the centre trace (the reservoir's base reflects at about 0.98 s,
+    // shale2's base at 1.15 s).
+    const Field zo = read_field(se, "/step_0/zero_offset");
+    const int zcol = static_cast<int>(std::lround((2000 - zo.grid.x0) / zo.grid.dx));
+    int best = static_cast<int>(1.08 / zo.grid.dz);
+    for (int n = best; n < static_cast<int>(1.3 / zo.grid.dz); ++n)
+      if (std::abs(zo(n, zcol)) > std::abs(zo(best, zcol))) best = n;
+    const double t_event = zo.grid.z0 + best * zo.grid.dz;
+    const double expected = tt(static_cast<int>(std::lround((t_event - tt.grid.z0) / tt.grid.dz)), col);
+    // The shot's event is later by the source's t0 (0.1 s) and earlier by the 10 m depths' times;
+    // the window from 60 ms above it to the end of the record (every event there has passed
+    // under the reservoir).
+    const double t_shot = t_event + 0.1 - 2 * 10.0 / 2000.0;
+    const int n0 = static_cast<int>((t_shot - 0.06) / b.dt), n1 = static_cast<int>(b.samples) - 16;
+    const double shift = xcorr_lag(b.trace(20), m.trace(20), b.samples, n0, n1, -15, 15, b.dt);
+    INFO("event at " << t_event << " s: gather shift " << shift * 1e3 << " ms, timeshift_true " << expected * 1e3 << " ms");
+    REQUIRE(std::abs(expected) > 0.01);
+    // Measured -23.05 ms against -22.76 ms (1.3 %), the same at dx = 10 and 5 m and for the
+    // acoustic solver (-23.16), and for windows of +-20 to +-80 ms: a wave's finite-frequency
+    // shift through the compacted reservoir against the vertical ray's. 2 % bounds it.
+    CHECK(shift == Approx(expected).epsilon(0.02));
+  }
+
+  {  // a second run reuses the seismic stage, the shots' SEG-Y files vouched for and kept
+    const apps::RunResult again = apps::run_scene(sc, opt);
+    for (const auto& st : again.stages)
+      if (st.name == "seismic") CHECK(st.status == "reused");
+    for (const char* f : {"shots_vx_step_0.sgy", "shots_vz_step_1.sgy", "shots_p_step_1.sgy", "shot_gather_step_0.png", "shot_gather_step_1.png"})
+      CHECK(fs::exists(out / f));
+  }
+}
+
+TEST_CASE("a shots survey's geometry is checked: spread inside the section, depths on the models, its keys only with type shots", "[apps][shots]") {
+  const fs::path dir = test::temp_dir("shots_bad");
+  auto problems = [&](const std::string& name, const std::string& text) {
+    std::string all;
+    for (const std::string& p : scene::check(test::write_file(dir / name, text))) all += p + "\n";
+    return all;
+  };
+  const std::string good = shots_scene();
+  CHECK(problems("good.toml", good).empty());
+  CHECK_THAT(problems("wide.toml", test::replace_once(good, "offset_max = \"1000 m\"", "offset_max = \"2500 m\"")),
+             Contains("survey.shot_last") && Contains("4500 m, outside the section [0, 4000] m"));
+  CHECK_THAT(problems("left.toml", test::replace_once(good, "offset_min = \"-1000 m\"", "offset_min = \"-2500 m\"")),
+             Contains("survey.shot_first") && Contains("-500 m, outside the section"));
+  CHECK_THAT(problems("deep.toml", test::replace_once(good, "shot_first = \"2000 m\"", "shot_first = \"2000 m\"\nshot_depth = \"2 km\"")),
+             Contains("survey.shot_depth") && Contains("must lie on the models' cell centres"));
+  CHECK_THAT(problems("shallow.toml", test::replace_once(good, "shot_first = \"2000 m\"", "shot_first = \"2000 m\"\nreceiver_depth = \"2 m\"")),
+             Contains("survey.receiver_depth"));
+  CHECK_THAT(problems("order.toml", test::replace_once(good, "order = 8", "order = 5")), Contains("survey.order") && Contains("2, 4, 6 or 8"));
+  CHECK_THAT(problems("acoustic.toml", test::replace_once(good, "order = 8", "solver = \"acoustic\"\norder = 8")),
+             Contains("the acoustic solver is 4th order only"));
+  CHECK_THAT(problems("reversed.toml", test::replace_once(good, "offset_max = \"1000 m\"", "offset_max = \"-1200 m\"")),
+             Contains("survey.offset_max") && Contains("at least offset_min"));
+  CHECK_THAT(problems("missing.toml", test::replace_once(good, "shot_first = \"2000 m\"\n", "")), Contains("survey.shot_first") && Contains("is missing"));
+  CHECK_THAT(problems("zo.toml", test::replace_once(good, "type = \"shots\"", "type = \"zero_offset\"")),
+             Contains("survey.shot_first is for type = \"shots\""));
+}
