@@ -373,7 +373,7 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
   const double limit = available_memory();
   log << fmt::format("fourd wave: {} solver, order {} ({}), {} x {} cells of {:g} m (+{} CPML cells), memory ~{:.3g} MB\n",
                      e.type, acoustic ? 4 : e.order, acoustic ? "taylor" : e.coefficients, g.nx, g.nz, g.dx, pad, bytes / 1e6);
-  const seismic::ElasticModel em{g, m.vp, m.vs, m.rho, m.c11, m.c13, m.c33, m.c55};
+  const seismic::ElasticModel em{g, m.vp, m.vs, m.rho, m.c11, m.c13, m.c33, m.c55, {}, {}};
   seismic::ShotOptions so;
   so.acoustic = acoustic, so.remove_time_dispersion = e.remove_time_dispersion;
   seismic::ElasticOptions& o = so.solver;

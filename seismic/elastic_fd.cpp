@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <map>
 
 #include "core/error.h"
 #include "seismic/cpml.h"
 #include "seismic/elastic_kernel.h"
+#include "seismic/viscoelastic.h"
 
 namespace fourd::seismic {
 
@@ -39,6 +42,16 @@ void validate_model(const ElasticModel& m) {
                                    "sqrt(4/3) = 1.1547: a negative bulk modulus; raise vp or lower vs", vp / vs, x, z, vp, vs));
   }
   const bool vti = !m.c11.empty() || !m.c13.empty() || !m.c33.empty() || !m.c55.empty();
+  if (!m.qp.empty() || !m.qs.empty()) {
+    if (m.qp.size() != n || m.qs.size() != n)
+      throw InputError(fmt::format("ElasticModel: qp, qs have {}, {} values; give both on the {} x {} grid ({}) or neither", m.qp.size(),
+                                   m.qs.size(), g.nx, g.nz, n));
+    if (vti) throw InputError("ElasticModel: attenuation (qp, qs) with VTI stiffness is not supported: give one or the other");
+    for (std::size_t c = 0; c < n; ++c)
+      if (!(m.qp[c] > 0) || !(m.qs[c] > 0) || std::isnan(m.qp[c]) || std::isnan(m.qs[c]))
+        throw InputError(fmt::format("ElasticModel: qp = {}, qs = {} at x = {} m, z = {} m: Q must be > 0 (infinite: no attenuation)", m.qp[c],
+                                     m.qs[c], g.x(static_cast<int>(c % g.nx)), g.z(static_cast<int>(c / g.nx))));
+  }
   if (!vti) return;
   if (m.c11.size() != n || m.c13.size() != n || m.c33.size() != n || m.c55.size() != n)
     throw InputError(fmt::format("ElasticModel: c11, c13, c33, c55 have {}, {}, {}, {} values; give all four on the {} x {} grid ({}) or none",
@@ -96,6 +109,10 @@ void validate_options(const ElasticOptions& o) {
   if (!(o.f_dominant > 0) || !std::isfinite(o.f_dominant))
     throw InputError(fmt::format("ElasticOptions: f_dominant = {} Hz must be > 0", o.f_dominant));
   if (o.nan_check_interval < 1) throw InputError(fmt::format("ElasticOptions: nan_check_interval = {} must be >= 1", o.nan_check_interval));
+  if (o.sls_mechanisms < 1 || o.sls_mechanisms > 8)
+    throw InputError(fmt::format("ElasticOptions: sls_mechanisms = {} must be 1 to 8", o.sls_mechanisms));
+  if (!(o.q_f_min >= 0 && o.q_f_max >= 0 && o.q_f_ref >= 0))
+    throw InputError(fmt::format("ElasticOptions: q_f_min = {}, q_f_max = {}, q_f_ref = {} Hz must be >= 0 (0: from f_dominant)", o.q_f_min, o.q_f_max, o.q_f_ref));
 }
 
 std::size_t fastest_cell(const ElasticModel& m) {
@@ -107,13 +124,49 @@ std::size_t fastest_cell(const ElasticModel& m) {
   return best;
 }
 
+// The attenuation's mechanisms over the options' band (defaults from f_dominant).
+Sls sls_of(const ElasticOptions& o) {
+  const double f_min = o.q_f_min > 0 ? o.q_f_min : o.f_dominant / 5, f_max = o.q_f_max > 0 ? o.q_f_max : 3 * o.f_dominant;
+  return make_sls(o.sls_mechanisms, f_min, f_max);
+}
+double q_f_ref(const ElasticOptions& o) { return o.q_f_ref > 0 ? o.q_f_ref : o.f_dominant; }
+
+// With attenuation: the model with its unrelaxed velocities (sqrt(P_U / rho), sqrt(mu_U / rho)),
+// which the stencils and the CFL take, and per cell eta = tau / (1 + L tau) for P and S
+// (viscoelastic.h); without it the model itself and no eta.
+ElasticModel unrelaxed(const ElasticModel& m, const ElasticOptions& o, std::vector<double>* eta_p = nullptr, std::vector<double>* eta_s = nullptr) {
+  if (m.qp.empty()) return m;
+  const Sls sls = sls_of(o);
+  const double f_ref = q_f_ref(o);
+  const int L = sls.n();
+  std::map<float, double> fits;  // Q -> tau (models repeat their Q values)
+  auto tau_of = [&](float q) {
+    if (std::isinf(q)) return 0.0;
+    auto it = fits.find(q);
+    if (it == fits.end()) it = fits.emplace(q, sls.fit(q)).first;
+    return it->second;
+  };
+  ElasticModel u = m;
+  u.qp.clear(), u.qs.clear();
+  if (eta_p) eta_p->resize(m.vp.size()), eta_s->resize(m.vp.size());
+  for (std::size_t c = 0; c < m.vp.size(); ++c) {
+    const double tp = tau_of(m.qp[c]), ts = m.vs[c] > 0 ? tau_of(m.qs[c]) : 0.0, rho = m.rho[c];
+    const double p_u = sls.relaxed_modulus(tp, rho, m.vp[c], f_ref) * (1 + L * tp);
+    const double mu_u = m.vs[c] > 0 ? sls.relaxed_modulus(ts, rho, m.vs[c], f_ref) * (1 + L * ts) : 0.0;
+    u.vp[c] = static_cast<float>(std::sqrt(p_u / rho)), u.vs[c] = static_cast<float>(std::sqrt(mu_u / rho));
+    if (eta_p) (*eta_p)[c] = tp / (1 + L * tp), (*eta_s)[c] = ts / (1 + L * ts);
+  }
+  return u;
+}
+
 }  // namespace
 
 double elastic_max_stable_dt(const ElasticModel& model, const ElasticOptions& options) {
   validate_model(model);
   validate_options(options);
+  const ElasticModel u = unrelaxed(model, options);
   const std::vector<double> c = staggered_coefficients(options.order, options.coefficients);
-  return model.grid.dx / (fastest_velocity(model, fastest_cell(model)) * std::sqrt(2.0) * stencil_sum(c));
+  return model.grid.dx / (fastest_velocity(u, fastest_cell(u)) * std::sqrt(2.0) * stencil_sum(c));
 }
 
 struct ElasticSolver::Impl {
@@ -127,6 +180,14 @@ struct ElasticSolver::Impl {
   ek::Cpml cpml;
   std::vector<Stiffness> stiffness_model;  // per model cell, for energy()
   std::vector<double> rho_model;
+  // Attenuation: the stresses before the update, per cell alpha, beta (centres) and gamma (sxz
+  // nodes) mapping the elastic increments to the mechanisms' sources (see anelastic_step), and
+  // per mechanism its Crank-Nicolson factors and memory variables (as dt r, Pa per step).
+  bool anelastic = false;
+  std::vector<float> sxx0, szz0, sxz0, alpha, beta, gamma;
+  std::vector<float> e1, e2;
+  std::vector<std::vector<float>> rxx, rzz, rxz;
+  void anelastic_step();
 
   ek::Fields fields() { return {vx.data(), vz.data(), sxx.data(), szz.data(), sxz.data()}; }
   ek::Coefficients coefficients() const { return {bx.data(), bz.data(), c11.data(), c13.data(), c33.data(), mxz.data()}; }
@@ -218,8 +279,10 @@ struct ElasticSolver::Impl {
   }
 };
 
-ElasticSolver::ElasticSolver(const ElasticModel& model, const ElasticOptions& options) : impl_(std::make_unique<Impl>()) {
-  const double dt_stable = elastic_max_stable_dt(model, options);
+ElasticSolver::ElasticSolver(const ElasticModel& given, const ElasticOptions& options) : impl_(std::make_unique<Impl>()) {
+  const double dt_stable = elastic_max_stable_dt(given, options);
+  std::vector<double> eta_p, eta_s;
+  const ElasticModel model = unrelaxed(given, options, &eta_p, &eta_s);
   const Grid2D& g = model.grid;
   if (options.dt > dt_stable) {
     const std::size_t c = fastest_cell(model);
@@ -276,6 +339,38 @@ ElasticSolver::ElasticSolver(const ElasticModel& model, const ElasticOptions& op
       for (double v : m4) fluid |= v <= 0, inv += v > 0 ? 1.0 / v : 0.0;
       s.mxz[at] = fluid ? 0.0f : static_cast<float>(q * 4.0 / inv);
     }
+
+  if (!eta_p.empty()) {
+    // Sources of the mechanisms from the elastic increments A = dsxx, B = dszz, C = dsxz of a
+    // step (viscoelastic.h (3) with div v = (A + B) / (2 dt (P_U - mu_U)), dvz/dz = (P_U div v
+    // - A / dt) / (2 mu_U), dvx/dx alike with B):
+    //   dt S_xx = alpha (A + B) + beta A,  dt S_zz = alpha (A + B) + beta B,  dt S_xz = gamma C,
+    //   alpha = P_U (eta_p - eta_s) / (2 (P_U - mu_U)), beta = eta_s, gamma = eta_s at the sxz node
+    // (the mean of its four cells'; 0 where one is a fluid). A fluid (mu_U = 0): dt S = eta_p A.
+    s.anelastic = true;
+    const Sls sls = sls_of(options);
+    for (double ts : sls.tau_sigma) {
+      const double h = dt_ / (2 * ts);
+      s.e1.push_back(static_cast<float>((1 - h) / (1 + h)));
+      s.e2.push_back(static_cast<float>(2 * h / (1 + h)));
+    }
+    for (auto* v : {&s.sxx0, &s.szz0, &s.sxz0, &s.alpha, &s.beta, &s.gamma}) v->assign(size, 0.0f);
+    s.rxx.assign(sls.n(), std::vector<float>(size, 0.0f));
+    s.rzz = s.rxx, s.rxz = s.rxx;
+    for (int k = 0; k < nz; ++k)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t at = s.layout.at(k, i), m = cell(k, i);
+        const Stiffness& c = s.stiffness_model[m];
+        const double p_u = c.c11, mu_u = c.c55;
+        s.alpha[at] = static_cast<float>(p_u * (eta_p[m] - eta_s[m]) / (2 * (p_u - mu_u)));
+        s.beta[at] = static_cast<float>(eta_s[m]);
+        const std::size_t m4[4] = {m, cell(k, i + 1), cell(k + 1, i), cell(k + 1, i + 1)};
+        double g = 0;
+        bool fluid = false;
+        for (std::size_t q4 : m4) fluid |= s.stiffness_model[q4].c55 <= 0, g += 0.25 * eta_s[q4];
+        s.gamma[at] = fluid ? 0.0f : static_cast<float>(g);
+      }
+  }
 
   ek::Cpml& cp = s.cpml;
   cp.n_left = cp.n_right = cp.n_bottom = s.n_pml;
@@ -351,7 +446,13 @@ void ElasticSolver::step() {
     }
     rc.vx_half = vx, rc.vz_half = vz;
   }
+  if (s.anelastic) {
+    std::memcpy(s.sxx0.data(), s.sxx.data(), s.sxx.size() * sizeof(float));
+    std::memcpy(s.szz0.data(), s.szz.data(), s.szz.size() * sizeof(float));
+    std::memcpy(s.sxz0.data(), s.sxz.data(), s.sxz.size() * sizeof(float));
+  }
   ek::update_stress(s.layout, s.stencil, s.fields(), s.coefficients(), s.cpml, fs);
+  if (s.anelastic) s.anelastic_step();
   // Moment sources: sigma -= (M(t + dt) - M(t)) / (dx dz), so that sigma carries -M(t) exactly.
   for (const auto& m : s.moments) {
     const double dm = (m.m(t + dt_) - m.m(t)) / area;
@@ -375,6 +476,42 @@ void ElasticSolver::step() {
       recording_.vx[at] = static_cast<float>(2 * s.receivers[r].vx_half - recording_.vx[at - 1]);
       recording_.vz[at] = static_cast<float>(2 * s.receivers[r].vz_half - recording_.vz[at - 1]);
     }
+}
+
+// The mechanisms' memory variables and their stress increments (elastic_fd.h "Attenuation"),
+// rows of the computational grid but a free surface's own.
+void ElasticSolver::Impl::anelastic_step() {
+  const int nx = layout.nx, L = static_cast<int>(e1.size());
+  const int k0 = options.free_surface ? 1 : 0;
+#pragma omp parallel for schedule(static) if (ek::use_threads(layout))
+  for (int k = k0; k < layout.nz; ++k) {
+    const std::size_t r = layout.at(k, 0);
+    float* __restrict xx = sxx.data() + r;
+    float* __restrict zz = szz.data() + r;
+    float* __restrict xz = sxz.data() + r;
+    const float* __restrict xx0 = sxx0.data() + r;
+    const float* __restrict zz0 = szz0.data() + r;
+    const float* __restrict xz0 = sxz0.data() + r;
+    const float* __restrict al = alpha.data() + r;
+    const float* __restrict be = beta.data() + r;
+    const float* __restrict ga = gamma.data() + r;
+    float* pxx[8];
+    float* pzz[8];
+    float* pxz[8];
+    for (int l = 0; l < L; ++l) pxx[l] = rxx[l].data() + r, pzz[l] = rzz[l].data() + r, pxz[l] = rxz[l].data() + r;
+    for (int i = 0; i < nx; ++i) {
+      // This step's elastic increments, and the mechanisms' sources (dt S) from them.
+      const float A = xx[i] - xx0[i], B = zz[i] - zz0[i], C = xz[i] - xz0[i];
+      const float sab = al[i] * (A + B), sA = sab + be[i] * A, sB = sab + be[i] * B, sC = ga[i] * C;
+      float dxx = 0, dzz = 0, dxz = 0;
+      for (int l = 0; l < L; ++l) {
+        const float qxx = e1[l] * pxx[l][i] - e2[l] * sA, qzz = e1[l] * pzz[l][i] - e2[l] * sB, qxz = e1[l] * pxz[l][i] - e2[l] * sC;
+        dxx += 0.5f * (pxx[l][i] + qxx), dzz += 0.5f * (pzz[l][i] + qzz), dxz += 0.5f * (pxz[l][i] + qxz);
+        pxx[l][i] = qxx, pzz[l][i] = qzz, pxz[l][i] = qxz;
+      }
+      xx[i] += dxx, zz[i] += dzz, xz[i] += dxz;
+    }
+  }
 }
 
 void ElasticSolver::check_finite() const {

@@ -40,6 +40,16 @@
 // weights on the component's rows at and below it (a vz receiver on the surface extrapolates
 // from the four rows under it); the image rows hold no field.
 //
+// Attenuation (optional; Robertsson, Blanch & Symes 1994; the tau-method of Blanch et al. 1995,
+// seismic/viscoelastic.h): the stencils above carry the unrelaxed moduli P_U = P_R (1 + L tau_p),
+// mu_U = mu_R (1 + L tau_s); after each stress update the strain rates are recovered from the
+// elastic increments (dsxx + dszz = 2 dt (P_U - mu_U) div v, dsxx - dszz = 2 dt mu_U (dvx/dx -
+// dvz/dz), dsxz = dt mu_U (dvx/dz + dvz/dx): the same stencils, CPML corrections and reduced
+// orders near a free surface), the memory variables r_l of each mechanism advance by
+// Crank-Nicolson, r_l' = [(1 - dt / 2 ts_l) r_l - (dt / ts_l) S_l] / (1 + dt / 2 ts_l), and the
+// stresses gain dt (r_l + r_l') / 2. The free surface's own row stays elastic. The CFL uses
+// the unrelaxed (fastest) P velocity.
+//
 // Wavefields are float32; energies are accumulated in double.
 #include <array>
 #include <functional>
@@ -63,10 +73,14 @@ namespace fourd::seismic {
 // definite (c11, c33, c55 > 0, c11 c33 > c13^2) or a fluid's (c11 = c13 = c33, c55 = 0).
 //   sxx_t = c11 vx_x + c13 vz_z,  szz_t = c13 vx_x + c33 vz_z,  sxz_t = c55 (vx_z + vz_x).
 // The CFL uses the fastest qP phase velocity over all directions.
+// Optional attenuation (isotropic models only): qp, qs per cell (> 0; infinite: none), by
+// generalised standard linear solids (seismic/viscoelastic.h, ElasticOptions's band); vp and vs
+// are then the phase velocities at ElasticOptions::q_f_ref, and qs is unused where vs = 0.
 struct ElasticModel {
   Grid2D grid;
   std::vector<float> vp, vs, rho;
   std::vector<float> c11, c13, c33, c55;
+  std::vector<float> qp, qs;
 };
 
 struct ElasticOptions {
@@ -79,6 +93,11 @@ struct ElasticOptions {
   double pml_reflection = 1e-4;
   double f_dominant = 20;      // Hz, the CPML's frequency shift pi f_dominant
   int nan_check_interval = 50; // steps between NaN/Inf checks (>= 1)
+  // Attenuation (with model.qp, qs): relaxation mechanisms and the band where Q is constant
+  // (0: f_dominant / 5 to 3 f_dominant, the Ricker's band), and the frequency at which vp, vs
+  // are the phase velocities (0: f_dominant).
+  int sls_mechanisms = 3;
+  double q_f_min = 0, q_f_max = 0, q_f_ref = 0;
 };
 
 // Largest stable dt (s) for the model and options (order and coefficients).

@@ -12,6 +12,7 @@
 //   d_i d_j H0(k r) = -k^2 (H0 - H1 / (k r)) gamma_i gamma_j - (k / r) H1 (delta_ij - gamma_i gamma_j).
 // The traces are synthesised by a discrete Fourier sum over the wavelet's band (up to f_max),
 // with the record padded eightfold against wrap-around of the 2D response's slow tail.
+#include <complex>
 #include <functional>
 #include <vector>
 
@@ -26,5 +27,13 @@ struct VelocityTraces {
 // n samples at dt; frequencies above f_max (Hz) left out (the wavelet must be negligible there).
 VelocityTraces elastic_line_force(double vp, double vs, double rho, bool along_x, double x, double z,
                                   const std::function<double(double)>& force, double dt, int n, double f_max);
+
+// The same in a viscoelastic medium (the correspondence principle): complex velocities
+// c(omega) = sqrt(M(omega) / rho) of the exp(-i omega t) convention (Im c <= 0: waves that decay
+// as they travel), e.g. from seismic/viscoelastic.h's modulus. H0, H1 of complex argument from
+// seismic/hankel.h.
+VelocityTraces viscoelastic_line_force(const std::function<std::complex<double>(double)>& vp,
+                                       const std::function<std::complex<double>(double)>& vs, double rho, bool along_x, double x,
+                                       double z, const std::function<double(double)>& force, double dt, int n, double f_max);
 
 }  // namespace fourd::seismic
