@@ -19,6 +19,7 @@
 #include "seismic/acoustic_fd.h"
 #include "seismic/elastic_fd.h"
 #include "seismic/shot.h"
+#include "seismic/viscoelastic.h"
 #include "seismic/fd_accuracy.h"
 #include "seismic/fd_coefficients.h"
 #include "seismic/segy.h"
@@ -41,10 +42,14 @@ const KeySpec kWave[] = {
     {"medium", "rho", Type::quantity, D::density, "", 0, 25000, true, false, "", "Density of a homogeneous medium."},
     {"medium", "file", Type::string, D::dimensionless, "", 0, 0, false, false, "", "An HDF5 model (relative to the experiment's folder) with /step_<k>/vp, vs, rho on a depth grid (rockphys.h5 of `fourd run`), sampled bilinearly onto [grid] (edge values beyond it); with /step_<k>/c11, c13, c33, c55 too (an anisotropic unit), the elastic solver runs VTI."},
     {"medium", "step", Type::quantity, D::dimensionless, "0", 0, 10000, false, false, "", "The file's step k."},
+    {"medium", "qp", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "P-wave quality factor of the whole medium (homogeneous or file; [[layers]] take their own): attenuation by standard linear solids, elastic solver (docs/seismic.md \"Attenuation\"); absent: none (qs alone: only S attenuates)."},
+    {"medium", "qs", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "S-wave quality factor (as qp)."},
     {"layers[]", "base", Type::quantity, D::length, "", -kInf, kInf, true, true, "", "Depth of the layer's base (the last layer's may be left out: it reaches the bottom); layers go top down."},
     {"layers[]", "vp", Type::quantity, D::velocity, nullptr, 0, 20000, true, false, "", "P velocity."},
     {"layers[]", "vs", Type::quantity, D::velocity, "0 m/s", 0, 20000, false, false, "", "S velocity (0: fluid, e.g. water over the seabed)."},
     {"layers[]", "rho", Type::quantity, D::density, nullptr, 0, 25000, true, false, "", "Density."},
+    {"layers[]", "qp", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "P quality factor of the layer (absent: none); any Q in the experiment turns attenuation on."},
+    {"layers[]", "qs", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "S quality factor of the layer (absent: none)."},
     {"grid", "dx", Type::quantity, D::length, "", 0, kInf, true, true, "", "Cell size (square cells); required unless solver.accuracy picks it."},
     {"grid", "x_min", Type::quantity, D::length, nullptr, -kInf, kInf, true, true, "", "First cell centre in x (absorbing layers are added outside the domain)."},
     {"grid", "x_max", Type::quantity, D::length, nullptr, -kInf, kInf, true, true, "", "Last cell centre in x (rounded to whole cells from x_min)."},
@@ -59,6 +64,10 @@ const KeySpec kWave[] = {
     {"solver", "dt", Type::quantity, D::time, "", 0, kInf, true, true, "", "Time step; default 0.9 of the stable limit (a larger one is refused, naming the limit)."},
     {"solver", "accuracy", Type::quantity, D::dimensionless, "", 0, 1, true, true, "", "Instead of grid.dx and solver.order (elastic): the relative L2 misfit to reach (e.g. 0.005); the cheapest order (2, 4, 8) and spacing whose dispersion-predicted misfit meets it, for the slowest wave over the longest source-receiver distance (seismic/fd_accuracy.h), printed with the other orders' costs. A free surface's own error (docs/validation.md elastic.garvin) is not in the prediction."},
     {"solver", "time_dispersion", Type::string, D::dimensionless, "remove", 0, 0, false, false, "remove|keep", "remove: the leapfrog's time dispersion taken out of the traces (the sources pre-distorted, the traces corrected; Koene et al. 2018; seismic/time_dispersion.h); keep: raw traces. Snapshots are raw."},
+    {"solver", "sls_mechanisms", Type::quantity, D::dimensionless, "3", 1, 8, false, false, "", "With Q: standard linear solids (relaxation mechanisms) that approximate a constant Q over the band."},
+    {"solver", "q_f_min", Type::quantity, D::frequency, "", 0, kInf, true, true, "", "With Q: low end of the band where Q is held constant (default f0 / 5 of the first source)."},
+    {"solver", "q_f_max", Type::quantity, D::frequency, "", 0, kInf, true, true, "", "With Q: high end of the band (default 3 f0)."},
+    {"solver", "q_f_ref", Type::quantity, D::frequency, "", 0, kInf, true, true, "", "With Q: the frequency at which vp and vs are the phase velocities (default f0); others disperse (faster above, slower below)."},
     {"sources[]", "type", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "explosive|force_x|force_z|moment|acoustic", "explosive: sigma = c:e - M0 I delta (N m/m); force_x, force_z: a point force (N/m); moment: (mxx, mzz, mxz) (N m/m); acoustic: a volume injection q (m^2/s), acoustic solver."},
     {"sources[]", "x", Type::quantity, D::length, nullptr, -kInf, kInf, true, true, "", "Source position x (anywhere in the domain: interpolated)."},
     {"sources[]", "z", Type::quantity, D::length, nullptr, -kInf, kInf, true, true, "", "Source depth z (down)."},
@@ -115,6 +124,8 @@ WaveExperiment parse(const std::string& path, schema::Reader& r) {
   // Medium: exactly one of homogeneous, layers, file.
   const Values m = table("medium", false);
   e.vp = num(m, "vp"), e.vs = num(m, "vs"), e.rho = num(m, "rho");
+  e.qp = has(m, "qp") ? num(m, "qp") : kInf, e.qs = has(m, "qs") ? num(m, "qs") : kInf;
+  bool any_q = has(m, "qp") || has(m, "qs");
   // A relative model path is the experiment file's folder's (as a scene's paths are).
   if (has(m, "file")) {
     const fs::path f(m.at("file").text);
@@ -125,7 +136,11 @@ WaveExperiment parse(const std::string& path, schema::Reader& r) {
   if (has(m, "step") && num(m, "step") != std::floor(num(m, "step")))
     r.problem(m.at("step").line, "medium.step", fmt::format("= {:g}: must be a whole step number", num(m, "step")));
   entries("layers", "layers[]", [&](const Values& v, const std::string& prefix, int line) {
-    WaveLayer l{has(v, "base") ? num(v, "base") : kInf, num(v, "vp"), num(v, "vs"), num(v, "rho")};
+    WaveLayer l{has(v, "base") ? num(v, "base") : kInf, num(v, "vp"), num(v, "vs"), num(v, "rho"), has(v, "qp") ? num(v, "qp") : kInf,
+                has(v, "qs") ? num(v, "qs") : kInf};
+    any_q = any_q || has(v, "qp") || has(v, "qs");
+    if ((has(m, "qp") || has(m, "qs")) && (has(v, "qp") || has(v, "qs")))
+      r.problem(line, prefix + ".qp", "is given with [medium] qp or qs: give Q per layer, or for the whole medium");
     if (!e.layers.empty() && !(l.base > e.layers.back().base))
       r.problem(line, prefix + ".base", fmt::format("= {:g} m: layers go top down, below the previous base ({:g} m)", l.base, e.layers.back().base));
     if (!e.layers.empty() && std::isinf(e.layers.back().base))
@@ -174,6 +189,15 @@ WaveExperiment parse(const std::string& path, schema::Reader& r) {
     r.problem(s.at("accuracy").line, "solver.accuracy", "is for the elastic solver (the acoustic one is 4th order: give grid.dx)");
   if (!has(s, "accuracy") && !has(g, "dx")) r.problem(g.count("dx") ? g.at("dx").line : 0, "grid.dx", "is missing: give it, or solver.accuracy");
   e.remove_time_dispersion = s.at("time_dispersion").text == "remove";
+  e.attenuation = any_q;
+  e.sls_mechanisms = static_cast<int>(num(s, "sls_mechanisms", 3));
+  e.q_f_min = num(s, "q_f_min"), e.q_f_max = num(s, "q_f_max"), e.q_f_ref = num(s, "q_f_ref");
+  if (any_q && e.type == "acoustic") r.problem(0, "[medium] qp/qs", "attenuation is for the elastic solver (solver.type = \"elastic\")");
+  if (!any_q)
+    for (const char* k : {"q_f_min", "q_f_max", "q_f_ref"})
+      if (has(s, k)) r.problem(s.at(k).line, std::string("solver.") + k, "is for attenuation: give qp or qs in [medium] or [[layers]]");
+  if (has(s, "q_f_min") && has(s, "q_f_max") && !(e.q_f_max > e.q_f_min))
+    r.problem(s.at("q_f_max").line, "solver.q_f_max", fmt::format("= {:g} Hz: must exceed q_f_min = {:g} Hz", e.q_f_max, e.q_f_min));
 
   // Where sources and receivers may lie: the model's cell centres, x from x_min in whole cells
   // up to x_max, z from z_min (the acoustic solver with a free surface: z_min + dx/2, its p = 0
@@ -232,6 +256,7 @@ struct Medium {
   Grid2D grid;
   std::vector<float> vp, vs, rho;
   std::vector<float> c11, c13, c33, c55;  // VTI stiffness from a model file that has it
+  std::vector<float> qp, qs;              // with attenuation
 };
 
 Medium build_medium(const WaveExperiment& e, bool acoustic_free_surface) {
@@ -257,6 +282,7 @@ Medium build_medium(const WaveExperiment& e, bool acoustic_free_surface) {
         m.vs[c] = static_cast<float>(at(vs, g.x(i), g.z(k)));
         m.rho[c] = static_cast<float>(at(rho, g.x(i), g.z(k)));
       }
+    if (e.attenuation) m.qp.assign(n, static_cast<float>(e.qp)), m.qs.assign(n, static_cast<float>(e.qs));
     // An anisotropic unit's stiffness (rockphys.h5 writes c11, c13, c33, c55 then): VTI.
     if (h5_has(e.model_file, step + "c11")) {
       std::vector<float>* out[4] = {&m.c11, &m.c13, &m.c33, &m.c55};
@@ -270,8 +296,9 @@ Medium build_medium(const WaveExperiment& e, bool acoustic_free_surface) {
     }
     return m;
   }
+  if (e.attenuation) m.qp.resize(n), m.qs.resize(n);
   for (int k = 0; k < g.nz; ++k) {
-    WaveLayer l{kInf, e.vp, e.vs, e.rho};
+    WaveLayer l{kInf, e.vp, e.vs, e.rho, e.qp, e.qs};
     if (!e.layers.empty()) {
       l = e.layers.back();
       for (const WaveLayer& c : e.layers)
@@ -283,6 +310,7 @@ Medium build_medium(const WaveExperiment& e, bool acoustic_free_surface) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t c = g.index(k, i);
       m.vp[c] = static_cast<float>(l.vp), m.vs[c] = static_cast<float>(l.vs), m.rho[c] = static_cast<float>(l.rho);
+      if (e.attenuation) m.qp[c] = static_cast<float>(l.qp), m.qs[c] = static_cast<float>(l.qs);
     }
   }
   return m;
@@ -373,12 +401,25 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
   const double limit = available_memory();
   log << fmt::format("fourd wave: {} solver, order {} ({}), {} x {} cells of {:g} m (+{} CPML cells), memory ~{:.3g} MB\n",
                      e.type, acoustic ? 4 : e.order, acoustic ? "taylor" : e.coefficients, g.nx, g.nz, g.dx, pad, bytes / 1e6);
-  const seismic::ElasticModel em{g, m.vp, m.vs, m.rho, m.c11, m.c13, m.c33, m.c55, {}, {}};
+  const seismic::ElasticModel em{g, m.vp, m.vs, m.rho, m.c11, m.c13, m.c33, m.c55, m.qp, m.qs};
   seismic::ShotOptions so;
   so.acoustic = acoustic, so.remove_time_dispersion = e.remove_time_dispersion;
   seismic::ElasticOptions& o = so.solver;
   o.t_max = e.length, o.order = e.order, o.coefficients = seismic::parse_fd_coefficients(e.coefficients);
   o.free_surface = e.free_surface, o.n_pml = e.cpml_width, o.pml_reflection = e.cpml_reflection, o.f_dominant = e.sources.front().f0;
+  o.sls_mechanisms = e.sls_mechanisms, o.q_f_min = e.q_f_min, o.q_f_max = e.q_f_max, o.q_f_ref = e.q_f_ref;
+  if (e.attenuation) {
+    const double f0 = e.sources.front().f0;
+    const double lo = e.q_f_min > 0 ? e.q_f_min : f0 / 5, hi = e.q_f_max > 0 ? e.q_f_max : 3 * f0;
+    const seismic::Sls sls = seismic::make_sls(e.sls_mechanisms, lo, hi);
+    double worst = 0;
+    for (float q : m.qp) worst = std::max(worst, sls.max_q_error(q));
+    for (std::size_t c = 0; c < m.qs.size(); ++c)
+      if (m.vs[c] > 0) worst = std::max(worst, sls.max_q_error(m.qs[c]));
+    log << fmt::format("  attenuation: {} standard linear solids over {:.3g}-{:.3g} Hz, velocities at {:.3g} Hz; Q within {:.3g} % of the "
+                       "given over the band\n",
+                       e.sls_mechanisms, lo, hi, e.q_f_ref > 0 ? e.q_f_ref : f0, 100 * worst);
+  }
   // Sampling: the slowest wave at the top of the Ricker band, 2.5 f0 (|W(2.5 f0)| = 0.24 of its
   // peak), against the points per wavelength the order's coefficients need for 0.1 %.
   {

@@ -27,12 +27,14 @@ using WaveSource = seismic::ShotSource;
 struct WaveLayer {
   double base = 0;  // m, depth of the layer's base (the last reaches the grid's bottom)
   double vp = 0, vs = 0, rho = 0;
+  double qp = 0, qs = 0;  // quality factors (infinite: none)
 };
 
 struct WaveExperiment {
   std::string path;
   // Medium: one of homogeneous (vp, vs, rho), layers, or a model file.
   double vp = 0, vs = 0, rho = 0;
+  double qp = 0, qs = 0;  // the whole medium's quality factors (infinite: none)
   std::vector<WaveLayer> layers;
   std::string model_file;
   int model_step = 0;
@@ -48,6 +50,10 @@ struct WaveExperiment {
   double dt = 0;  // s; 0: 0.9 of the stable limit
   double accuracy = 0;  // relative misfit target (0: grid.dx and order given)
   bool remove_time_dispersion = true;  // FTDT of the sources, ITDT of the traces
+  // Attenuation (any qp or qs given): standard linear solids (seismic/viscoelastic.h).
+  bool attenuation = false;
+  int sls_mechanisms = 3;
+  double q_f_min = 0, q_f_max = 0, q_f_ref = 0;  // Hz; 0: from the first source's f0
   std::vector<WaveSource> sources;
   std::vector<double> receiver_x, receiver_z;
   double length = 0;               // s

@@ -13,6 +13,7 @@
 #include "seismic/green.h"
 #include "seismic/half_space.h"
 #include "seismic/time_dispersion.h"
+#include "seismic/viscoelastic.h"
 #include "seismic/wavelet.h"
 
 namespace fourd::seismic {
@@ -111,6 +112,47 @@ Result point_force() {
   r.tables.push_back(t);
   r.notes.push_back("The issue's target is 0.5 % at dx 5 m (the peers measured 0.7-2.2 % for a force); order 2 at dx 5 m "
                     "(8.7 points per S wavelength at 40 Hz) is shown for scale.");
+  return r;
+}
+
+// Attenuation: a point force in a medium of Qp 40, Qs 25 (three standard linear solids over
+// 3-45 Hz) against the viscoelastic Green's tensor of the same Q(w) (green.h, viscoelastic.h).
+Result attenuation() {
+  Result r;
+  const double dx = 5, d = 250 / std::sqrt(2.0), qp = 40, qs = 25;
+  ElasticModel m = homogeneous(0, 1000, 1000, dx);
+  m.qp.assign(m.grid.size(), static_cast<float>(qp)), m.qs.assign(m.grid.size(), static_cast<float>(qs));
+  const std::vector<double> rx = {750, 500 + d, 850}, rz = {500, 500 + d, 500};
+  ElasticOptions o;
+  o.order = 8, o.t_max = 0.45, o.f_dominant = f0, o.q_f_min = 3, o.q_f_max = 45, o.q_f_ref = f0;
+  const Traces tr = run(m, o, Source::force_x, 500, 500, rx, rz, true);
+  const Sls sls = make_sls(3, 3, 45);
+  const double tp = sls.fit(qp), ts = sls.fit(qs);
+  const double p_r = sls.relaxed_modulus(tp, rho, vp, f0), mu_r = sls.relaxed_modulus(ts, rho, vs, f0);
+  auto cp = [&](double om) { return std::sqrt(p_r * sls.modulus(tp, om) / rho); };
+  auto cs = [&](double om) { return std::sqrt(mu_r * sls.modulus(ts, om) / rho); };
+  Table t{"Point force along x, Qp 40, Qs 25 (3 solids, 3-45 Hz, velocities at 15 Hz), order 8, dx 5 m, default dt, time dispersion "
+          "removed; relative L2 misfit (%) against the viscoelastic 2D response, and the elastic response's (the attenuation's size)",
+          {"receiver", "component", "misfit (%)", "elastic response's misfit (%)"},
+          {}};
+  const char* names[3] = {"250 m along the force", "250 m at 45 deg", "350 m along the force"};
+  double worst = 0;
+  for (int k = 0; k < 3; ++k) {
+    const VelocityTraces a = viscoelastic_line_force(cp, cs, rho, true, rx[k] - 500, rz[k] - 500, ricker_source, tr.dt, tr.n, 4 * f0);
+    const VelocityTraces e = elastic_line_force(vp, vs, rho, true, rx[k] - 500, rz[k] - 500, ricker_source, tr.dt, tr.n, 4 * f0);
+    for (int c = 0; c < (k == 1 ? 2 : 1); ++c) {
+      const double mis = misfit(c == 0 ? tr.vx[k] : tr.vz[k], c == 0 ? a.vx : a.vz);
+      worst = std::max(worst, mis);
+      t.rows.push_back({names[k], c == 0 ? "vx" : "vz", fmt::format("{:.3f}", 100 * mis),
+                        fmt::format("{:.1f}", 100 * misfit(c == 0 ? tr.vx[k] : tr.vz[k], c == 0 ? e.vx : e.vz))});
+    }
+  }
+  r.tables.push_back(t);
+  r.figures.push_back({"worst misfit against the viscoelastic response", 100 * worst, 0, 0.5, Compare::at_most, "%"});
+  r.figures.push_back({"Q(w) of the solids over 3-45 Hz: largest deviation from Qp = 40", 100 * sls.max_q_error(qp), 0, 10, Compare::at_most, "%"});
+  r.figures.push_back({"Q(w) of the solids over 3-45 Hz: largest deviation from Qs = 25", 100 * sls.max_q_error(qs), 0, 15, Compare::at_most, "%"});
+  r.notes.push_back("The reference has the solids' own Q(w), so the misfit measures the memory variables' time stepping and the space "
+                    "scheme; the Q(w) rows measure how constant the three solids keep Q (their ripple over a 15x band).");
   return r;
 }
 
@@ -252,6 +294,8 @@ std::vector<validation::Case> elastic_validation_cases() {
                          "receivers to 10 source depths",
        garvin},
       {"elastic.cpml", "the CPML's reflection over 0-60 deg incidence against a grid 1 km larger", cpml},
+      {"elastic.attenuation", "a point force in a Qp 40, Qs 25 medium (standard linear solids) against the viscoelastic Green's tensor",
+       attenuation},
       {"elastic.dispersion", "derivative error against points per wavelength per order; spatial order by refinement", dispersion},
   };
 }

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/h5io.h"
 #include "seismic/green.h"
+#include "seismic/viscoelastic.h"
 #include "seismic/wavelet.h"
 #include "tests/seismic/seismic_reference.h"
 #include "tests/support/scenes.h"
@@ -273,4 +274,41 @@ TEST_CASE("fourd wave picks the cheapest order and spacing for an accuracy targe
   // With grid.dx too: refused, naming both.
   const std::string both = test::write_file(dir / "both.toml", std::string(kElastic).replace(std::string(kElastic).find("order = 4\n"), 10, "accuracy = 0.005\n"));
   CHECK_THROWS_WITH(apps::load_wave(both), Contains("solver.accuracy is given with grid.dx or solver.order"));
+}
+
+TEST_CASE("fourd wave attenuates with qp and qs: its traces are the viscoelastic response of the solids' Q(w)", "[apps][attenuation]") {
+  const auto dir = test::temp_dir("wave_q");
+  std::string text = test::replace_once(kElastic, "rho = \"2000 kg/m^3\"\n", "rho = \"2000 kg/m^3\"\nqp = 40\nqs = 25\n");
+  text = test::replace_once(text, "dt = \"0.2 ms\"\n", "dt = \"0.2 ms\"\nq_f_min = \"3 Hz\"\nq_f_max = \"45 Hz\"\n");
+  const std::string path = test::write_file(dir / "exp.toml", text);
+  std::ostringstream log;
+  REQUIRE(apps::run_wave(apps::load_wave(path), (dir / "out").string(), log) == 0);
+  CHECK_THAT(log.str(), Contains("attenuation: 3 standard linear solids over 3-45 Hz, velocities at 15 Hz"));
+  const std::string h5 = (dir / "out" / "traces.h5").string();
+  std::size_t rows = 0, cols = 0;
+  const std::vector<double> vz = read_array(h5, "/vz", &rows, &cols);
+  // The reference of tests/seismic/test_viscoelastic.cpp (bounded there by 0.5 % at order 8;
+  // here order 4, whose elastic misfit at this dx is 0.1 %).
+  const seismic::Sls sls = seismic::make_sls(3, 3, 45);
+  const double tp = sls.fit(40), ts = sls.fit(25);
+  const double p_r = sls.relaxed_modulus(tp, 2000, 3000, 15), mu_r = sls.relaxed_modulus(ts, 2000, 1732, 15);
+  auto cp = [&](double om) { return std::sqrt(p_r * sls.modulus(tp, om) / 2000.0); };
+  auto cs = [&](double om) { return std::sqrt(mu_r * sls.modulus(ts, om) / 2000.0); };
+  auto w = [](double t) { return 1e6 * seismic::ricker(t - 0.1, 15); };
+  const seismic::VelocityTraces a = seismic::viscoelastic_line_force(cp, cs, 2000, false, 250, 0, w, 0.2e-3, static_cast<int>(cols), 60);
+  CHECK(misfit(vz, cols, a.vz) < 0.005);
+
+  std::ostringstream log2;
+  const auto bad = [&](const std::string& name, const std::string& t) {
+    try {
+      apps::load_wave(test::write_file(dir / name, t));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(bad("ac.toml", test::replace_once(text, "type = \"elastic\"", "type = \"acoustic\"")), Contains("attenuation is for the elastic solver"));
+  CHECK_THAT(bad("noq.toml", test::replace_once(test::replace_once(text, "qp = 40\n", ""), "qs = 25\n", "")),
+             Contains("solver.q_f_min is for attenuation"));
+  CHECK_THAT(bad("neg.toml", test::replace_once(text, "qp = 40", "qp = -4")), Contains("medium.qp"));
 }
