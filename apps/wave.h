@@ -47,6 +47,7 @@ struct WaveExperiment {
   bool free_surface = false;
   int cpml_width = 20;
   double cpml_reflection = 1e-4;
+  std::string cpml_alpha = "auto";  // auto | linear | constant
   double dt = 0;  // s; 0: 0.9 of the stable limit
   double accuracy = 0;  // relative misfit target (0: grid.dx and order given)
   bool remove_time_dispersion = true;  // FTDT of the sources, ITDT of the traces

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 
 #include "core/error.h"
@@ -160,6 +161,23 @@ ElasticModel unrelaxed(const ElasticModel& m, const ElasticOptions& o, std::vect
 }
 
 }  // namespace
+
+double cpml_shear_ratio(const ElasticModel& model, const ElasticOptions& options) {
+  if (options.n_pml <= 0) return 0;
+  const Grid2D& g = model.grid;
+  double vs_edge = std::numeric_limits<double>::infinity(), vp_max = 0;
+  auto edge = [&](int k, int i) {
+    const float v = model.vs[g.index(k, i)];
+    if (v > 0) vs_edge = std::min<double>(vs_edge, v);
+  };
+  for (int k = 0; k < g.nz; ++k) edge(k, 0), edge(k, g.nx - 1);
+  for (int i = 0; i < g.nx; ++i) {
+    edge(g.nz - 1, i);
+    if (!options.free_surface) edge(0, i);
+  }
+  for (float v : model.vp) vp_max = std::max<double>(vp_max, v);
+  return std::isfinite(vs_edge) ? vp_max / vs_edge : 0.0;
+}
 
 double elastic_max_stable_dt(const ElasticModel& model, const ElasticOptions& options) {
   validate_model(model);
@@ -377,8 +395,11 @@ ElasticSolver::ElasticSolver(const ElasticModel& given, const ElasticOptions& op
   cp.n_top = s.n_top;
   if (s.n_pml > 0) {
     const double vmax = fastest_velocity(model, fastest_cell(model));
-    CpmlStrips x = cpml_strips(cp.n_left, cp.n_right, nx, s.n_pml, g.nx, s.n_pml, g.dx, vmax, options.pml_reflection, options.f_dominant, dt_);
-    CpmlStrips z = cpml_strips(cp.n_top, cp.n_bottom, nz, s.n_top, g.nz, s.n_pml, g.dx, vmax, options.pml_reflection, options.f_dominant, dt_);
+    const bool constant = options.cpml_alpha == ElasticOptions::CpmlAlpha::constant ||
+                          (options.cpml_alpha == ElasticOptions::CpmlAlpha::automatic && cpml_shear_ratio(given, options) > 5);
+    const double floor = constant ? 1.0 : 0.0;
+    CpmlStrips x = cpml_strips(cp.n_left, cp.n_right, nx, s.n_pml, g.nx, s.n_pml, g.dx, vmax, options.pml_reflection, options.f_dominant, dt_, floor);
+    CpmlStrips z = cpml_strips(cp.n_top, cp.n_bottom, nz, s.n_top, g.nz, s.n_pml, g.dx, vmax, options.pml_reflection, options.f_dominant, dt_, floor);
     cp.ax_int = std::move(x.a_int), cp.bx_int = std::move(x.b_int), cp.ax_half = std::move(x.a_half), cp.bx_half = std::move(x.b_half);
     cp.az_int = std::move(z.a_int), cp.bz_int = std::move(z.b_int), cp.az_half = std::move(z.a_half), cp.bz_half = std::move(z.b_half);
     const std::size_t nsx = cp.n_left + cp.n_right, nsz = cp.n_top + cp.n_bottom;

@@ -27,7 +27,11 @@
 //
 // Absorbing boundaries: CPML (Komatitsch & Martin 2007, Geophysics 72(5) SM155; kappa = 1;
 // profiles as the acoustic solver's, seismic/acoustic_fd.h) on every side but a free surface,
-// OUTSIDE the model (n_pml cells, the model's edge values extended into them).
+// OUTSIDE the model (n_pml cells, the model's edge values extended into them). The frequency
+// shift alpha falls linearly to 0 across the layer, or stays constant where a slow shear layer
+// reaches it under fast rock (ElasticOptions::cpml_alpha; measured: the linear profile grows
+// an unstable mode for vp_max / vs_edge of 6 and more, the constant one is stable to 8.3 and 6
+// (3000 over 360, 6000 over 1000 m/s) in 20 s runs, not at 12.5 and 16.7).
 //
 // Free surface (optional) on the plane z = grid.z0 (the first row of cell centres): szz = 0
 // there and the stresses imaged antisymmetrically about it (Levander 1988): szz(-k) =
@@ -92,6 +96,11 @@ struct ElasticOptions {
   int n_pml = 20;              // CPML cells on each absorbing side (0: rigid edges)
   double pml_reflection = 1e-4;
   double f_dominant = 20;      // Hz, the CPML's frequency shift pi f_dominant
+  // The CPML's frequency shift profile (seismic/cpml.h): linear (falling to 0 at the outer
+  // edge), constant, or automatic: constant where vp_max / vs_min over the cells at the
+  // absorbing edges exceeds 5 (a slow shear layer under fast rock), linear otherwise.
+  enum class CpmlAlpha { automatic, linear, constant };
+  CpmlAlpha cpml_alpha = CpmlAlpha::automatic;
   int nan_check_interval = 50; // steps between NaN/Inf checks (>= 1)
   // Attenuation (with model.qp, qs): relaxation mechanisms and the band where Q is constant
   // (0: f_dominant / 5 to 3 f_dominant, the Ricker's band), and the frequency at which vp, vs
@@ -99,6 +108,10 @@ struct ElasticOptions {
   int sls_mechanisms = 3;
   double q_f_min = 0, q_f_max = 0, q_f_ref = 0;
 };
+
+// vp_max / vs_min over the cells touching the absorbing edges (the sides, the bottom, and the
+// top without a free surface), vs > 0 only; 0 without CPML or shear there.
+double cpml_shear_ratio(const ElasticModel& model, const ElasticOptions& options);
 
 // Largest stable dt (s) for the model and options (order and coefficients).
 double elastic_max_stable_dt(const ElasticModel& model, const ElasticOptions& options);

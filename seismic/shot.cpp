@@ -48,20 +48,7 @@ Sampling wave_sampling(const ElasticModel& model, const ShotOptions& options, do
 }
 
 double cpml_shear_ratio(const ElasticModel& model, const ShotOptions& options) {
-  if (options.acoustic || options.solver.n_pml <= 0) return 0;
-  const Grid2D& g = model.grid;
-  double vs_edge = std::numeric_limits<double>::infinity(), vp_max = 0;
-  auto edge = [&](int k, int i) {
-    const float v = model.vs[g.index(k, i)];
-    if (v > 0) vs_edge = std::min<double>(vs_edge, v);
-  };
-  for (int k = 0; k < g.nz; ++k) edge(k, 0), edge(k, g.nx - 1);
-  for (int i = 0; i < g.nx; ++i) {
-    edge(g.nz - 1, i);
-    if (!options.solver.free_surface) edge(0, i);
-  }
-  for (float v : model.vp) vp_max = std::max<double>(vp_max, v);
-  return std::isfinite(vs_edge) ? vp_max / vs_edge : 0.0;
+  return options.acoustic ? 0.0 : cpml_shear_ratio(model, options.solver);
 }
 
 double default_shot_dt(const ElasticModel& model, const ShotOptions& options) {

@@ -68,9 +68,10 @@ struct Sampling {
 Sampling wave_sampling(const ElasticModel& model, const ShotOptions& options, double f_max);
 
 // vp_max / vs_min over the cells touching the absorbing edges (the sides, the bottom, and the
-// top without a free surface), vs > 0 only; 0 for the acoustic solver or without CPML. Above 5
-// a slow shear layer that reaches the CPML under fast rock may grow an unstable mode there
-// (docs/seismic.md "Known limitation").
+// top without a free surface), vs > 0 only; 0 for the acoustic solver or without CPML
+// (elastic_fd.h's for the elastic one). Above 5 the elastic solver keeps the CPML's frequency
+// shift constant (a slow shear layer under fast rock); above 10 it may still grow an unstable
+// mode (docs/seismic.md "Known limitation").
 double cpml_shear_ratio(const ElasticModel& model, const ShotOptions& options);
 
 // The time step model_shot uses when options.solver.dt = 0.

@@ -334,3 +334,40 @@ TEST_CASE("the dispersion-predicted misfit tracks the measured one and picks the
   for (const GridChoice& c : per_order) CHECK(c.cost >= g.cost);
   CHECK_THROWS_WITH(choose_grid(1e-6, 1732, 15, 1e7), Catch::Contains("no order"));
 }
+
+TEST_CASE("a thin slow shear layer reaching the CPML under fast rock stays bounded with the constant frequency shift the solver picks",
+          "[seismic]") {
+  // Rock vp 3000, vs 1705 m/s with a 30 m layer of vp 1800, vs 360 m/s at 200 m (vp_max / vs at
+  // the side layers 8.3), an explosion at (300, 100) m, 12 s. The usual CPML profile (alpha
+  // falling to 0 at the outer edge) grows a mode of the slow layer inside the side CPML by about
+  // 100 times a second from 3 s on (measured); the automatic choice keeps alpha constant there
+  // and the wavefield decays. RMS of vz at (50, 215) m, in the layer near the edge.
+  ElasticModel m;
+  m.grid.nx = 121, m.grid.nz = 81, m.grid.dx = m.grid.dz = 5;
+  for (int k = 0; k < m.grid.nz; ++k)
+    for (int i = 0; i < m.grid.nx; ++i) {
+      const bool slow = m.grid.z(k) >= 200 && m.grid.z(k) < 230;
+      m.vp.push_back(slow ? 1800 : 3000), m.vs.push_back(slow ? 360 : 1705), m.rho.push_back(slow ? 2000 : 2200);
+    }
+  CHECK(cpml_shear_ratio(m, ElasticOptions{}) == Approx(3000.0 / 360));
+  auto rms = [](const ElasticRecording& rec, double t0, double t1) {
+    double s = 0;
+    int n = 0;
+    for (int i = static_cast<int>(t0 / rec.dt); i < static_cast<int>(t1 / rec.dt); ++i) s += rec.vz[i] * rec.vz[i], ++n;
+    return std::sqrt(s / n);
+  };
+  for (auto profile : {ElasticOptions::CpmlAlpha::automatic, ElasticOptions::CpmlAlpha::linear}) {
+    ElasticOptions o;
+    o.t_max = 12, o.f_dominant = 15, o.cpml_alpha = profile;
+    ElasticSolver s(m, o);
+    s.add_moment(300, 100, 1, 1, 0, [](double t) { return ricker(t - 0.1, 15); });
+    s.add_receivers({50}, {215});
+    s.run();
+    const double early = rms(s.recording(), 1, 2), late = rms(s.recording(), 11, 12);
+    INFO("vz RMS 1-2 s " << early << ", 11-12 s " << late);
+    if (profile == ElasticOptions::CpmlAlpha::automatic)
+      CHECK(late < 0.5 * early);
+    else
+      CHECK(late > 1e3 * early);  // the test can fail: the usual profile is unstable here
+  }
+}
