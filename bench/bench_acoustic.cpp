@@ -1,12 +1,12 @@
 // Throughput of the 2D acoustic FD solver (seismic/acoustic_fd.h) against the machine's
 // memory-bandwidth limit.
 //
-// Bytes per cell update assumed for the bound (float32, each array streamed once per pass,
-// stencil neighbours served from cache):
-//   velocity pass: read p, vx, vz, cbx, cbz (20 B), write vx, vz (8 B)     = 28 B
-//   pressure pass: read p, vx, vz, ck (16 B), write p (4 B)                = 20 B
-//   total 48 B per cell and step (the CPML strips add a few % on these grids).
-// Written arrays are also read, so write-allocate adds no traffic. The bandwidth is measured
+// Bytes per cell update assumed for the bound (float32, stencil neighbours served from cache).
+// The solver's fused sweep (acoustic_kernel.h update_fused) streams each array once per step:
+//   read p, vx, vz, cbx, cbz, ck (24 B), write p, vx, vz (12 B)          = 36 B
+// (the two-sweep layout it replaced, measured beside it: velocity pass read p, vx, vz, cbx, cbz,
+// write vx, vz = 28 B; pressure pass read p, vx, vz, ck, write p = 20 B; 48 B). The CPML strips
+// add a few % on these grids. Written arrays are also read, so write-allocate adds no traffic. The bandwidth is measured
 // with bench.h's STREAM-like triad (3 x 64 MiB of doubles, best of 5) at the same thread count
 // as the run it bounds. The working set is 6 float arrays, 24 B per cell: 3.6 MB at 500 x 300
 // (in the last-level cache), 96 MB at 2000 x 2000, 384 MB at 4000 x 4000.
@@ -33,7 +33,8 @@ namespace fourd::bench {
 
 namespace {
 
-constexpr double bytes_per_cell_update = 48.0;
+constexpr double bytes_per_cell_update = 36.0;
+constexpr double bytes_two_sweeps = 48.0;
 
 struct Case {
   int nx, nz, steps;
@@ -81,6 +82,28 @@ Result run_case(const Case& c, int threads_asked) {
   return {c, cells, threads, seconds, static_cast<double>(cells) * c.steps / seconds / 1e6};
 }
 
+// The kernel alone on a layout of nx x nz cells (no CPML), two sweeps or fused: Mcell/s.
+double kernel_rate(int nx, int nz, int steps, int threads, bool fused) {
+  omp_set_num_threads(threads);
+  const seismic::kernel::Layout L(nx, nz);
+  std::vector<float> p(L.size(), 0.0f), vx(L.size(), 0.0f), vz(L.size(), 0.0f), cbx(L.size(), 1e-3f), cbz(L.size(), 1e-3f),
+      ck(L.size(), 1e-3f);
+  p[L.at(nz / 2, nx / 2)] = 1.0f;
+  seismic::kernel::Cpml cp;
+  auto one = [&] {
+    if (fused)
+      seismic::kernel::update_fused(L, p.data(), vx.data(), vz.data(), cbx.data(), cbz.data(), ck.data(), cp, false);
+    else {
+      seismic::kernel::update_velocity(L, p.data(), vx.data(), vz.data(), cbx.data(), cbz.data(), cp, 0);
+      seismic::kernel::update_pressure(L, p.data(), vx.data(), vz.data(), ck.data(), cp);
+    }
+  };
+  for (int s = 0; s < 5; ++s) one();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) one();
+  return static_cast<double>(nx) * nz * steps / seconds_since(t0) / 1e6;
+}
+
 }  // namespace
 
 int run_acoustic(const std::string& csv_path) {
@@ -106,8 +129,26 @@ int run_acoustic(const std::string& csv_path) {
   fmt::print("(cells include the 20-cell CPML on every side; grids under {} cells run on one "
              "thread (acoustic_kernel.h); a rate above the limit means part of the working set "
              "stays in cache)\n", seismic::kernel::min_cells_for_threads);
+  // The two layouts side by side (the kernel alone, no CPML), each against its own bound.
+  fmt::print("\nkernel alone: two sweeps ({} B per cell update) against the fused sweep ({} B)\n", bytes_two_sweeps, bytes_per_cell_update);
+  fmt::print("{:>12} {:>8} {:>12} {:>10} {:>12} {:>10} {:>8}\n", "grid", "threads", "2-sweep Mc/s", "of limit", "fused Mc/s", "of limit",
+             "speed-up");
+  for (const Case& c : {Case{2000, 2000, 200}, Case{4000, 4000, 50}})
+    for (std::size_t ti = 0; ti < thread_counts.size(); ++ti) {
+      const double two = kernel_rate(c.nx, c.nz, c.steps, thread_counts[ti], false), fused = kernel_rate(c.nx, c.nz, c.steps, thread_counts[ti], true);
+      const double lim2 = bandwidth[ti] / bytes_two_sweeps / 1e6, limf = bandwidth[ti] / bytes_per_cell_update / 1e6;
+      fmt::print("{:>12} {:>8} {:>12.0f} {:>9.0f}% {:>12.0f} {:>9.0f}% {:>7.2f}x\n", fmt::format("{}x{}", c.nx, c.nz), thread_counts[ti], two,
+                 100 * two / lim2, fused, 100 * fused / limf, fused / two);
+      rows.push_back(fmt::format("{},{},{},{},{},,{:.1f},{:.2f},{},{:.1f},two_sweeps", c.nx, c.nz, static_cast<long>(c.nx) * c.nz, thread_counts[ti],
+                                 c.steps, two, bandwidth[ti] / 1e9, bytes_two_sweeps, lim2));
+      rows.push_back(fmt::format("{},{},{},{},{},,{:.1f},{:.2f},{},{:.1f},fused_kernel", c.nx, c.nz, static_cast<long>(c.nx) * c.nz, thread_counts[ti],
+                                 c.steps, fused, bandwidth[ti] / 1e9, bytes_per_cell_update, limf));
+    }
+  omp_set_num_threads(max_threads);
+  for (std::string& r : rows)
+    if (std::count(r.begin(), r.end(), ',') == 9) r += ",solver";
   write_csv(csv_path,
-            "nx,nz,cells,threads,steps,seconds,mcells_per_s,bandwidth_gb_s,bytes_per_cell_update,limit_mcells_per_s", rows);
+            "nx,nz,cells,threads,steps,seconds,mcells_per_s,bandwidth_gb_s,bytes_per_cell_update,limit_mcells_per_s,what", rows);
   return 0;
 }
 

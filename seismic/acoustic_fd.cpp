@@ -273,10 +273,8 @@ int AcousticSolver::add_receivers(const std::vector<double>& x, const std::vecto
 void AcousticSolver::step() {
   Impl& s = *impl_;
   const bool free_surface = s.options.free_surface;
-  kernel::update_velocity(s.layout, s.p.data(), s.vx.data(), s.vz.data(), s.cbx.data(),
-                          s.cbz.data(), s.cpml, free_surface ? -1 : 0);
-  if (free_surface) kernel::mirror_velocity_free_surface(s.layout, s.vz.data());
-  kernel::update_pressure(s.layout, s.p.data(), s.vx.data(), s.vz.data(), s.ck.data(), s.cpml);
+  // v(t + dt/2), its free-surface mirror and p(t + dt) in one sweep (acoustic_kernel.h).
+  kernel::update_fused(s.layout, s.p.data(), s.vx.data(), s.vz.data(), s.cbx.data(), s.cbz.data(), s.ck.data(), s.cpml, free_surface);
   // Sources enter (1) centred at the half step: p(t + dt) += dt f(t + dt/2).
   const double t_half = (step_ + 0.5) * dt_;
   for (const auto& term : s.sources) {

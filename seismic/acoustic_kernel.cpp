@@ -2,6 +2,11 @@
 
 #include "seismic/flush_subnormals.h"
 
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace fourd::seismic::kernel {
 
 namespace {
@@ -112,6 +117,46 @@ void update_pressure(const Layout& layout, float* p, const float* vx, const floa
     const FlushSubnormals flush;
 #pragma omp for schedule(static)
     for (int k = 0; k < layout.nz; ++k) pressure_row(layout, k, p, vx, vz, ck, cpml);
+  }
+}
+
+void update_fused(const Layout& layout, float* p, float* vx, float* vz, const float* cbx, const float* cbz, const float* ck, Cpml& cpml,
+                  bool free_surface) {
+  const int nz = layout.nz;
+  const int k_begin = free_surface ? -1 : 0;
+#pragma omp parallel if (use_threads(layout))
+  {
+    const FlushSubnormals flush;
+#ifdef _OPENMP
+    const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
+#else
+    const int n_blocks = 1, b = 0;
+#endif
+    // This thread's rows [k0, k1) (contiguous, equal shares); blocks under 4 rows cannot keep
+    // their boundary rows apart, so then block 0 takes every row.
+    const bool split = nz >= 4 * n_blocks;
+    const int k0 = split ? static_cast<int>(static_cast<long>(nz) * b / n_blocks) : (b == 0 ? 0 : nz);
+    const int k1 = split ? static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks) : (b == 0 ? nz : nz);
+    // Phase 1: the velocity rows and the pressure rows that need no other block's velocities
+    // or old pressures, the pressure row m one row behind the velocity row m + 1 (so no
+    // velocity row still to come reads it).
+    if (k1 > k0) {
+      for (int j = (k0 == 0 ? k_begin : k0); j < k1; ++j) {
+        velocity_row(layout, j, p, vx, vz, cbx, cbz, cpml);
+        if (j == 0 && free_surface) mirror_velocity_free_surface(layout, vz);
+        const int m = j - 1;
+        if (m >= k0 + 2 && m <= k1 - 2) pressure_row(layout, m, p, vx, vz, ck, cpml);
+      }
+    }
+#pragma omp barrier
+    // Phase 2: the block's first two and last pressure rows, whose velocities (or old
+    // pressures, read by the neighbouring block's velocity rows) cross the block's edges.
+    const int edge[3] = {k0, k0 + 1, k1 - 1};
+    for (int e = 0; e < 3; ++e) {
+      const int m = edge[e];
+      if (m < k0 || m >= k1 || (e == 1 && m == edge[0]) || (e == 2 && (m == edge[0] || m == edge[1]))) continue;
+      pressure_row(layout, m, p, vx, vz, ck, cpml);
+    }
   }
 }
 

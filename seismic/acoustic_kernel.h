@@ -64,6 +64,16 @@ void update_velocity(const Layout& layout, const float* p, float* vx, float* vz,
 void update_pressure(const Layout& layout, float* p, const float* vx, const float* vz,
                      const float* ck, Cpml& cpml);
 
+// One step's velocity and pressure updates fused into one sweep over the rows (the results of
+// update_velocity, the free surface's velocity mirror, then update_pressure, bit for bit):
+// each thread's block of rows updates its velocity rows and, one row behind, the pressure rows
+// whose velocities all lie in the block, while those rows are still in cache; after a barrier
+// the block's first two and last pressure rows, which need the neighbouring blocks' new
+// velocities or are read (old) by them. Moves about 36 bytes per cell-update instead of the two
+// sweeps' 48.
+void update_fused(const Layout& layout, float* p, float* vx, float* vz, const float* cbx, const float* cbz, const float* ck, Cpml& cpml,
+                  bool free_surface);
+
 // Image-method free surface on the row k = -1/2 (acoustic_fd.h): p(-1) = -p(0),
 // p(-2) = -p(1) after the pressure update; vz(-2) = vz(0) (vz(k) sits at k + 1/2) after the
 // velocity update.

@@ -6,9 +6,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <random>
+
+#include <omp.h>
 
 #include "core/error.h"
 #include "seismic/acoustic_fd.h"
+#include "seismic/acoustic_kernel.h"
 #include "seismic/wavelet.h"
 #include "tests/seismic/seismic_reference.h"
 #include "tests/seismic/seismic_tolerances.h"
@@ -303,4 +307,56 @@ TEST_CASE("the progress callback is called once per step with the total", "[seis
   REQUIRE(calls == solver.n_steps());
   REQUIRE(last == solver.n_steps());
   REQUIRE(total == solver.n_steps());
+}
+
+TEST_CASE("the fused acoustic sweep gives the two-sweep update bit for bit, on 1 and 2 threads, with and without a free surface",
+          "[seismic]") {
+  // A grid above the threading threshold (acoustic_kernel.h), random fields and coefficients,
+  // CPML strips on every side with random memory variables: update_fused must equal
+  // update_velocity, the velocity mirror, update_pressure exactly (same operations per row).
+  namespace k = seismic::kernel;
+  const k::Layout L(700, 620);
+  REQUIRE(static_cast<long>(L.nx) * L.nz >= k::min_cells_for_threads);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), pos(0.01f, 0.2f);
+  auto field = [&](auto& d) {
+    std::vector<float> f(L.size(), 0.0f);
+    for (int kk = 0; kk < L.nz; ++kk)
+      for (int i = 0; i < L.nx; ++i) f[L.at(kk, i)] = d(gen);
+    return f;
+  };
+  const std::vector<float> p0 = field(u), vx0 = field(u), vz0 = field(u), cbx = field(pos), cbz = field(pos), ck = field(pos);
+  k::Cpml cp0;
+  cp0.n_left = cp0.n_right = cp0.n_top = cp0.n_bottom = 20;
+  for (auto* v : {&cp0.ax_int, &cp0.bx_int, &cp0.ax_half, &cp0.bx_half, &cp0.az_int, &cp0.bz_int, &cp0.az_half, &cp0.bz_half}) {
+    v->resize(40);
+    for (float& x : *v) x = pos(gen);
+  }
+  for (auto* v : {&cp0.psi_dpdx, &cp0.psi_dvxdx}) v->resize(static_cast<std::size_t>(L.nz) * 40);
+  for (auto* v : {&cp0.psi_dpdz, &cp0.psi_dvzdz}) v->resize(static_cast<std::size_t>(40) * L.nx);
+  for (auto* v : {&cp0.psi_dpdx, &cp0.psi_dvxdx, &cp0.psi_dpdz, &cp0.psi_dvzdz})
+    for (float& x : *v) x = u(gen);
+  const int threads_before = omp_get_max_threads();
+  for (int threads : {1, 2})
+    for (bool fs : {false, true}) {
+      CAPTURE(threads, fs);
+      omp_set_num_threads(threads);
+      std::vector<float> pa = p0, vxa = vx0, vza = vz0, pb = p0, vxb = vx0, vzb = vz0;
+      k::Cpml ca = cp0, cb = cp0;
+      if (fs) ca.n_top = cb.n_top = 0;
+      for (int step = 0; step < 3; ++step) {
+        k::update_velocity(L, pa.data(), vxa.data(), vza.data(), cbx.data(), cbz.data(), ca, fs ? -1 : 0);
+        if (fs) k::mirror_velocity_free_surface(L, vza.data());
+        k::update_pressure(L, pa.data(), vxa.data(), vza.data(), ck.data(), ca);
+        k::update_fused(L, pb.data(), vxb.data(), vzb.data(), cbx.data(), cbz.data(), ck.data(), cb, fs);
+        if (fs) k::mirror_pressure_free_surface(L, pa.data()), k::mirror_pressure_free_surface(L, pb.data());
+      }
+      CHECK(pa == pb);
+      CHECK(vxa == vxb);
+      CHECK(vza == vzb);
+      CHECK(ca.psi_dvxdx == cb.psi_dvxdx);
+      CHECK(ca.psi_dvzdz == cb.psi_dvzdz);
+      CHECK(ca.psi_dpdz == cb.psi_dpdz);
+    }
+  omp_set_num_threads(threads_before);
 }
