@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "apps/estimate.h"
+#include "apps/model_builder.h"
 #include "apps/geomech_inputs.h"
 #include "apps/schema.h"
 #include "core/error.h"
@@ -63,6 +64,8 @@ const KeySpec kSchema[] = {
     {"materials.*", "crack_model", Type::string, D::dimensionless, "none", 0, 0, false, false, "none|budiansky_oconnell|hudson", "Crack effect for engines that report a crack density (1.88): budiansky_oconnell (isotropic, self-consistent, dry) or hudson (aligned penny cracks: VTI or HTI stiffness, c11 c13 c33 c55 in rockphys.h5). The Geertsma engine reports none."},
     {"materials.*", "crack_aspect_ratio", Type::quantity, D::dimensionless, "0.001", 0, 1, true, false, "", "Crack aspect ratio for hudson."},
     {"materials.*", "crack_normal", Type::string, D::dimensionless, "x3", 0, 0, false, false, "x1|x3|cracks", "Crack normal for hudson: x3 = horizontal cracks (VTI), x1 = vertical cracks (HTI), cracks = from the engine's cracks per node (mdem with a strength): the density split into the two sets by their <cos 2 theta>."},
+    {"materials.*", "qp", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "P-wave quality factor: attenuation by standard linear solids in the shots survey's elastic solver (docs/seismic.md \"Attenuation\"; constant over f_peak / 5 to 3 f_peak, vp the phase velocity at f_peak); absent: none. The zero-offset sections and angle stacks are not attenuated."},
+    {"materials.*", "qs", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "S-wave quality factor (as qp)."},
     {"materials.*", "gas_gravity", Type::quantity, D::dimensionless, "0.6", 0.55, 1.8, false, false, "", "Gas gravity (air = 1), for gas and live oil."},
     {"materials.*", "E", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Drained (static) Young's modulus for geomechanics; default [geomech].E."},
     {"materials.*", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio for geomechanics; default [geomech].nu."},
@@ -276,19 +279,36 @@ void cross_checks(const Scene& sc, Reader& r) {
   if (sv.type == "shots") {
     // Every receiver of every shot inside the section, the depths inside the models (below the
     // models' top: the sea surface with a water column).
+    // The solvers take sources and receivers on the models' cell centres (apps/model_builder.h
+    // seismic_grid): x in [dx/2, (nx - 1/2) dx], depths below the top in [dx/2, (nz - 1/2) dx].
     const Shots& sh = sv.shots;
+    const Grid2D sg = apps::seismic_grid(sc);
+    const double x_lo = sg.x0 - 1e-9, x_hi = sg.x(sg.nx - 1) + 1e-9;
     const std::vector<double> xs = sh.shot_x(), h = sh.offsets();
     if (!xs.empty() && !h.empty()) {
       const double lo = std::min(xs.front(), xs.front() + h.front()), hi = std::max(xs.back(), xs.back() + h.back());
-      if (lo < 0 || hi > sc.width)
-        r.problem(r.line(lo < 0 ? "survey.shot_first" : "survey.shot_last"), lo < 0 ? "survey.shot_first" : "survey.shot_last",
-                  fmt::format("= {:g} m: with offsets [{:g}, {:g}] m the spread reaches x = {:g} m, outside the section [0, {:g}] m",
-                              lo < 0 ? sh.first : xs.back(), sh.offset_min, sh.offset_max, lo < 0 ? lo : hi, sc.width));
+      if (lo < x_lo || hi > x_hi)
+        r.problem(r.line(lo < x_lo ? "survey.shot_first" : "survey.shot_last"), lo < x_lo ? "survey.shot_first" : "survey.shot_last",
+                  fmt::format("= {:g} m: with offsets [{:g}, {:g}] m the spread reaches x = {:g} m, outside the models' cell centres "
+                              "[{:g}, {:g}] m (the section [0, {:g}] m)",
+                              lo < x_lo ? sh.first : xs.back(), sh.offset_min, sh.offset_max, lo < x_lo ? lo : hi, sg.x0, sg.x(sg.nx - 1),
+                              sc.width));
     }
-    const double top_depth = model_depth + sc.water.cells * sc.seismic_grid.dx;
+    // Attenuation is isotropic: not with the anisotropic units' c_ij.
+    bool q = false, aniso = false;
+    std::string aniso_name;
+    for (const auto& [name, m] : sc.materials) {
+      q = q || std::isfinite(m.qp) || std::isfinite(m.qs);
+      if (m.crack_model == "hudson" || m.stress_model == "walton_anisotropic") aniso = true, aniso_name = name;
+    }
+    if (q && aniso)
+      r.problem(r.line("survey.type"), "survey.type",
+                fmt::format("= \"shots\" with qp or qs and the anisotropic material {}: the elastic solver attenuates isotropic media only; "
+                            "drop the Q or the anisotropy", aniso_name));
+    const double top_depth = sg.nz * sg.dz;
     for (const char* key : {"shot_depth", "receiver_depth"}) {
       const double d = std::string(key) == "shot_depth" ? sh.depth : sh.receiver_depth;
-      if (d > top_depth - 0.5 * sc.seismic_grid.dx || d < 0.5 * sc.seismic_grid.dx)
+      if (d > top_depth - 0.5 * sc.seismic_grid.dx + 1e-9 || d < 0.5 * sc.seismic_grid.dx - 1e-9)
         r.problem(r.line(std::string("survey.") + key), std::string("survey.") + key,
                   fmt::format("= {:g} m: must lie on the models' cell centres, {:g} to {:g} m below their top (half a seismic cell "
                               "inside)", d, 0.5 * sc.seismic_grid.dx, top_depth - 0.5 * sc.seismic_grid.dx));
@@ -439,6 +459,8 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
                   fmt::format("= \"{}\": cracks on an anisotropic (walton_anisotropic) frame are not supported", m.crack_model));
       m.crack_aspect_ratio = num(v, "crack_aspect_ratio", 1e-3);
       m.crack_normal = v.count("crack_normal") ? v.at("crack_normal").text : "x3";
+      if (has(v, "qp")) m.qp = num(v, "qp");
+      if (has(v, "qs")) m.qs = num(v, "qs");
       if (has(v, "E")) m.E = num(v, "E");
       if (has(v, "nu")) m.nu = num(v, "nu");
       if (has(v, "static_moduli")) m.static_moduli = v.at("static_moduli").text;
@@ -933,12 +955,18 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
           r.problem(v.at("shot_last").line, "survey.shot_last", fmt::format("= {:g} m: must be at least shot_first = {:g} m", sh.last, sh.first));
         if (!(sh.offset_max >= sh.offset_min))
           r.problem(v.at("offset_max").line, "survey.offset_max", fmt::format("= {:g} m: must be at least offset_min = {:g} m", sh.offset_max, sh.offset_min));
-        if (sh.order != 2 && sh.order != 4 && sh.order != 6 && sh.order != 8)
+        if ((sh.order != 2 && sh.order != 4 && sh.order != 6 && sh.order != 8) || num(v, "order") != sh.order)
           r.problem(v.at("order").line, "survey.order", fmt::format("= {:g}: must be 2, 4, 6 or 8", num(v, "order")));
         if (sh.solver == "acoustic" && given(v, "order") && sh.order != 4)
           r.problem(v.at("order").line, "survey.order", fmt::format("= {}: the acoustic solver is 4th order only", sh.order));
-        if (sh.solver == "acoustic" && given(v, "source"))
-          r.problem(v.at("source").line, "survey.source", "is for the elastic solver (the acoustic one fires a volume source)");
+        // The solver "auto" picks (apps/shots.h shots_elastic): elastic when a material has shear.
+        bool shear = false;
+        for (const auto& [name, m] : sc.materials) shear = shear || m.vs > 0;
+        const bool acoustic = sh.solver == "acoustic" || (sh.solver == "auto" && !shear);
+        if (acoustic && given(v, "source"))
+          r.problem(v.at("source").line, "survey.source",
+                    fmt::format("is for the elastic solver, and the survey runs the acoustic one ({}; it fires a volume source)",
+                                sh.solver == "acoustic" ? "solver = \"acoustic\"" : "no material carries shear"));
         const double n_shots = std::floor((sh.last - sh.first) / sh.spacing + 1e-9) + 1;
         if (n_shots > 10000)
           r.problem(v.at("shot_spacing").line, "survey.shot_spacing", fmt::format("= {:g} m gives {:g} shots: at most 10000", sh.spacing, n_shots));
@@ -1283,6 +1311,8 @@ std::string survey_method(const Scene& s) {
 
 std::string seismic_inputs(const Scene& s) {
   const Shots& sh = s.survey.shots;
+  std::string q_inputs = "q v1|";
+  for (const auto& [n, m] : s.materials) q_inputs += fmt::format("{} {:.17g} {:.17g}|", n, m.qp, m.qs);
   std::string angles;
   for (double a : s.survey.angles) angles += fmt::format("{:.17g},", a);
   return rockphys_inputs(s) +
@@ -1294,7 +1324,8 @@ std::string seismic_inputs(const Scene& s) {
          (s.survey.type != "shots" ? std::string()
                                    : fmt::format("shots v1|{:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {} {} {:.17g}|", sh.first,
                                                  sh.last, sh.spacing, sh.depth, sh.receiver_spacing, sh.offset_min, sh.offset_max,
-                                                 sh.receiver_depth, sh.solver, sh.order, sh.source, sh.aperture_margin));
+                                                 sh.receiver_depth, sh.solver, sh.order, sh.source, sh.aperture_margin) +
+                                       q_inputs);
 }
 
 std::string strength_inputs(const Scene& s) {

@@ -4,6 +4,7 @@
 // (scene.cpp: kSchema) with its type, unit, default, range and doc line; docs/scene.md is
 // generated from it (`fourd scene doc`). Values are SI after parsing (CONVENTIONS.md).
 #include <array>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -34,6 +35,8 @@ struct Material {
   std::string crack_model = "none";     // none | budiansky_oconnell | hudson
   double crack_aspect_ratio = 1e-3;
   std::string crack_normal = "x3";      // x3 (horizontal cracks, VTI) | x1 (vertical, HTI)
+  // Quality factors for the shots survey's elastic solver (infinite: no attenuation).
+  double qp = std::numeric_limits<double>::infinity(), qs = std::numeric_limits<double>::infinity();
   // Drained (static) mechanical properties for geomechanics; unset: [geomech]'s values.
   // With static_moduli = "horsrud", E is derived at load (horsrud_E) and nu taken from the
   // material, [geomech] or the dynamic Vp/Vs; E_source and nu_source say which.

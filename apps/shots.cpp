@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 
+#include "apps/model_builder.h"
 #include "core/error.h"
 #include "seismic/shot.h"
 
@@ -36,6 +37,34 @@ seismic::ElasticModel window(const rockphys::ElasticModel& m, int i0, int i1) {
 }
 
 seismic::ElasticModel whole(const rockphys::ElasticModel& m) { return window(m, 0, m.vp.grid.nx - 1); }
+
+// The materials' quality factors on the models' grid (the base geometry: Q does not change
+// between surveys, and the interfaces' sub-cell moves are left out), or none when no material
+// has a finite Q.
+struct QFields {
+  std::vector<float> qp, qs;
+};
+QFields q_fields(const scene::Scene& s, const Grid2D& g) {
+  bool any = false;
+  for (const auto& [n, m] : s.materials) any = any || std::isfinite(m.qp) || std::isfinite(m.qs);
+  QFields q;
+  if (!any) return q;
+  const MaterialMap mm = map_materials(s, g);
+  q.qp.resize(g.size()), q.qs.resize(g.size());
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    const scene::Material* m = mm.material[c];
+    q.qp[c] = static_cast<float>(m ? m->qp : std::numeric_limits<double>::infinity());
+    q.qs[c] = static_cast<float>(m ? m->qs : std::numeric_limits<double>::infinity());
+  }
+  return q;
+}
+
+void cut_q(const QFields& q, const Grid2D& g, int i0, int i1, seismic::ElasticModel& w) {
+  if (q.qp.empty()) return;
+  w.qp.resize(w.grid.size()), w.qs.resize(w.grid.size());
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = i0; i <= i1; ++i) w.qp[w.grid.index(k, i - i0)] = q.qp[g.index(k, i)], w.qs[w.grid.index(k, i - i0)] = q.qs[g.index(k, i)];
+}
 
 }  // namespace
 
@@ -77,6 +106,17 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
                           : "survey.solver = \"auto\": the models carry no shear (vs = 0 everywhere)";
   }
   if (out.elastic && anisotropic) out.why += "; VTI from the anisotropic units' c11, c13, c33, c55";
+  const QFields q = out.elastic ? q_fields(s, mg) : QFields{};
+  if (!q.qp.empty())
+    out.why += fmt::format("; attenuation from the materials' qp, qs (3 standard linear solids over {:.3g}-{:.3g} Hz, velocities at {:.3g} Hz)",
+                           s.survey.f_peak / 5, 3 * s.survey.f_peak, s.survey.f_peak);
+  if (!out.elastic) {
+    for (const auto& [n, m] : s.materials)
+      if (std::isfinite(m.qp) || std::isfinite(m.qs)) {
+        out.notes.push_back("the acoustic solver does not attenuate: the materials' qp, qs are left out");
+        break;
+      }
+  }
   if (!out.elastic && anisotropic) out.notes.push_back("the acoustic solver leaves the anisotropic units' c_ij out (vertical vp only)");
   out.solver = fmt::format("{} order {}", out.elastic ? "elastic" : "acoustic", out.elastic ? sh.order : 4);
   out.components = shot_components(s);
@@ -92,7 +132,11 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
   // One FD step for every shot and model: the largest stable for all that divides the sample
   // interval (sample n of the output is FD sample n * decimation).
   double dt_max = std::numeric_limits<double>::infinity();
-  for (const auto& m : models) dt_max = std::min(dt_max, seismic::default_shot_dt(whole(m), so));
+  for (const auto& m : models) {
+    seismic::ElasticModel w = whole(m);
+    cut_q(q, mg, 0, mg.nx - 1, w);
+    dt_max = std::min(dt_max, seismic::default_shot_dt(w, so));
+  }
   const int decimation = std::max(1, static_cast<int>(std::ceil(s.survey.sample_interval / dt_max - 1e-9)));
   out.dt = s.survey.sample_interval;
   out.fd_dt = out.dt / decimation;
@@ -118,8 +162,9 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
   auto window_of = [&](int j) {
     const double lo = std::min(xs[j], xs[j] + h.front()) - sh.aperture_margin, hi = std::max(xs[j], xs[j] + h.back()) + sh.aperture_margin;
     const int i0 = std::clamp(static_cast<int>(std::floor((lo - mg.x0) / mg.dx)), 0, mg.nx - 1);
-    const int i1 = std::clamp(static_cast<int>(std::ceil((hi - mg.x0) / mg.dx)), i0 + 1, mg.nx - 1);
-    return std::pair<int, int>{i0, i1};
+    const int i0c = std::min(i0, mg.nx - 2);
+    const int i1 = std::clamp(static_cast<int>(std::ceil((hi - mg.x0) / mg.dx)), i0c + 1, mg.nx - 1);
+    return std::pair<int, int>{i0c, i1};
   };
   {
     const seismic::ElasticModel w = whole(models[0]);
@@ -146,11 +191,13 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
   std::atomic<long> done{0};
   const long total = static_cast<long>(n_tasks) * fd_steps;
   std::exception_ptr failure;
+  std::atomic<bool> failed{false};  // once a task fails the others are skipped
   auto task = [&](int t) {
     const std::size_t k = static_cast<std::size_t>(t / out.n_shots);
     const int j = t % out.n_shots;
     const auto [i0, i1] = window_of(j);
-    const seismic::ElasticModel w = window(models[k], i0, i1);
+    seismic::ElasticModel w = window(models[k], i0, i1);
+    cut_q(q, mg, i0, i1, w);
     seismic::ShotSource src;
     src.type = out.elastic ? sh.source : "acoustic";
     src.x = xs[j], src.z = top + sh.depth, src.f0 = s.survey.f_peak, src.t0 = 1.5 / s.survey.f_peak;
@@ -181,9 +228,11 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
 #pragma omp parallel for schedule(dynamic, 1)
     for (int t = 0; t < n_tasks; ++t) {
       omp_set_num_threads(1);  // this thread's nested regions (the solver's loops): serial
+      if (failed) continue;
       try {
         task(t);
       } catch (...) {
+        failed = true;
 #pragma omp critical(fourd_shot_failure)
         if (!failure) failure = std::current_exception();
       }
@@ -202,6 +251,7 @@ std::vector<seismic::TraceHeader> shot_trace_headers(const ShotGathers& g) {
   for (std::size_t t = 0; t < n; ++t) mid_min = std::min(mid_min, 0.5 * (g.source_x[t] + g.receiver_x[t]));
   // The CDP bin: half the receiver spacing (the midpoints' natural spacing).
   if (g.n_receivers > 1) bin = 0.5 * std::abs(g.receiver_x[1] - g.receiver_x[0]);
+  else if (g.n_shots > 1) bin = 0.5 * std::abs(g.source_x[1] - g.source_x[0]);  // one receiver per shot: half the shot spacing
   if (!(bin > 0) || !std::isfinite(bin)) bin = 1;
   std::vector<seismic::TraceHeader> out(n);
   std::map<int, int> fold;

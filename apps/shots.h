@@ -8,8 +8,9 @@
 // shot_depth and receiver_depth below the models' top (the sea surface with a water column,
 // else z = 0). Each shot runs on the models' window from its leftmost to its rightmost source
 // or receiver widened by aperture_margin on each side (clipped to the section), its full depth,
-// with CPML outside it (and on top unless survey.free_surface: then the free surface is the
-// models' first row of cell centres, half a cell below their top).
+// with CPML outside it (and on top unless survey.free_surface: then the elastic solver's free
+// surface is the models' first row of cell centres, half a cell below their top; the acoustic
+// solver's p = 0 lies on the top itself, half a cell above its first row).
 // Time: one FD step for every shot and model, the largest that is stable for all models and
 // divides survey.sample_interval; the leapfrog's time dispersion removed from the traces
 // (seismic/time_dispersion.h), which are then taken every sample_interval without a filter: the
@@ -56,7 +57,8 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
                                const std::function<void(long, long)>& progress = {});
 
 // The SEG-Y trace headers of the gathers: field record = shot, channel = receiver, CDP the
-// midpoint's bin of half the receiver spacing from the smallest midpoint.
+// midpoint's bin of half the receiver spacing (half the shot spacing with one receiver per
+// shot) from the smallest midpoint.
 std::vector<seismic::TraceHeader> shot_trace_headers(const ShotGathers& g);
 
 // One component of step k as a time section (samples down, traces across in shot order).

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <ostream>
 #include <unistd.h>
 
@@ -140,8 +141,7 @@ WaveExperiment parse(const std::string& path, schema::Reader& r) {
     WaveLayer l{has(v, "base") ? num(v, "base") : kInf, num(v, "vp"), num(v, "vs"), num(v, "rho"), has(v, "qp") ? num(v, "qp") : kInf,
                 has(v, "qs") ? num(v, "qs") : kInf};
     any_q = any_q || has(v, "qp") || has(v, "qs");
-    if ((has(m, "qp") || has(m, "qs")) && (has(v, "qp") || has(v, "qs")))
-      r.problem(line, prefix + ".qp", "is given with [medium] qp or qs: give Q per layer, or for the whole medium");
+
     if (!e.layers.empty() && !(l.base > e.layers.back().base))
       r.problem(line, prefix + ".base", fmt::format("= {:g} m: layers go top down, below the previous base ({:g} m)", l.base, e.layers.back().base));
     if (!e.layers.empty() && std::isinf(e.layers.back().base))
@@ -151,6 +151,9 @@ WaveExperiment parse(const std::string& path, schema::Reader& r) {
                                                               l.vs, l.vp / l.vs, l.vp / std::sqrt(4.0 / 3.0)));
     e.layers.push_back(l);
   });
+  if ((has(m, "qp") || has(m, "qs")) && !e.layers.empty())
+    r.problem(has(m, "qp") ? m.at("qp").line : m.at("qs").line, has(m, "qp") ? "medium.qp" : "medium.qs",
+              "is for a homogeneous or file medium: with [[layers]] give qp, qs per layer");
   const int n_forms = (has(m, "vp") || has(m, "rho")) + !e.layers.empty() + !e.model_file.empty();
   if (n_forms != 1)
     r.problem(0, "[medium]", n_forms == 0 ? "is missing: give [medium] vp and rho, [[layers]], or [medium] file"
@@ -247,6 +250,14 @@ WaveExperiment parse(const std::string& path, schema::Reader& r) {
       if (outside(e.receiver_x[j], e.receiver_z[j]))
         r.problem(rc.at("x").line, fmt::format("receivers[{}]", j),
                   fmt::format("at x = {:g} m, z = {:g} m lies outside the grid: {}", e.receiver_x[j], e.receiver_z[j], extent));
+  }
+  if (any_q && !e.sources.empty()) {
+    const double f0 = e.sources.front().f0;
+    const double lo = e.q_f_min > 0 ? e.q_f_min : f0 / 5, hi = e.q_f_max > 0 ? e.q_f_max : 3 * f0;
+    if (!(hi > lo))
+      r.problem(has(s, "q_f_min") ? s.at("q_f_min").line : s.at("q_f_max").line, has(s, "q_f_min") ? "solver.q_f_min" : "solver.q_f_max",
+                fmt::format("gives the band [{:g}, {:g}] Hz (the other end defaults from the first source's f0 = {:g} Hz): needs q_f_min < q_f_max",
+                            lo, hi, f0));
   }
   const Values rec = table("record", true);
   e.length = num(rec, "length");
@@ -418,10 +429,13 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
     const double f0 = e.sources.front().f0;
     const double lo = e.q_f_min > 0 ? e.q_f_min : f0 / 5, hi = e.q_f_max > 0 ? e.q_f_max : 3 * f0;
     const seismic::Sls sls = seismic::make_sls(e.sls_mechanisms, lo, hi);
+    std::set<float> qs;  // the distinct Q values (a fit each)
+    for (std::size_t c = 0; c < m.qp.size(); ++c) {
+      qs.insert(m.qp[c]);
+      if (m.vs[c] > 0) qs.insert(m.qs[c]);
+    }
     double worst = 0;
-    for (float q : m.qp) worst = std::max(worst, sls.max_q_error(q));
-    for (std::size_t c = 0; c < m.qs.size(); ++c)
-      if (m.vs[c] > 0) worst = std::max(worst, sls.max_q_error(m.qs[c]));
+    for (float q : qs) worst = std::max(worst, sls.max_q_error(q));
     log << fmt::format("  attenuation: {} standard linear solids over {:.3g}-{:.3g} Hz, velocities at {:.3g} Hz; Q within {:.3g} % of the "
                        "given over the band\n",
                        e.sls_mechanisms, lo, hi, e.q_f_ref > 0 ? e.q_f_ref : f0, 100 * worst);

@@ -154,6 +154,12 @@ ElasticModel unrelaxed(const ElasticModel& m, const ElasticOptions& o, std::vect
     const double tp = tau_of(m.qp[c]), ts = m.vs[c] > 0 ? tau_of(m.qs[c]) : 0.0, rho = m.rho[c];
     const double p_u = sls.relaxed_modulus(tp, rho, m.vp[c], f_ref) * (1 + L * tp);
     const double mu_u = m.vs[c] > 0 ? sls.relaxed_modulus(ts, rho, m.vs[c], f_ref) * (1 + L * ts) : 0.0;
+    if (!(p_u - 4.0 / 3.0 * mu_u > 0))
+      throw InputError(fmt::format("ElasticModel: qp = {}, qs = {} with vp = {} m/s, vs = {} m/s at x = {} m, z = {} m give a non-positive "
+                                   "unrelaxed bulk modulus (P_U - 4/3 mu_U = {:.4g} Pa): the S attenuation's dispersion outgrows the P "
+                                   "one's at this vp / vs ({:.4g}); raise qs or vp / vs",
+                                   m.qp[c], m.qs[c], m.vp[c], m.vs[c], m.grid.x(static_cast<int>(c % m.grid.nx)), m.grid.z(static_cast<int>(c / m.grid.nx)),
+                                   p_u - 4.0 / 3.0 * mu_u, static_cast<double>(m.vp[c]) / m.vs[c]));
     u.vp[c] = static_cast<float>(std::sqrt(p_u / rho)), u.vs[c] = static_cast<float>(std::sqrt(mu_u / rho));
     if (eta_p) (*eta_p)[c] = tp / (1 + L * tp), (*eta_s)[c] = ts / (1 + L * ts);
   }
@@ -503,9 +509,11 @@ void ElasticSolver::step() {
 // rows of the computational grid but a free surface's own.
 void ElasticSolver::Impl::anelastic_step() {
   const int nx = layout.nx, L = static_cast<int>(e1.size());
-  const int k0 = options.free_surface ? 1 : 0;
 #pragma omp parallel for schedule(static) if (ek::use_threads(layout))
-  for (int k = k0; k < layout.nz; ++k) {
+  for (int k = 0; k < layout.nz; ++k) {
+    // A free surface's row: szz = 0 and sxx from the surface's modulus stay elastic; its sxz
+    // (half a cell below the surface) attenuates as any other.
+    const bool normal = !(options.free_surface && k == 0);
     const std::size_t r = layout.at(k, 0);
     float* __restrict xx = sxx.data() + r;
     float* __restrict zz = szz.data() + r;
@@ -523,14 +531,16 @@ void ElasticSolver::Impl::anelastic_step() {
     for (int i = 0; i < nx; ++i) {
       // This step's elastic increments, and the mechanisms' sources (dt S) from them.
       const float A = xx[i] - xx0[i], B = zz[i] - zz0[i], C = xz[i] - xz0[i];
-      const float sab = al[i] * (A + B), sA = sab + be[i] * A, sB = sab + be[i] * B, sC = ga[i] * C;
+      const float sab = normal ? al[i] * (A + B) : 0.0f, sA = normal ? sab + be[i] * A : 0.0f, sB = normal ? sab + be[i] * B : 0.0f,
+                  sC = ga[i] * C;
       float dxx = 0, dzz = 0, dxz = 0;
       for (int l = 0; l < L; ++l) {
         const float qxx = e1[l] * pxx[l][i] - e2[l] * sA, qzz = e1[l] * pzz[l][i] - e2[l] * sB, qxz = e1[l] * pxz[l][i] - e2[l] * sC;
         dxx += 0.5f * (pxx[l][i] + qxx), dzz += 0.5f * (pzz[l][i] + qzz), dxz += 0.5f * (pxz[l][i] + qxz);
         pxx[l][i] = qxx, pzz[l][i] = qzz, pxz[l][i] = qxz;
       }
-      xx[i] += dxx, zz[i] += dzz, xz[i] += dxz;
+      if (normal) xx[i] += dxx, zz[i] += dzz;
+      xz[i] += dxz;
     }
   }
 }

@@ -51,7 +51,7 @@
 // dvz/dz), dsxz = dt mu_U (dvx/dz + dvz/dx): the same stencils, CPML corrections and reduced
 // orders near a free surface), the memory variables r_l of each mechanism advance by
 // Crank-Nicolson, r_l' = [(1 - dt / 2 ts_l) r_l - (dt / ts_l) S_l] / (1 + dt / 2 ts_l), and the
-// stresses gain dt (r_l + r_l') / 2. The free surface's own row stays elastic. The CFL uses
+// stresses gain dt (r_l + r_l') / 2. The free surface's own normal stresses stay elastic. The CFL uses
 // the unrelaxed (fastest) P velocity.
 //
 // Wavefields are float32; energies are accumulated in double.

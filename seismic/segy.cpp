@@ -127,7 +127,10 @@ static void write_traces(const std::string& path, const Section& s, const std::v
 
       char bin[SEGY_BINARY_HEADER_SIZE];
       std::memset(bin, 0, sizeof bin);
-      check(segy_set_bfield(bin, SEGY_BIN_TRACES, 1), path, "binary header");
+      int per_ensemble = 1;  // gathers: traces per shot record (the largest channel)
+      if (gathers)
+        for (const TraceHeader& h : headers) per_ensemble = std::max(per_ensemble, h.channel);
+      check(segy_set_bfield(bin, SEGY_BIN_TRACES, per_ensemble), path, "binary header");
       check(segy_set_bfield(bin, SEGY_BIN_INTERVAL, static_cast<int>(dt_int)), path, "binary header");
       check(segy_set_bfield(bin, SEGY_BIN_INTERVAL_ORIG, static_cast<int>(dt_int)), path, "binary header");
       check(segy_set_bfield(bin, SEGY_BIN_SAMPLES, g.nz), path, "binary header");

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
@@ -15,6 +16,9 @@
 #include "apps/scene.h"
 #include "core/error.h"
 #include "core/h5io.h"
+#include "seismic/green.h"
+#include "seismic/viscoelastic.h"
+#include "seismic/wavelet.h"
 #include "tests/support/scenes.h"
 
 using namespace fourd;
@@ -131,6 +135,11 @@ TEST_CASE("a shots survey writes base and monitor gathers whose reflections foll
       CHECK(segy_int(h, SEGY_TR_ENSEMBLE) == j + 1);  // bins of half the receiver spacing
       CHECK(segy_int(h, SEGY_TR_FIELD_RECORD) == 1);
       CHECK(segy_int(h, SEGY_TR_NUMBER_ORIG_FIELD) == j + 1);
+      // Depths below the datum with the elevation scalar: source 10 m deep, receivers at -10 m.
+      const int es = segy_int(h, SEGY_TR_ELEV_SCALAR);
+      REQUIRE(es < 0);
+      CHECK(segy_int(h, SEGY_TR_SOURCE_DEPTH) / static_cast<double>(-es) == Approx(10));
+      CHECK(segy_int(h, SEGY_TR_RECV_GROUP_ELEV) / static_cast<double>(-es) == Approx(-10));
     }
     segy_close(fp);
   }
@@ -196,8 +205,9 @@ TEST_CASE("a shots survey writes base and monitor gathers whose reflections foll
 
   {  // a second run reuses the seismic stage, the shots' SEG-Y files vouched for and kept
     const apps::RunResult again = apps::run_scene(sc, opt);
-    for (const auto& st : again.stages)
-      if (st.name == "seismic") CHECK(st.status == "reused");
+    const auto seismic_stage = std::find_if(again.stages.begin(), again.stages.end(), [](const auto& st) { return st.name == "seismic"; });
+    REQUIRE(seismic_stage != again.stages.end());
+    CHECK(seismic_stage->status == "reused");
     for (const char* f : {"shots_vx_step_0.sgy", "shots_vz_step_1.sgy", "shots_p_step_1.sgy", "shot_gather_step_0.png", "shot_gather_step_1.png"})
       CHECK(fs::exists(out / f));
   }
@@ -213,9 +223,12 @@ TEST_CASE("a shots survey's geometry is checked: spread inside the section, dept
   const std::string good = shots_scene();
   CHECK(problems("good.toml", good).empty());
   CHECK_THAT(problems("wide.toml", test::replace_once(good, "offset_max = \"1000 m\"", "offset_max = \"2500 m\"")),
-             Contains("survey.shot_last") && Contains("4500 m, outside the section [0, 4000] m"));
+             Contains("survey.shot_last") && Contains("4500 m, outside the models' cell centres"));
+  CHECK_THAT(problems("edge.toml", test::replace_once(good, "shot_first = \"2000 m\"", "shot_first = \"3000 m\"")),
+             Contains("outside the models' cell centres [5, 3995] m"));
+  CHECK_THAT(problems("half.toml", test::replace_once(good, "order = 8", "order = 4.5")), Contains("survey.order"));
   CHECK_THAT(problems("left.toml", test::replace_once(good, "offset_min = \"-1000 m\"", "offset_min = \"-2500 m\"")),
-             Contains("survey.shot_first") && Contains("-500 m, outside the section"));
+             Contains("survey.shot_first") && Contains("-500 m, outside the models' cell centres"));
   CHECK_THAT(problems("deep.toml", test::replace_once(good, "shot_first = \"2000 m\"", "shot_first = \"2000 m\"\nshot_depth = \"2 km\"")),
              Contains("survey.shot_depth") && Contains("must lie on the models' cell centres"));
   CHECK_THAT(problems("shallow.toml", test::replace_once(good, "shot_first = \"2000 m\"", "shot_first = \"2000 m\"\nreceiver_depth = \"2 m\"")),
@@ -228,4 +241,63 @@ TEST_CASE("a shots survey's geometry is checked: spread inside the section, dept
   CHECK_THAT(problems("missing.toml", test::replace_once(good, "shot_first = \"2000 m\"\n", "")), Contains("survey.shot_first") && Contains("is missing"));
   CHECK_THAT(problems("zo.toml", test::replace_once(good, "type = \"shots\"", "type = \"zero_offset\"")),
              Contains("survey.shot_first is for type = \"shots\""));
+}
+
+TEST_CASE("a shots survey attenuates with the materials' qp, qs as the viscoelastic response of the same solids does", "[apps][shots]") {
+  // Every material with Qp = Qs = 50, against the same scene without Q; the first reflection
+  // travels 980 m in the top shale (vp 2000 m/s) from the 10 m deep shot to the 500 m
+  // interface and back to the receiver at zero offset. Its spectral ratio over a 240 ms Hann
+  // window, ln(A_Q / A) against f over 8-30 Hz, gives an apparent Q. A 2D wave's long tail,
+  // cut by the window, biases that estimate, so the reference is the same estimate from the
+  // analytic viscoelastic and elastic responses at 980 m (green.h, a P wave along a force; the
+  // same solids' Q(w), viscoelastic.h): measured 63.2 against 62.0 (the solids' own Q over the
+  // band is 48-52; a 600 ms window gives 55). 5 % bounds the source type's and the reflection's
+  // small differences from the direct P wave. (With Q in the top shale only, the reflection
+  // coefficient at the Q contrast varies with frequency, and the estimate differs: 58.6.)
+  const fs::path dir = test::temp_dir("shots_q");
+  apps::RunOptions opt;
+  opt.verbose = false;
+  const std::string base = test::replace_once(shots_scene(), "order = 8\n", "");
+  std::vector<std::vector<double>> trace;
+  for (bool q : {false, true}) {
+    std::string text = base;
+    if (q)
+      for (const char* m : {"shale", "shale2", "deep", "sand"})
+        text = test::replace_once(text, "[materials." + std::string(m) + "]\n", "[materials." + std::string(m) + "]\nqp = 50\nqs = 50\n");
+    opt.out_dir = (dir / (q ? "q" : "elastic")).string();
+    apps::run_scene(scene::load(test::write_file(dir / (q ? "q.toml" : "e.toml"), text)), opt);
+    const Gather p = read_gather((fs::path(opt.out_dir) / "seismic.h5").string(), "/step_0/shots/vz");
+    trace.emplace_back(p.trace(20), p.trace(20) + p.samples);
+  }
+  const double dt = 0.004, pi = 3.14159265358979323846;
+  // Apparent Q of b against a (the same samples) from the event at t_event.
+  auto apparent_q = [&](const std::vector<double>& a, const std::vector<double>& b, double t_event) {
+    const int n0 = static_cast<int>((t_event - 0.12) / dt), n1 = static_cast<int>((t_event + 0.12) / dt);
+    auto amplitude = [&](const std::vector<double>& tr, double f) {
+      std::complex<double> z = 0;
+      for (int n = n0; n < n1; ++n) z += (0.5 - 0.5 * std::cos(2 * pi * (n - n0) / (n1 - n0))) * tr[n] * std::polar(1.0, -2 * pi * f * n * dt);
+      return std::abs(z);
+    };
+    double sf = 0, sy = 0, sff = 0, sfy = 0;
+    int m = 0;
+    for (double f = 8; f <= 30.01; f += 1, ++m) {
+      const double y = std::log(amplitude(b, f) / amplitude(a, f));
+      sf += f, sy += y, sff += f * f, sfy += f * y;
+    }
+    return -pi * 0.49 / ((m * sfy - sf * sy) / (m * sff - sf * sf));
+  };
+  const double measured = apparent_q(trace[0], trace[1], 0.1 + 0.49);
+  const seismic::Sls sls = seismic::make_sls(3, 3, 45);
+  const double tp = sls.fit(50), ts = sls.fit(50), rho = 2100;
+  const double p_r = sls.relaxed_modulus(tp, rho, 2000, 15), mu_r = sls.relaxed_modulus(ts, rho, 1000, 15);
+  auto cp = [&](double om) { return std::sqrt(p_r * sls.modulus(tp, om) / rho); };
+  auto cs = [&](double om) { return std::sqrt(mu_r * sls.modulus(ts, om) / rho); };
+  auto w = [](double t) { return seismic::ricker(t - 0.1, 15); };
+  const int n = static_cast<int>(trace[0].size());
+  const seismic::VelocityTraces va = seismic::viscoelastic_line_force(cp, cs, rho, true, 980, 0, w, dt, n, 60);
+  const seismic::VelocityTraces ve = seismic::elastic_line_force(2000, 1000, rho, true, 980, 0, w, dt, n, 60);
+  const double reference = apparent_q(ve.vx, va.vx, 0.1 + 0.49);
+  INFO("apparent Q: the gathers " << measured << ", the analytic responses " << reference);
+  CHECK(measured == Approx(reference).epsilon(0.05));
+  CHECK(reference == Approx(62).epsilon(0.03));  // the window's bias, stated above
 }

@@ -315,7 +315,8 @@ TEST_CASE("the fused acoustic sweep gives the two-sweep update bit for bit, on 1
   // CPML strips on every side with random memory variables: update_fused must equal
   // update_velocity, the velocity mirror, update_pressure exactly (same operations per row).
   namespace k = seismic::kernel;
-  const k::Layout L(700, 620);
+  for (const k::Layout L : {k::Layout(700, 620), k::Layout(5000, 90), k::Layout(40000, 10)}) {
+  CAPTURE(L.nx, L.nz);
   REQUIRE(static_cast<long>(L.nx) * L.nz >= k::min_cells_for_threads);
   std::mt19937 gen(7);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), pos(0.01f, 0.2f);
@@ -337,7 +338,9 @@ TEST_CASE("the fused acoustic sweep gives the two-sweep update bit for bit, on 1
   for (auto* v : {&cp0.psi_dpdx, &cp0.psi_dvxdx, &cp0.psi_dpdz, &cp0.psi_dvzdz})
     for (float& x : *v) x = u(gen);
   const int threads_before = omp_get_max_threads();
-  for (int threads : {1, 2})
+  // 3 threads: uneven blocks; 90 and 10 rows: blocks of a few rows, and (10 < 4 x 3) the
+  // unsplit path.
+  for (int threads : {1, 2, 3})
     for (bool fs : {false, true}) {
       CAPTURE(threads, fs);
       omp_set_num_threads(threads);
@@ -359,4 +362,5 @@ TEST_CASE("the fused acoustic sweep gives the two-sweep update bit for bit, on 1
       CHECK(ca.psi_dpdz == cb.psi_dpdz);
     }
   omp_set_num_threads(threads_before);
+  }
 }

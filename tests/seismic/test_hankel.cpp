@@ -1,5 +1,6 @@
-// Hankel functions of complex argument (seismic/hankel.h) against GSL on the real axis, the
-// Wronskian off it, and continuity where the series hands over to the asymptotic expansion.
+// Hankel functions of complex argument (seismic/hankel.h) against GSL on the real axis and
+// reference values off it, H0' = -H1, and continuity where the series hands over to the
+// asymptotic expansion.
 #include <catch2/catch.hpp>
 
 #include <gsl/gsl_sf_bessel.h>
@@ -41,5 +42,22 @@ TEST_CASE("H0 and H1 of complex argument obey H0' = -H1 and are continuous at th
     const double h = 1e-3;
     const cd d = (seismic::hankel2_0(z + h) - seismic::hankel2_0(z - h)) / (2 * h);
     CHECK(std::abs(d + seismic::hankel2_1(z)) < 4e-7 * std::abs(seismic::hankel2_1(z)));
+  }
+}
+
+TEST_CASE("H0 and H1 of the second kind off the real axis match reference values", "[seismic][hankel]") {
+  // mpmath 1.x hankel2 at 20 digits (the series below |z| = 12, the asymptotic expansion above).
+  struct Ref {
+    cd z, h0, h1;
+  };
+  const Ref refs[] = {
+      {{5.0, -0.5}, {-0.11622886689603916845, 0.18074028884858600739}, {-0.19462455803769212813, -0.10030606038527643326}},
+      {{11.0, -0.2}, {-0.14136608702267546797, 0.13692469481677519282}, {-0.14358222447456785021, -0.13542201052292640394}},
+      {{20.0, -2.0}, {0.02292671644428990608, -0.0073203397878299813266}, {0.0079064027325827294544, 0.022809646851484393855}},
+  };
+  for (const Ref& r : refs) {
+    INFO("z = " << r.z);
+    CHECK(std::abs(seismic::hankel2_0(r.z) - r.h0) < 1e-9 * std::abs(r.h0));
+    CHECK(std::abs(seismic::hankel2_1(r.z) - r.h1) < 1e-9 * std::abs(r.h1));
   }
 }
