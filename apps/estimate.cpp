@@ -1,5 +1,4 @@
 #include "apps/estimate.h"
-#include "apps/shots.h"
 
 #include <fmt/format.h>
 #include <omp.h>
