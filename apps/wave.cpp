@@ -41,7 +41,7 @@ const KeySpec kWave[] = {
     {"medium", "vp", Type::quantity, D::velocity, "", 0, 20000, true, false, "", "P velocity of a homogeneous medium (with rho; or give [[layers]] or file)."},
     {"medium", "vs", Type::quantity, D::velocity, "0 m/s", 0, 20000, false, false, "", "S velocity of a homogeneous medium; 0: a fluid (the elastic solver then carries no shear)."},
     {"medium", "rho", Type::quantity, D::density, "", 0, 25000, true, false, "", "Density of a homogeneous medium."},
-    {"medium", "file", Type::string, D::dimensionless, "", 0, 0, false, false, "", "An HDF5 model (relative to the experiment's folder) with /step_<k>/vp, vs, rho on a depth grid (rockphys.h5 of `fourd run`), sampled bilinearly onto [grid] (edge values beyond it); with /step_<k>/c11, c13, c33, c55 too (an anisotropic unit), the elastic solver runs VTI."},
+    {"medium", "file", Type::string, D::dimensionless, "", 0, 0, false, false, "", "An HDF5 model (relative to the experiment's folder) with /step_<k>/vp, vs, rho on a depth grid (rockphys.h5 of `fourd run`), sampled bilinearly onto [grid] (edge values beyond it); with /step_<k>/c11, c13, c33, c55 too (an anisotropic unit), the elastic solver runs VTI, and with c15, c35 as well TTI (no free surface then)."},
     {"medium", "step", Type::quantity, D::dimensionless, "0", 0, 10000, false, false, "", "The file's step k."},
     {"medium", "qp", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "P-wave quality factor of the whole medium (homogeneous or file; [[layers]] take their own): attenuation by standard linear solids, elastic solver (docs/seismic.md \"Attenuation\"); absent: none (qs alone: only S attenuates)."},
     {"medium", "qs", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "S-wave quality factor (as qp)."},
@@ -271,6 +271,7 @@ struct Medium {
   std::vector<float> vp, vs, rho;
   std::vector<float> c11, c13, c33, c55;  // VTI stiffness from a model file that has it
   std::vector<float> qp, qs;              // with attenuation
+  std::vector<float> c15, c35;            // TTI couplings from a model file that has them
 };
 
 Medium build_medium(const WaveExperiment& e, bool acoustic_free_surface) {
@@ -299,9 +300,10 @@ Medium build_medium(const WaveExperiment& e, bool acoustic_free_surface) {
     if (e.attenuation) m.qp.assign(n, static_cast<float>(e.qp)), m.qs.assign(n, static_cast<float>(e.qs));
     // An anisotropic unit's stiffness (rockphys.h5 writes c11, c13, c33, c55 then): VTI.
     if (h5_has(e.model_file, step + "c11")) {
-      std::vector<float>* out[4] = {&m.c11, &m.c13, &m.c33, &m.c55};
-      const char* names[4] = {"c11", "c13", "c33", "c55"};
-      for (int q = 0; q < 4; ++q) {
+      const bool tilt = h5_has(e.model_file, step + "c15");
+      std::vector<float>* out[6] = {&m.c11, &m.c13, &m.c33, &m.c55, &m.c15, &m.c35};
+      const char* names[6] = {"c11", "c13", "c33", "c55", "c15", "c35"};
+      for (int q = 0; q < (tilt ? 6 : 4); ++q) {
         const Field f = read_field(e.model_file, step + names[q]);
         out[q]->resize(n);
         for (int k = 0; k < g.nz; ++k)
@@ -415,7 +417,7 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
   const double limit = available_memory();
   log << fmt::format("fourd wave: {} solver, order {} ({}), {} x {} cells of {:g} m (+{} CPML cells), memory ~{:.3g} MB\n",
                      e.type, acoustic ? 4 : e.order, acoustic ? "taylor" : e.coefficients, g.nx, g.nz, g.dx, pad, bytes / 1e6);
-  const seismic::ElasticModel em{g, m.vp, m.vs, m.rho, m.c11, m.c13, m.c33, m.c55, m.qp, m.qs};
+  const seismic::ElasticModel em{g, m.vp, m.vs, m.rho, m.c11, m.c13, m.c33, m.c55, m.qp, m.qs, m.c15, m.c35};
   seismic::ShotOptions so;
   so.acoustic = acoustic, so.remove_time_dispersion = e.remove_time_dispersion;
   seismic::ElasticOptions& o = so.solver;
@@ -476,7 +478,8 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
     for (float v : f) s2 += static_cast<double>(v) * v;
     if (s2 > shown_rms) shown_rms = s2, shown = f, shown_t = t;
   };
-  if (!acoustic && !m.c11.empty()) log << "  VTI: the model file's c11, c13, c33, c55\n";
+  if (!acoustic && !m.c11.empty())
+    log << (m.c15.empty() ? "  VTI: the model file's c11, c13, c33, c55\n" : "  TTI: the model file's c11, c13, c33, c55, c15, c35\n");
   o.dt = e.dt > 0 ? e.dt : seismic::default_shot_dt(em, so);
   const double dt = o.dt;
   int snapshot_every = 0, n_snap = 0;  // steps between snapshots (0: none), snapshots written

@@ -53,6 +53,21 @@ void validate_model(const ElasticModel& m) {
         throw InputError(fmt::format("ElasticModel: qp = {}, qs = {} at x = {} m, z = {} m: Q must be > 0 (infinite: no attenuation)", m.qp[c],
                                      m.qs[c], g.x(static_cast<int>(c % g.nx)), g.z(static_cast<int>(c / g.nx))));
   }
+  const bool tilted = !m.c15.empty() || !m.c35.empty();
+  if (tilted && !vti) throw InputError("ElasticModel: c15, c35 (tilt) need c11, c13, c33, c55 too");
+  if (tilted && (m.c15.size() != n || m.c35.size() != n))
+    throw InputError(fmt::format("ElasticModel: c15, c35 have {}, {} values; give both on the {} x {} grid ({}) or neither", m.c15.size(),
+                                 m.c35.size(), g.nx, g.nz, n));
+  if (tilted)
+    for (std::size_t c = 0; c < n; ++c) {
+      const double c11 = m.c11[c], c13 = m.c13[c], c33 = m.c33[c], c55 = m.c55[c], c15 = m.c15[c], c35 = m.c35[c];
+      const double det = c11 * (c33 * c55 - c35 * c35) - c13 * (c13 * c55 - c35 * c15) + c15 * (c13 * c35 - c33 * c15);
+      const bool fluid = c55 == 0 && c15 == 0 && c35 == 0;
+      if (!std::isfinite(c15) || !std::isfinite(c35) || !(fluid || det > 0))
+        throw InputError(fmt::format("ElasticModel: c15 = {:.6g}, c35 = {:.6g} Pa at x = {} m, z = {} m make the stiffness [[c11, c13, c15], "
+                                     "[c13, c33, c35], [c15, c35, c55]] not positive definite (determinant {:.4g} Pa^3)",
+                                     c15, c35, g.x(static_cast<int>(c % g.nx)), g.z(static_cast<int>(c / g.nx)), det));
+    }
   if (!vti) return;
   if (m.c11.size() != n || m.c13.size() != n || m.c33.size() != n || m.c55.size() != n)
     throw InputError(fmt::format("ElasticModel: c11, c13, c33, c55 have {}, {}, {}, {} values; give all four on the {} x {} grid ({}) or none",
@@ -70,30 +85,32 @@ void validate_model(const ElasticModel& m) {
 
 // The stiffness of cell c: the model's c_ij, or the isotropic ones from vp, vs, rho.
 struct Stiffness {
-  double c11, c13, c33, c55;
+  double c11, c13, c33, c55, c15 = 0, c35 = 0;
 };
 Stiffness stiffness(const ElasticModel& m, std::size_t c) {
-  if (!m.c11.empty()) return {m.c11[c], m.c13[c], m.c33[c], m.c55[c]};
+  if (!m.c11.empty())
+    return {m.c11[c], m.c13[c], m.c33[c], m.c55[c], m.c15.empty() ? 0.0 : m.c15[c], m.c35.empty() ? 0.0 : m.c35[c]};
   const double rho = m.rho[c], vp = m.vp[c], vs = m.vs[c];
   return {rho * vp * vp, rho * (vp * vp - 2 * vs * vs), rho * vp * vp, rho * vs * vs};
 }
 
 // The fastest qP phase velocity of cell c over all directions (m/s): vp when isotropic; for
-// VTI the largest eigenvalue of the Christoffel matrix Gamma(n) = [[c11 s^2 + c55 co^2,
-// (c13 + c55) s co], [., c55 s^2 + c33 co^2]] / rho, n = (sin, cos), over 1-degree steps, plus
-// 0.1 %.
+// VTI/TTI the largest eigenvalue of the Christoffel matrix Gamma(n) = [[c11 s^2 + 2 c15 s co +
+// c55 co^2, c15 s^2 + (c13 + c55) s co + c35 co^2], [., c55 s^2 + 2 c35 s co + c33 co^2]] / rho,
+// n = (sin, cos), over 1-degree steps, plus 0.1 %.
 double fastest_velocity(const ElasticModel& m, std::size_t c) {
   if (m.c11.empty()) return m.vp[c];
   const Stiffness k = stiffness(m, c);
-  static const std::array<std::array<double, 2>, 91> angle = [] {
-    std::array<std::array<double, 2>, 91> t{};
-    for (int a = 0; a <= 90; ++a) t[a] = {std::sin(a * 3.14159265358979323846 / 180), std::cos(a * 3.14159265358979323846 / 180)};
+  static const std::array<std::array<double, 2>, 180> angle = [] {
+    std::array<std::array<double, 2>, 180> t{};
+    for (int a = 0; a < 180; ++a) t[a] = {std::sin(a * 3.14159265358979323846 / 180), std::cos(a * 3.14159265358979323846 / 180)};
     return t;
   }();
   double best = 0;
-  for (int a = 0; a <= 90; ++a) {
+  for (int a = 0; a < 180; ++a) {  // 0-90 deg suffice without tilt; a tilt needs the other half too
     const double sn = angle[a][0], cs = angle[a][1];
-    const double g11 = k.c11 * sn * sn + k.c55 * cs * cs, g33 = k.c55 * sn * sn + k.c33 * cs * cs, g13 = (k.c13 + k.c55) * sn * cs;
+    const double g11 = k.c11 * sn * sn + 2 * k.c15 * sn * cs + k.c55 * cs * cs, g33 = k.c55 * sn * sn + 2 * k.c35 * sn * cs + k.c33 * cs * cs,
+                 g13 = k.c15 * sn * sn + (k.c13 + k.c55) * sn * cs + k.c35 * cs * cs;
     best = std::max(best, 0.5 * (g11 + g33) + std::sqrt(0.25 * (g11 - g33) * (g11 - g33) + g13 * g13));
   }
   return 1.001 * std::sqrt(best / m.rho[c]);
@@ -207,6 +224,12 @@ struct ElasticSolver::Impl {
   // Attenuation: the stresses before the update, per cell alpha, beta (centres) and gamma (sxz
   // nodes) mapping the elastic increments to the mechanisms' sources (see anelastic_step), and
   // per mechanism its Crank-Nicolson factors and memory variables (as dt r, Pa per step).
+  // Tilt: per centre the inverse of [[c11, c13], [c13, c33]] (i11, i13, i33) and c15, c35;
+  // per sxz node 1 / c55 (0 in fluids) and the four cells' mean c15, c35; the recovered rates
+  // (dt vx_x, dt vz_z, dt gamma_t) of a step.
+  bool tilted = false;
+  std::vector<float> i11, i13, i33, t15, t35, i55, n15, n35, rate_x, rate_z, rate_g;
+  void tilt_step();
   bool anelastic = false;
   std::vector<float> sxx0, szz0, sxz0, alpha, beta, gamma;
   std::vector<float> e1, e2;
@@ -396,6 +419,27 @@ ElasticSolver::ElasticSolver(const ElasticModel& given, const ElasticOptions& op
       }
   }
 
+  for (std::size_t m = 0; m < g.size() && !s.tilted; ++m) s.tilted = s.stiffness_model[m].c15 != 0 || s.stiffness_model[m].c35 != 0;
+  if (s.tilted) {
+    if (options.free_surface) throw InputError("ElasticSolver: a tilted (c15, c35) model with a free surface is not supported; use an absorbing top");
+    for (auto* v : {&s.sxx0, &s.szz0, &s.sxz0, &s.i11, &s.i13, &s.i33, &s.t15, &s.t35, &s.i55, &s.n15, &s.n35, &s.rate_x, &s.rate_z, &s.rate_g})
+      v->assign(size, 0.0f);
+    for (int k = 0; k < nz; ++k)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t at = s.layout.at(k, i), m = cell(k, i);
+        const Stiffness& c = s.stiffness_model[m];
+        const double d = c.c11 * c.c33 - c.c13 * c.c13;
+        s.i11[at] = static_cast<float>(c.c33 / d), s.i13[at] = static_cast<float>(-c.c13 / d), s.i33[at] = static_cast<float>(c.c11 / d);
+        s.t15[at] = static_cast<float>(c.c15), s.t35[at] = static_cast<float>(c.c35);
+        const std::size_t m4[4] = {m, cell(k, i + 1), cell(k + 1, i), cell(k + 1, i + 1)};
+        double a15 = 0, a35 = 0;
+        for (std::size_t q4 : m4) a15 += 0.25 * s.stiffness_model[q4].c15, a35 += 0.25 * s.stiffness_model[q4].c35;
+        s.n15[at] = static_cast<float>(a15), s.n35[at] = static_cast<float>(a35);
+        const double mu = s.mxz[at] / q;  // the sxz node's (harmonic-mean) c55
+        s.i55[at] = mu > 0 ? static_cast<float>(1.0 / mu) : 0.0f;
+      }
+  }
+
   ek::Cpml& cp = s.cpml;
   cp.n_left = cp.n_right = cp.n_bottom = s.n_pml;
   cp.n_top = s.n_top;
@@ -473,13 +517,14 @@ void ElasticSolver::step() {
     }
     rc.vx_half = vx, rc.vz_half = vz;
   }
-  if (s.anelastic) {
+  if (s.anelastic || s.tilted) {
     std::memcpy(s.sxx0.data(), s.sxx.data(), s.sxx.size() * sizeof(float));
     std::memcpy(s.szz0.data(), s.szz.data(), s.szz.size() * sizeof(float));
     std::memcpy(s.sxz0.data(), s.sxz.data(), s.sxz.size() * sizeof(float));
   }
   ek::update_stress(s.layout, s.stencil, s.fields(), s.coefficients(), s.cpml, fs);
   if (s.anelastic) s.anelastic_step();
+  if (s.tilted) s.tilt_step();
   // Moment sources: sigma -= (M(t + dt) - M(t)) / (dx dz), so that sigma carries -M(t) exactly.
   for (const auto& m : s.moments) {
     const double dm = (m.m(t + dt_) - m.m(t)) / area;
@@ -541,6 +586,41 @@ void ElasticSolver::Impl::anelastic_step() {
       }
       if (normal) xx[i] += dxx, zz[i] += dzz;
       xz[i] += dxz;
+    }
+  }
+}
+
+// The tilt's coupling terms (elastic_fd.h "Tilted media"): the step's strain rates from its
+// elastic increments, then the couplings from their four-point means.
+void ElasticSolver::Impl::tilt_step() {
+  const int nx = layout.nx, nz = layout.nz;
+  const long st = layout.stride;
+#pragma omp parallel if (ek::use_threads(layout))
+  {
+#pragma omp for schedule(static)
+    for (int k = 0; k < nz; ++k) {
+      const std::size_t r = layout.at(k, 0);
+      for (int i = 0; i < nx; ++i) {
+        const float A = sxx[r + i] - sxx0[r + i], B = szz[r + i] - szz0[r + i];
+        rate_x[r + i] = i11[r + i] * A + i13[r + i] * B;
+        rate_z[r + i] = i13[r + i] * A + i33[r + i] * B;
+        rate_g[r + i] = i55[r + i] * (sxz[r + i] - sxz0[r + i]);
+      }
+    }
+#pragma omp for schedule(static)
+    for (int k = 0; k < nz; ++k) {
+      const std::size_t r = layout.at(k, 0);
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t c = r + i;
+        // gamma at the centre (i, k): the sxz nodes (i -+ 1/2, k -+ 1/2), stored at (k - 1, i - 1), (k - 1, i), (k, i - 1), (k, i).
+        const float g = 0.25f * (rate_g[c - st - 1] + rate_g[c - st] + rate_g[c - 1] + rate_g[c]);
+        // vx_x, vz_z at the node (i + 1/2, k + 1/2): the centres (k, i), (k, i + 1), (k + 1, i), (k + 1, i + 1).
+        const float ex = 0.25f * (rate_x[c] + rate_x[c + 1] + rate_x[c + st] + rate_x[c + st + 1]);
+        const float ez = 0.25f * (rate_z[c] + rate_z[c + 1] + rate_z[c + st] + rate_z[c + st + 1]);
+        sxx[c] += t15[c] * g;
+        szz[c] += t35[c] * g;
+        sxz[c] += n15[c] * ex + n35[c] * ez;
+      }
     }
   }
 }

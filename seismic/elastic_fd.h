@@ -54,6 +54,15 @@
 // stresses gain dt (r_l + r_l') / 2. The free surface's own normal stresses stay elastic. The CFL uses
 // the unrelaxed (fastest) P velocity.
 //
+// Tilted media (TTI: c15, c35): the stencils above carry c11, c13, c33, c55; after each stress
+// update the strain rates are recovered from its elastic increments (vx_x, vz_z at the centres
+// from dsxx, dszz by the inverse of [[c11, c13], [c13, c33]]; the shear rate at the sxz nodes
+// from dsxz / c55), averaged onto the other staggered positions (the four nearest), and the
+// coupling terms added: sxx += dt c15 <gamma_t>, szz += dt c35 <gamma_t>, sxz += dt (c15 <vx_x> +
+// c35 <vz_z>) with c15, c35 at the sxz nodes the mean of the four cells' (Igel, Mora & Riollet
+// 1995 interpolate likewise). The CFL takes the fastest qP over every direction of the tilted
+// Christoffel matrix.
+//
 // Wavefields are float32; energies are accumulated in double.
 #include <array>
 #include <functional>
@@ -80,11 +89,16 @@ namespace fourd::seismic {
 // Optional attenuation (isotropic models only): qp, qs per cell (> 0; infinite: none), by
 // generalised standard linear solids (seismic/viscoelastic.h, ElasticOptions's band); vp and vs
 // are then the phase velocities at ElasticOptions::q_f_ref, and qs is unused where vs = 0.
+// Optional tilt (TTI, with c11, c13, c33, c55): c15, c35 (Pa), the couplings of the normal
+// stresses to the shear strain and back, sxx_t += c15 (vx_z + vz_x), szz_t += c35 (...),
+// sxz_t += c15 vx_x + c35 vz_z; the 3 x 3 [[c11, c13, c15], [c13, c33, c35], [c15, c35, c55]]
+// positive definite. No free surface with it (refused).
 struct ElasticModel {
   Grid2D grid;
   std::vector<float> vp, vs, rho;
   std::vector<float> c11, c13, c33, c55;
   std::vector<float> qp, qs;
+  std::vector<float> c15, c35;
 };
 
 struct ElasticOptions {

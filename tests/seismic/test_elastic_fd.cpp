@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <catch2/catch.hpp>
+#include <array>
 #include <cmath>
 
 #include "core/error.h"
@@ -369,5 +370,75 @@ TEST_CASE("a thin slow shear layer reaching the CPML under fast rock stays bound
       CHECK(late < 0.5 * early);
     else
       CHECK(late > 1e3 * early);  // the test can fail: the usual profile is unstable here
+  }
+}
+
+TEST_CASE("a tilted (TTI) medium is the VTI medium rotated: the pressure of an explosion at rotated receivers is the unrotated one", "[seismic]") {
+  // VTI with Thomsen epsilon 0.2, delta 0.1 (vp0 3000, vs0 1500 m/s, rho 2000), its stiffness
+  // tensor rotated by 30 deg in the x-z plane: c'_ijkl = R_ip R_jq R_kr R_ls c_pqrs gives all six
+  // in-plane constants, c15 and c35 included. An explosion's pressure is a scalar of the
+  // rotation, so p of the tilted run at R d equals p of the VTI run at d (d: 300 m along x, along
+  // z, and at 45 deg). The VTI run takes the c15 = c35 = 0 path; the tilted one the averaged
+  // couplings (elastic_fd.h). Order 8, dx 5 m, 15 Hz, dt 0.5 of the CFL limit. Measured 0.43, 0.76
+  // and 0.16 % (the same at 0.9 of the CFL limit over 2 s: stable), which includes the linear
+  // interpolation between the two runs' slightly different steps; bound 2 %.
+  const double rho = 2000, c33 = rho * 3000 * 3000, c55 = rho * 1500 * 1500, eps = 0.2, delta = 0.1;
+  const double c11 = c33 * (1 + 2 * eps), c13 = std::sqrt(2 * delta * c33 * (c33 - c55) + (c33 - c55) * (c33 - c55)) - c55;
+  // c_pqrs of the 2D tensor from the Voigt constants (1 = xx, 3 = zz, 5 = xz).
+  auto voigt = [](int p, int q) { return p == q ? (p == 0 ? 0 : 1) : 2; };
+  auto tensor = [&](const std::array<double, 6>& v, int p, int q, int r, int s) {  // v: c11 c13 c33 c55 c15 c35
+    const int a = voigt(p, q), b = voigt(r, s);
+    const double m[3][3] = {{v[0], v[1], v[4]}, {v[1], v[2], v[5]}, {v[4], v[5], v[3]}};
+    return m[a][b];
+  };
+  const double th = 30 * 3.14159265358979323846 / 180, R[2][2] = {{std::cos(th), -std::sin(th)}, {std::sin(th), std::cos(th)}};
+  const std::array<double, 6> vti = {c11, c13, c33, c55, 0, 0};
+  auto rotated = [&](int i, int j, int k, int l) {
+    double sum = 0;
+    for (int p = 0; p < 2; ++p)
+      for (int q = 0; q < 2; ++q)
+        for (int r = 0; r < 2; ++r)
+          for (int s = 0; s < 2; ++s) sum += R[i][p] * R[j][q] * R[k][r] * R[l][s] * tensor(vti, p, q, r, s);
+    return sum;
+  };
+  const std::array<double, 6> tti = {rotated(0, 0, 0, 0), rotated(0, 0, 1, 1), rotated(1, 1, 1, 1), rotated(0, 1, 0, 1), rotated(0, 0, 0, 1), rotated(1, 1, 0, 1)};
+  REQUIRE(std::abs(tti[4]) > 0.05 * c33);  // a real tilt
+  auto run = [&](const std::array<double, 6>& c, const std::vector<double>& rx, const std::vector<double>& rz) {
+    ElasticModel m;
+    m.grid.nx = m.grid.nz = 201, m.grid.dx = m.grid.dz = 5;
+    const std::size_t n = m.grid.size();
+    m.vp.assign(n, static_cast<float>(std::sqrt(c33 / rho))), m.vs.assign(n, static_cast<float>(std::sqrt(c55 / rho))), m.rho.assign(n, rho);
+    m.c11.assign(n, c[0]), m.c13.assign(n, c[1]), m.c33.assign(n, c[2]), m.c55.assign(n, c[3]);
+    if (c[4] != 0 || c[5] != 0) m.c15.assign(n, c[4]), m.c35.assign(n, c[5]);
+    ElasticOptions o;
+    o.order = 8, o.t_max = 0.4, o.f_dominant = 15;
+    o.dt = 0.5 * elastic_max_stable_dt(m, o);
+    ElasticSolver s(m, o);
+    s.add_moment(500, 500, 1, 1, 0, [](double t) { return 1e6 * ricker(t - 0.1, 15); });
+    s.add_receivers(rx, rz);
+    s.run();
+    return s.recording();
+  };
+  const double r = 300, d45 = r / std::sqrt(2.0);
+  const std::vector<std::array<double, 2>> dirs = {{r, 0}, {0, r}, {d45, d45}};
+  std::vector<double> ux, uz, tx, tz;
+  for (const auto& d : dirs) {
+    ux.push_back(500 + d[0]), uz.push_back(500 + d[1]);
+    tx.push_back(500 + R[0][0] * d[0] + R[0][1] * d[1]), tz.push_back(500 + R[1][0] * d[0] + R[1][1] * d[1]);
+  }
+  const ElasticRecording a = run(vti, ux, uz), b = run(tti, tx, tz);
+  REQUIRE(a.dt == Approx(b.dt).epsilon(0.02));
+  for (std::size_t j = 0; j < dirs.size(); ++j) {
+    // b at a's sample times (the CFL limits differ slightly): linear interpolation.
+    std::vector<double> ref(a.n_samples);
+    for (int k = 0; k < a.n_samples; ++k) ref[k] = a.p[j * a.n_samples + k];
+    std::vector<float> bi(a.n_samples, 0.0f);
+    for (int k = 0; k < a.n_samples; ++k) {
+      const double f = k * a.dt / b.dt;
+      const int i0 = std::min(static_cast<int>(f), b.n_samples - 2);
+      bi[k] = static_cast<float>((1 - (f - i0)) * b.p[j * b.n_samples + i0] + (f - i0) * b.p[j * b.n_samples + i0 + 1]);
+    }
+    INFO("direction " << j << ": pressure misfit tilted against rotated VTI " << misfit(bi.data(), ref));
+    CHECK(misfit(bi.data(), ref) < 0.02);
   }
 }
