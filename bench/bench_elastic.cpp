@@ -7,6 +7,10 @@
 //   velocity pass: read sxx, szz, sxz, bx, bz, vx, vz (28 B), write vx, vz (8 B)           = 36 B
 //   stress pass: read vx, vz, sxx, szz, sxz, l2m, lam, mxz (32 B), write sxx, szz, sxz (12 B) = 44 B
 //   total 80 B per cell and step (the CPML strips add a few % on the small grids).
+// Variants at 2000^2, order 4: attenuation (3 standard linear solids: the stresses copied, 3
+// rates' coefficients, 9 memory variables read and written, the stresses again: about 150 B more
+// per cell update, 230 B) and TTI (the stresses copied, the rates recovered and written, the
+// couplings' 4 coefficients, the stresses again: about 130 B more, 210 B).
 // The working set is 10 float arrays: 40 B per cell, 10 MB at 500^2 (partly in the last-level
 // cache), 640 MB at 4000^2. Cells are the computational cells (model plus the 20-cell CPML on
 // every side). A homogeneous rock (vp 3000, vs 1732 m/s) with an explosion in the middle.
@@ -64,9 +68,49 @@ int run_elastic(const std::string& csv_path) {
         rows.push_back(fmt::format("{},{},{},{},{},{:.6f},{:.1f},{:.2f},{},{:.1f}", order, n, cells, used, steps, seconds, rate,
                                    bandwidth[ti] / 1e9, bytes_per_cell_update, bound));
       }
+  for (std::string& r : rows) r += ",isotropic";
+  // The options' cost: attenuation and tilt at 2000^2, order 4.
+  fmt::print("\n{:>22} {:>11} {:>8} {:>6} {:>9} {:>10} {:>8} {:>12} {:>8}\n", "variant (order 4)", "model grid", "threads", "steps", "seconds",
+             "Mcell/s", "B/cell", "bound Mcell/s", "of bound");
+  for (const char* variant : {"isotropic", "attenuation (3 SLS)", "TTI (30 deg)"})
+    for (std::size_t ti = 0; ti < thread_counts.size(); ++ti) {
+      const int threads = thread_counts[ti], n = 2000;
+      omp_set_num_threads(threads);
+      seismic::ElasticModel m;
+      m.grid.nx = m.grid.nz = n;
+      m.grid.dx = m.grid.dz = 5.0;
+      const std::size_t size = m.grid.size();
+      m.vp.assign(size, 3000.0f), m.vs.assign(size, 1732.0f), m.rho.assign(size, 2000.0f);
+      const std::string v = variant;
+      double bytes = bytes_per_cell_update;
+      if (v.rfind("attenuation", 0) == 0) m.qp.assign(size, 50.0f), m.qs.assign(size, 30.0f), bytes += 150;
+      if (v.rfind("TTI", 0) == 0) {
+        // epsilon 0.2, delta 0.1 around vp0 3000, vs0 1732 m/s, rotated by 30 deg (the test's construction, rounded).
+        m.c11.assign(size, 2.366e10f), m.c13.assign(size, 7.23e9f), m.c33.assign(size, 1.928e10f), m.c55.assign(size, 6.72e9f);
+        m.c15.assign(size, 1.6e9f), m.c35.assign(size, 1.1e9f);
+        bytes += 130;
+      }
+      seismic::ElasticOptions o;
+      o.order = 4, o.t_max = 100.0;
+      seismic::ElasticSolver s(m, o);
+      s.add_moment(m.grid.x(n / 2), m.grid.z(n / 2), 1, 1, 0, [](double t) { return seismic::delayed_ricker(t, 15.0); });
+      const long cells = static_cast<long>(n + 2 * o.n_pml) * (n + 2 * o.n_pml);
+      const int steps = threads == 1 ? 60 : 100;
+      for (int k = 0; k < 5; ++k) s.step();
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int k = 0; k < steps; ++k) s.step();
+      const double seconds = seconds_since(t0);
+      s.check_finite();
+      const double rate = static_cast<double>(cells) * steps / seconds / 1e6, bound = bandwidth[ti] / bytes / 1e6;
+      fmt::print("{:>22} {:>11} {:>8} {:>6} {:>9.3f} {:>10.0f} {:>8.0f} {:>12.0f} {:>7.0f}%\n", variant, fmt::format("{}x{}", n, n), threads, steps,
+                 seconds, rate, bytes, bound, 100 * rate / bound);
+      if (v != "isotropic")
+        rows.push_back(fmt::format("4,{},{},{},{},{:.6f},{:.1f},{:.2f},{},{:.1f},{}", n, cells, threads, steps, seconds, rate, bandwidth[ti] / 1e9,
+                                   bytes, bound, v));
+    }
   omp_set_num_threads(max_threads);
   fmt::print("(a rate above the bound means part of the working set stays in cache; grids under 400k cells run on one thread)\n");
-  write_csv(csv_path, "order,n,cells,threads,steps,seconds,mcells_per_s,bandwidth_gb_s,bytes_per_cell_update,bound_mcells_per_s", rows);
+  write_csv(csv_path, "order,n,cells,threads,steps,seconds,mcells_per_s,bandwidth_gb_s,bytes_per_cell_update,bound_mcells_per_s,variant", rows);
   return 0;
 }
 

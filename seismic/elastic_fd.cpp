@@ -517,10 +517,15 @@ void ElasticSolver::step() {
     }
     rc.vx_half = vx, rc.vz_half = vz;
   }
-  if (s.anelastic || s.tilted) {
-    std::memcpy(s.sxx0.data(), s.sxx.data(), s.sxx.size() * sizeof(float));
-    std::memcpy(s.szz0.data(), s.szz.data(), s.szz.size() * sizeof(float));
-    std::memcpy(s.sxz0.data(), s.sxz.data(), s.sxz.size() * sizeof(float));
+  if (s.anelastic || s.tilted) {  // the stresses before the update, copied row by row on every thread
+    const long rows = s.layout.nz + 2 * ek::Layout::halo, stride = s.layout.stride;
+#pragma omp parallel for schedule(static) if (ek::use_threads(s.layout))
+    for (long r = 0; r < rows; ++r) {
+      const std::size_t at = static_cast<std::size_t>(r * stride), bytes = static_cast<std::size_t>(stride) * sizeof(float);
+      std::memcpy(s.sxx0.data() + at, s.sxx.data() + at, bytes);
+      std::memcpy(s.szz0.data() + at, s.szz.data() + at, bytes);
+      std::memcpy(s.sxz0.data() + at, s.sxz.data() + at, bytes);
+    }
   }
   ek::update_stress(s.layout, s.stencil, s.fields(), s.coefficients(), s.cpml, fs);
   if (s.anelastic) s.anelastic_step();
