@@ -62,4 +62,25 @@ VelocityTraces viscoelastic_line_force(const std::function<std::complex<double>(
   return out;
 }
 
+std::vector<double> viscoacoustic_line_explosion(const std::function<std::complex<double>(double)>& vp_of, double rho, double r,
+                                                 const std::function<double(double)>& moment, double dt, int n, double f_max) {
+  (void)rho;  // p = -k^2 M0 g does not depend on it (the moment enters the stress directly)
+  const long m = 8L * n;  // padded length
+  const double T = m * dt;
+  const int k_max = static_cast<int>(std::floor(f_max * T));
+  std::vector<double> w(n);
+  for (int s = 0; s < n; ++s) w[s] = moment(s * dt);
+  std::vector<double> out(n, 0.0);
+  for (int k = 1; k <= k_max; ++k) {
+    const double omega = 2 * pi * k / T;
+    cplx W = 0;
+    for (int s = 0; s < n; ++s) W += w[s] * std::polar(1.0, omega * s * dt);
+    W *= dt;
+    const cplx kc = omega / vp_of(omega);
+    const cplx P = -kc * kc * cplx(0, 0.25) * hankel1(0, kc * r) * W;
+    for (int s = 0; s < n; ++s) out[s] += 2.0 / T * (P * std::polar(1.0, -omega * s * dt)).real();
+  }
+  return out;
+}
+
 }  // namespace fourd::seismic

@@ -36,4 +36,10 @@ VelocityTraces viscoelastic_line_force(const std::function<std::complex<double>(
                                        const std::function<std::complex<double>(double)>& vs, double rho, bool along_x, double x,
                                        double z, const std::function<double(double)>& force, double dt, int n, double f_max);
 
+// Pressure (Pa) at distance r (m) from an explosion M0(t) = moment(t) (N m/m, sigma = c : e -
+// M0 I delta) in a fluid of complex velocity vp(omega) (as above; a real one for no
+// attenuation): (lap + k^2) p = k^2 M0 delta, so p = -k^2 M0 (i/4) H0^(1)(k r), k = omega / vp.
+std::vector<double> viscoacoustic_line_explosion(const std::function<std::complex<double>(double)>& vp, double rho, double r,
+                                                 const std::function<double(double)>& moment, double dt, int n, double f_max);
+
 }  // namespace fourd::seismic

@@ -92,3 +92,46 @@ TEST_CASE("a point force in an attenuating medium matches the viscoelastic Green
     if (r == 1) CHECK(misfit(rec.vz.data() + r * rec.n_samples, a.vz) < 0.005);
   }
 }
+
+TEST_CASE("an explosion in an attenuating fluid (vs = 0) matches the viscoacoustic line-source pressure as well as the lossless one matches", "[seismic][attenuation]") {
+  // Water-like fluid, vp 1500 m/s at 15 Hz, rho 1000, Qp 30 (3 solids over 3-45 Hz), the elastic
+  // solver's fluid path (alpha = eta_p / 2, no shear); order 8, dx 5 m, dt 0.2 of the CFL limit.
+  // Receivers 200 and 400 m away. Reference (green.h): p = -k^2 M0 (i/4) H0(k r) with the
+  // solids' complex velocity, and with the real one for the lossless run. The lossless misfit is
+  // the scheme's own (measured 0.24 and 0.48 %: 5 points per wavelength at 60 Hz in this slow
+  // fluid); the attenuation may add at most 0.1 % to it (measured: none, 0.21 and 0.39 %).
+  const double vp = 1500, rho = 1000, f0 = 15, qp = 30;
+  double lossless[2] = {0, 0};
+  for (bool lossy : {false, true}) {
+    CAPTURE(lossy);
+    ElasticModel m;
+    m.grid.nx = m.grid.nz = 241;
+    m.grid.dx = m.grid.dz = 5;
+    m.vp.assign(m.grid.size(), vp), m.vs.assign(m.grid.size(), 0.0f), m.rho.assign(m.grid.size(), rho);
+    if (lossy) m.qp.assign(m.grid.size(), qp), m.qs.assign(m.grid.size(), std::numeric_limits<float>::infinity());
+    ElasticOptions o;
+    o.order = 8, o.t_max = 0.5, o.f_dominant = f0, o.q_f_min = 3, o.q_f_max = 45, o.q_f_ref = 15;
+    o.dt = 0.2 * elastic_max_stable_dt(m, o);
+    ElasticSolver s(m, o);
+    auto w = [&](double t) { return 1e6 * ricker(t - 0.1, f0); };
+    s.add_moment(600, 600, 1, 1, 0, w);
+    s.add_receivers({800, 600}, {600, 1000});
+    s.run();
+    const auto& rec = s.recording();
+    const Sls sls = make_sls(3, 3, 45);
+    const double tp = lossy ? sls.fit(qp) : 0.0;
+    const double p_r = sls.relaxed_modulus(tp, rho, vp, 15);
+    auto c = [&](double om) { return lossy ? std::sqrt(p_r * sls.modulus(tp, om) / rho) : std::complex<double>(vp); };
+    for (int r = 0; r < 2; ++r) {
+      const std::vector<double> a = viscoacoustic_line_explosion(c, rho, r == 0 ? 200.0 : 400.0, w, rec.dt, rec.n_samples, 4 * f0);
+      const double e = misfit(rec.p.data() + r * rec.n_samples, a);
+      INFO("receiver " << r << ": pressure misfit " << e);
+      if (!lossy) {
+        lossless[r] = e;
+        CHECK(e < 0.006);
+      } else {
+        CHECK(e < lossless[r] + 0.001);
+      }
+    }
+  }
+}
