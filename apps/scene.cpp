@@ -1132,21 +1132,19 @@ std::string points_text(const std::vector<Point>& pts) {
 
 double horizon_depth(const std::vector<Point>& horizon, double x) { return horizon_depth_impl(horizon, x); }
 
-std::vector<double> Shots::shot_x() const {
-  std::vector<double> x;
-  if (!(spacing > 0)) return x;
-  const long n = static_cast<long>(std::floor((last - first) / spacing + 1e-9)) + 1;
-  for (long i = 0; i < n; ++i) x.push_back(first + i * spacing);
-  return x;
+namespace {
+// first, first + step, ... up to last (inclusive within 1e-9 of a step); empty for step <= 0.
+std::vector<double> regular_sequence(double first, double last, double step) {
+  std::vector<double> v;
+  if (!(step > 0)) return v;
+  const long n = static_cast<long>(std::floor((last - first) / step + 1e-9)) + 1;
+  for (long i = 0; i < n; ++i) v.push_back(first + i * step);
+  return v;
 }
+}  // namespace
 
-std::vector<double> Shots::offsets() const {
-  std::vector<double> h;
-  if (!(receiver_spacing > 0)) return h;
-  const long n = static_cast<long>(std::floor((offset_max - offset_min) / receiver_spacing + 1e-9)) + 1;
-  for (long i = 0; i < n; ++i) h.push_back(offset_min + i * receiver_spacing);
-  return h;
-}
+std::vector<double> Shots::shot_x() const { return regular_sequence(first, last, spacing); }
+std::vector<double> Shots::offsets() const { return regular_sequence(offset_min, offset_max, receiver_spacing); }
 
 std::vector<std::string> check(const std::string& path) {
   Reader r = scene_reader(path);
