@@ -42,7 +42,7 @@ RunEstimate estimate_run(const scene::Scene& s) {
   bool hudson = false;
   double vmax = 0;
   for (const auto& [n, m] : s.materials) {
-    hudson = hudson || m.crack_model == "hudson";
+    hudson = hudson || m.crack_model == "hudson" || m.crack_model == "linear_slip";
     vmax = std::max(vmax, m.vp);
   }
   e.stages.push_back({"rockphys", 8 * n_seis * ((hudson ? 7 : 3) * n_models + 5),

@@ -156,6 +156,7 @@ rockphys::UnitRockPhysics rock_physics(const scene::Material& mat, bool liquid) 
   u.fluid.brie_exponent = mat.brie_exponent;
   u.crack = mat.crack_model == "budiansky_oconnell" ? rockphys::CrackModel::budiansky_oconnell
             : mat.crack_model == "hudson"           ? rockphys::CrackModel::hudson
+            : mat.crack_model == "linear_slip"      ? rockphys::CrackModel::linear_slip
                                                     : rockphys::CrackModel::none;
   u.crack_aspect_ratio = mat.crack_aspect_ratio;
   u.G_min = mat.G_min;

@@ -61,9 +61,9 @@ const KeySpec kSchema[] = {
     {"materials.*", "sw", Type::quantity, D::dimensionless, "0", 0, 1, false, false, "", "Initial water saturation with an oil or gas fluid (brine mixed with the hydrocarbon)."},
     {"materials.*", "fluid_mixing", Type::string, D::dimensionless, "wood", 0, 0, false, false, "wood|brie", "Brine-hydrocarbon mixing: wood (uniform saturation) or brie (patchy, gas only; Brie et al. 1995)."},
     {"materials.*", "brie_exponent", Type::quantity, D::dimensionless, "3", 1, 40, false, false, "", "Brie exponent e: K = (K_brine - K_gas) sw^e + K_gas."},
-    {"materials.*", "crack_model", Type::string, D::dimensionless, "none", 0, 0, false, false, "none|budiansky_oconnell|hudson", "Crack effect for engines that report a crack density (1.88): budiansky_oconnell (isotropic, self-consistent, dry) or hudson (aligned penny cracks: VTI or HTI stiffness, c11 c13 c33 c55 in rockphys.h5). The Geertsma engine reports none."},
+    {"materials.*", "crack_model", Type::string, D::dimensionless, "none", 0, 0, false, false, "none|budiansky_oconnell|hudson|linear_slip", "Crack effect for engines that report a crack density (1.88): budiansky_oconnell (isotropic, self-consistent, dry), hudson (aligned penny cracks, first order: VTI or HTI stiffness, c11 c13 c33 c55 in rockphys.h5; densities up to about 0.1) or linear_slip (the same cracks as compliances added to the rock's, Schoenberg & Douma 1988: Hudson to first order, valid at any density). The Geertsma engine reports none."},
     {"materials.*", "crack_aspect_ratio", Type::quantity, D::dimensionless, "0.001", 0, 1, true, false, "", "Crack aspect ratio for hudson."},
-    {"materials.*", "crack_normal", Type::string, D::dimensionless, "x3", 0, 0, false, false, "x1|x3|cracks", "Crack normal for hudson: x3 = horizontal cracks (VTI), x1 = vertical cracks (HTI), cracks = from the engine's cracks per node (mdem with a strength): the density split into the two sets by their <cos 2 theta>."},
+    {"materials.*", "crack_normal", Type::string, D::dimensionless, "x3", 0, 0, false, false, "x1|x3|cracks", "Crack normal for hudson and linear_slip: x3 = horizontal cracks (VTI), x1 = vertical cracks (HTI), cracks = from the engine's cracks per node (mdem with a strength): the density split into the two sets by their <cos 2 theta>."},
     {"materials.*", "qp", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "P-wave quality factor: attenuation by standard linear solids in the shots survey's elastic solver (docs/seismic.md \"Attenuation\"; constant over f_peak / 5 to 3 f_peak, vp the phase velocity at f_peak); absent: none. The zero-offset sections and angle stacks are not attenuated."},
     {"materials.*", "qs", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "S-wave quality factor (as qp)."},
     {"materials.*", "gas_gravity", Type::quantity, D::dimensionless, "0.6", 0.55, 1.8, false, false, "", "Gas gravity (air = 1), for gas and live oil."},
@@ -299,7 +299,7 @@ void cross_checks(const Scene& sc, Reader& r) {
     std::string aniso_name;
     for (const auto& [name, m] : sc.materials) {
       q = q || std::isfinite(m.qp) || std::isfinite(m.qs);
-      if (m.crack_model == "hudson" || m.stress_model == "walton_anisotropic") aniso = true, aniso_name = name;
+      if (m.crack_model == "hudson" || m.crack_model == "linear_slip" || m.stress_model == "walton_anisotropic") aniso = true, aniso_name = name;
     }
     if (q && aniso)
       r.problem(r.line("survey.type"), "survey.type",

@@ -108,6 +108,17 @@ Stiffness isotropic_stiffness(double K, double G);
 Stiffness hudson_first_order(double K0, double G0, double crack_density, double aspect_ratio, double K_incl,
                              double G_incl, CrackNormal normal);
 
+// Dry penny cracks as linear-slip interfaces (Schoenberg & Douma 1988, Geophys. Prosp. 36 571;
+// Schoenberg & Sayers 1995, Geophysics 60(1) 204): the sets' compliances add to the isotropic
+// rock's, S = S0 + sum_sets Delta S, C = S^-1. A set of density e with normal n has normal and
+// tangential excess compliances (engineering shear strain, Voigt 11 22 33 23 13 12)
+//   Z_N = e U3 / mu,  Z_T = e U1 / mu,   U1 = 16 P / (3 (3 lambda + 4 mu)), U3 = 4 P / (3 (lambda + mu)),
+// Hudson's dry U1, U3 (P = lambda + 2 mu), so that to first order in e, C = C0 - C0 Delta S C0 is
+// hudson_first_order; unlike it, C stays positive definite at every density (the cracks do not
+// interact: Kachanov 1992's non-interaction approximation). Two sets: normals x1 (density e_x1,
+// vertical cracks in the x-z plane: HTI) and x3 (e_x3, horizontal: VTI); each e >= 0. Pa.
+Stiffness linear_slip_dry(double K0, double G0, double e_x1, double e_x3);
+
 // Thesis (1.91)-(1.95), one crack set (N = 1) normal to the given axis, as printed:
 //    C*_ij = C0_ij (1 - Q_ij zeta),  Q11 = Q22 = nu^2/(1 - 2 nu),  Q12 = nu (1 - nu)/(1 - 2 nu),
 //    Q13 = Q23 = Q33 = (1 - nu)^2/(1 - 2 nu),  Q44 = (1 - nu)/(2 - nu).

@@ -1,5 +1,7 @@
 #include "rockphys/velocity_builder.h"
 
+#include <Eigen/LU>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -165,6 +167,21 @@ CellElastic evaluate_cell(const CellInputs& in, std::size_t step, double dp) {
       const Stiffness C = isotropic_stiffness(K, mu) + sets(in.e1, in.c1) - sets(in.e0, in.c0);
       return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4)};
     }
+    case CrackModel::linear_slip: {
+      // The compliances of density e split into the x1 and x3 sets (by <cos 2 theta> c, or all
+      // in the unit's one set): S = S(K, mu) + dS(e1) - dS(e0).
+      auto split = [&](double e, double c) {
+        if (!unit.crack_normal_from_engine) return unit.crack_normal_vertical ? std::pair{0.0, e} : std::pair{e, 0.0};
+        const double f1 = 0.5 * (1 + std::clamp(c, -1.0, 1.0));
+        return std::pair{e * f1, e * (1 - f1)};
+      };
+      const auto [a1, a3] = split(in.e1, in.c1);
+      const auto [b1, b3] = split(in.e0, in.c0);
+      const Stiffness S0 = isotropic_stiffness(K, mu).inverse();
+      const Stiffness dS1 = linear_slip_dry(K, mu, a1, a3).inverse() - S0, dS0 = linear_slip_dry(K, mu, b1, b3).inverse() - S0;
+      const Stiffness C = (S0 + dS1 - dS0).inverse();
+      return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4)};
+    }
   }
   return isotropic_cell(rho, K, mu);
 }
@@ -206,7 +223,7 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
   const Grid2D& g = base.grid;
   bool anisotropic = false;
   for (const auto& u : base.units)
-    anisotropic = anisotropic || u.crack == CrackModel::hudson || u.stress == StressModel::walton_anisotropic;
+    anisotropic = anisotropic || u.crack == CrackModel::hudson || u.crack == CrackModel::linear_slip || u.stress == StressModel::walton_anisotropic;
   auto store = [anisotropic](ElasticModel& m, std::size_t n, const CellElastic& c) {
     m.rho.data[n] = c.rho;
     m.vp.data[n] = std::sqrt(c.c33 / c.rho);  // vertical velocities (isotropic: the velocities)

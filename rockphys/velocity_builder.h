@@ -33,8 +33,10 @@
 // cell's K and mu by K_BO(e) / K_BO(e0) and mu_BO(e) / mu_BO(e0) (self-consistent, dry;
 // (1.86)-(1.90), Budiansky & O'Connell 1976); hudson adds Hudson's first-order change
 // C(e) - C(e0) to the isotropic stiffness (Hudson 1981, aligned penny cracks, dry), making the
-// cell VTI or HTI (or, with the engine's orientation, both sets). e0 is the crack density of
-// step 0, so the baseline is kept.
+// cell VTI or HTI (or, with the engine's orientation, both sets); linear_slip adds the sets'
+// compliances instead, S = S(K, mu) + dS(e) - dS(e0) (cracks.h linear_slip_dry: Hudson to first
+// order, positive definite at any density). e0 is the crack density of step 0, so the baseline
+// is kept.
 // Liquid cells (vs = 0: the sea above the seabed) keep their baseline and move with the
 // displacement interpolated to them (clamped at the reporting grid's top row: the seabed's), so
 // the water column thickens by the seabed's subsidence. A monitor cell whose interpolation
@@ -62,7 +64,7 @@ namespace fourd::rockphys {
 
 enum class StressModel { automatic, hertz_mindlin, macbeth, r_factor, walton_anisotropic, none };
 enum class FluidKind { none, brine, oil, gas };
-enum class CrackModel { none, budiansky_oconnell, hudson };
+enum class CrackModel { none, budiansky_oconnell, hudson, linear_slip };
 
 // The pore fluid: brine alone (kind brine), or brine at water saturation sw mixed with oil or
 // gas (kind oil / gas; sw = 0: hydrocarbon only). Mixing: Wood (uniform saturation), or Brie

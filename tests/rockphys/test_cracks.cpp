@@ -407,3 +407,37 @@ TEST_CASE("first-order Hudson beyond its range (not positive definite) is an err
   // Saturated SC: too many cracks for the dry-like limit.
   REQUIRE_THROWS_WITH(budiansky_oconnell_saturated(K_qz, G_qz, 0.6, 0.0, 0.01), Contains("crack_density = 0.6"));
 }
+
+TEST_CASE("linear-slip cracks are Hudson's to first order and stay positive definite where Hudson's first order does not", "[rockphys]") {
+  // Quartz-like rock: K 37 GPa, G 44 GPa. The difference from hudson_first_order is second
+  // order: relative to the first-order change it is about ||C0 dS|| = e U3 P / mu (2.7 % at
+  // e = 0.005 here; measured 2.5 %), and it halves when e halves (ratio 0.5 within 5 %).
+  const double K = 37e9, G = 44e9, lambda = K - 2 * G / 3, P = lambda + 2 * G, U3 = 4 * P / (3 * (lambda + G));
+  for (auto normal : {rockphys::CrackNormal::x3, rockphys::CrackNormal::x1}) {
+    auto relative = [&](double e) {
+      const rockphys::Stiffness h = rockphys::hudson_first_order(K, G, e, 0.01, 0.0, 0.0, normal);
+      const rockphys::Stiffness l = normal == rockphys::CrackNormal::x3 ? rockphys::linear_slip_dry(K, G, 0, e) : rockphys::linear_slip_dry(K, G, e, 0);
+      return (l - h).norm() / (h - rockphys::isotropic_stiffness(K, G)).norm();
+    };
+    const double r1 = relative(0.005), r2 = relative(0.0025);
+    CAPTURE(r1, r2);
+    CHECK(r1 < 0.005 * U3 * P / G);
+    CHECK(r2 / r1 == Approx(0.5).epsilon(0.05));
+  }
+  // At e = 0.3 (beyond Hudson's ~0.1) the linear slip's stiffness is positive definite and softer
+  // than at 0.15; Hudson's first order is refused there.
+  const rockphys::Stiffness a = rockphys::linear_slip_dry(K, G, 0, 0.15), b = rockphys::linear_slip_dry(K, G, 0, 0.3);
+  CHECK(symmetric_positive_definite(b));
+  CHECK(b(2, 2) < a(2, 2));
+  CHECK(b(4, 4) < a(4, 4));
+  CHECK(b(0, 0) < rockphys::isotropic_stiffness(K, G)(0, 0));  // C11 softens through C13's coupling
+  CHECK_THROWS_AS(rockphys::hudson_first_order(K, G, 0.3, 0.01, 0.0, 0.0, rockphys::CrackNormal::x3), InputError);
+  // Vertical cracks (normal x1): C11 < C33 (HTI); horizontal: C33 < C11 (VTI).
+  const rockphys::Stiffness v = rockphys::linear_slip_dry(K, G, 0.2, 0), hz = rockphys::linear_slip_dry(K, G, 0, 0.2);
+  CHECK(v(0, 0) < v(2, 2));
+  CHECK(hz(2, 2) < hz(0, 0));
+  CHECK(v(0, 0) == Approx(hz(2, 2)).epsilon(1e-12));  // the same set, turned
+  const rockphys::Stiffness both = rockphys::linear_slip_dry(K, G, 0.1, 0.1);
+  CHECK(both(0, 0) < rockphys::linear_slip_dry(K, G, 0, 0.1)(0, 0));
+  CHECK(both(2, 2) < rockphys::linear_slip_dry(K, G, 0.1, 0)(2, 2));
+}
