@@ -82,7 +82,8 @@ Result run_case(const Case& c, int threads_asked) {
   return {c, cells, threads, seconds, static_cast<double>(cells) * c.steps / seconds / 1e6};
 }
 
-// The kernel alone on a layout of nx x nz cells (no CPML), two sweeps or fused: Mcell/s.
+// The kernel alone on a layout of nx x nz cells (no CPML), two sweeps or fused: Mcell/s, the
+// best of 3 runs.
 double kernel_rate(int nx, int nz, int steps, int threads, bool fused) {
   omp_set_num_threads(threads);
   const seismic::kernel::Layout L(nx, nz);
@@ -99,9 +100,13 @@ double kernel_rate(int nx, int nz, int steps, int threads, bool fused) {
     }
   };
   for (int s = 0; s < 5; ++s) one();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int s = 0; s < steps; ++s) one();
-  return static_cast<double>(nx) * nz * steps / seconds_since(t0) / 1e6;
+  double best = 0;  // best of 3 (this shared machine's runs vary by up to 30 %)
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; ++s) one();
+    best = std::max(best, static_cast<double>(nx) * nz * steps / seconds_since(t0) / 1e6);
+  }
+  return best;
 }
 
 }  // namespace
@@ -130,7 +135,8 @@ int run_acoustic(const std::string& csv_path) {
              "thread (acoustic_kernel.h); a rate above the limit means part of the working set "
              "stays in cache)\n", seismic::kernel::min_cells_for_threads);
   // The two layouts side by side (the kernel alone, no CPML), each against its own bound.
-  fmt::print("\nkernel alone: two sweeps ({} B per cell update) against the fused sweep ({} B)\n", bytes_two_sweeps, bytes_per_cell_update);
+  fmt::print("\nkernel alone, best of 3: two sweeps ({} B per cell update) against the fused sweep ({} B)\n", bytes_two_sweeps,
+             bytes_per_cell_update);
   fmt::print("{:>12} {:>8} {:>12} {:>10} {:>12} {:>10} {:>8}\n", "grid", "threads", "2-sweep Mc/s", "of limit", "fused Mc/s", "of limit",
              "speed-up");
   for (const Case& c : {Case{2000, 2000, 200}, Case{4000, 4000, 50}})
