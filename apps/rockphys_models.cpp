@@ -194,6 +194,20 @@ std::vector<RpModel> build() {
                    for (int q = 0; q < 6; ++q) v.push_back(c(r, q));
                  return RpOutputs{{"C", RpValue::matrix(6, 6, v)}};
                }});
+  m.push_back({"linear_slip", "Dry penny cracks as linear-slip compliances (Hudson's first order to first order; any density), 6x6 stiffness",
+               "Schoenberg & Douma 1988; Schoenberg & Sayers 1995",
+               {{"K0", K::number, D::pressure, std::nullopt, "background bulk modulus", ""},
+                {"G0", K::number, D::pressure, std::nullopt, "background shear modulus", ""},
+                {"crack_density_x1", K::number, D::dimensionless, std::string("0"), "density of the set with normal x1 (vertical cracks: HTI)", ""},
+                {"crack_density_x3", K::number, D::dimensionless, std::string("0"), "density of the set with normal x3 (horizontal cracks: VTI)", ""}},
+               {{"C", "Pa"}},
+               [](const RpInputs& in) {
+                 const auto c = rockphys::linear_slip_dry(num(in, "K0"), num(in, "G0"), num(in, "crack_density_x1"), num(in, "crack_density_x3"));
+                 std::vector<double> v;
+                 for (int r = 0; r < 6; ++r)
+                   for (int q = 0; q < 6; ++q) v.push_back(c(r, q));
+                 return RpOutputs{{"C", RpValue::matrix(6, 6, v)}};
+               }});
   // Reflectivity (seismic/reflectivity.h).
   const std::vector<RpInput> interface = {
       {"vp1", K::number, D::velocity, std::nullopt, "upper P velocity", ""},
