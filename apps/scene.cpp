@@ -13,6 +13,7 @@
 
 #include "apps/estimate.h"
 #include "apps/model_builder.h"
+#include "apps/shots.h"
 #include "apps/geomech_inputs.h"
 #include "apps/schema.h"
 #include "core/error.h"
@@ -959,10 +960,7 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
           r.problem(v.at("order").line, "survey.order", fmt::format("= {:g}: must be 2, 4, 6 or 8", num(v, "order")));
         if (sh.solver == "acoustic" && given(v, "order") && sh.order != 4)
           r.problem(v.at("order").line, "survey.order", fmt::format("= {}: the acoustic solver is 4th order only", sh.order));
-        // The solver "auto" picks (apps/shots.h shots_elastic): elastic when a material has shear.
-        bool shear = false;
-        for (const auto& [name, m] : sc.materials) shear = shear || m.vs > 0;
-        const bool acoustic = sh.solver == "acoustic" || (sh.solver == "auto" && !shear);
+        const bool acoustic = !apps::shots_elastic(sc);  // the solver survey.solver picks
         if (acoustic && given(v, "source"))
           r.problem(v.at("source").line, "survey.source",
                     fmt::format("is for the elastic solver, and the survey runs the acoustic one ({}; it fires a volume source)",

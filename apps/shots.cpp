@@ -141,7 +141,6 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
   out.dt = s.survey.sample_interval;
   out.fd_dt = out.dt / decimation;
   so.solver.dt = out.fd_dt;
-  so.solver.t_max = s.survey.record_length;
   // The FD runs ceil(t_max / dt) steps: samples 0 .. n_steps, every decimation-th kept.
   const long fd_steps = static_cast<long>(std::ceil(so.solver.t_max / so.solver.dt - 1e-9));
   out.n_samples = static_cast<int>(fd_steps / decimation) + 1;

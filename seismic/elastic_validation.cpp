@@ -192,9 +192,9 @@ Result garvin() {
                              100 * worst, 0, 1.0, Compare::at_most, "%"});
     }
   r.tables.push_back(t);
-  r.notes.push_back("Bound 1 %, above the issue's 0.5 % target: the rows next to the free surface take 2nd-order vertical "
-                    "stencils (stress imaging), and that error, not the interior's, sets the surface figures (the peers measured "
-                    "1.1-18 % here).");
+  r.notes.push_back("Bound 1 %, above the issue's 0.5 % target: the free surface's own error (stress imaging), not the interior's, "
+                    "sets the surface figures (orders 4 and 8 agree); one-sided stencils in the rows next to the surface were tried and "
+                    "left the 2000 m figure unchanged (docs/seismic.md). The peers measured 1.1-18 % here.");
   return r;
 }
 
@@ -207,37 +207,43 @@ Result cpml() {
   const std::vector<double> angles = {0, 15, 30, 45, 60};
   std::vector<double> rx, rz;
   for (double a : angles) rx.push_back(std::max(10.0, 2 * zs * std::tan(a * 3.14159265358979323846 / 180))), rz.push_back(zs);
-  ElasticOptions o;
-  o.t_max = 0.4;
-  o.f_dominant = f0;
   Table t{"CPML of 20 cells (R 1e-4), source 100 m from the top and bottom layers; the boundary wave at receivers 100 m from "
-          "them, relative to the direct wave's peak particle velocity there",
-          {"incidence (deg)", "offset (m)", "vx reflected / direct", "vz reflected / direct"},
+          "them, relative to the direct wave's peak particle velocity there; alpha profile linear (the default here) and constant "
+          "(what the solver picks under a slow shear layer, ElasticOptions::cpml_alpha)",
+          {"alpha", "incidence (deg)", "offset (m)", "vx reflected / direct", "vz reflected / direct"},
           {}};
   const ElasticModel small = homogeneous(-100, 450, 200, dx);
   const ElasticModel large = homogeneous(-1100, 1450, 2200, dx);
-  const Traces a = run(small, o, Source::explosion, 0, zs, rx, rz, false);
+  ElasticOptions o;
+  o.t_max = 0.4;
+  o.f_dominant = f0;
   std::vector<double> rz_large(rz.size(), zs + 1000);
   const Traces b = run(large, o, Source::explosion, 0, zs + 1000, rx, rz_large, false);
-  // Relative to the direct wave's peak particle velocity there (an explosion's vz vanishes at
-  // the source's depth, so each component is measured against the larger of the two).
-  double worst = 0;
-  for (std::size_t j = 0; j < rx.size(); ++j) {
-    std::vector<std::string> row = {fmt::format("{:g}", angles[j]), fmt::format("{:.0f}", rx[j])};
-    double peak = 0;
-    for (std::size_t n = 0; n < b.vx[j].size(); ++n) peak = std::max({peak, std::abs(b.vx[j][n]), std::abs(b.vz[j][n])});
-    for (int c = 0; c < 2; ++c) {
-      const std::vector<double>& u = c ? a.vz[j] : a.vx[j];
-      const std::vector<double>& ref = c ? b.vz[j] : b.vx[j];
-      double diff = 0;
-      for (std::size_t n = 0; n < ref.size(); ++n) diff = std::max(diff, std::abs(u[n] - ref[n]));
-      worst = std::max(worst, diff / peak);
-      row.push_back(fmt::format("{:.2e}", diff / peak));
+  for (auto profile : {ElasticOptions::CpmlAlpha::linear, ElasticOptions::CpmlAlpha::constant}) {
+    o.cpml_alpha = profile;
+    const char* name = profile == ElasticOptions::CpmlAlpha::linear ? "linear" : "constant";
+    const Traces a = run(small, o, Source::explosion, 0, zs, rx, rz, false);
+    // Relative to the direct wave's peak particle velocity there (an explosion's vz vanishes at
+    // the source's depth, so each component is measured against the larger of the two).
+    double worst = 0;
+    for (std::size_t j = 0; j < rx.size(); ++j) {
+      std::vector<std::string> row = {name, fmt::format("{:g}", angles[j]), fmt::format("{:.0f}", rx[j])};
+      double peak = 0;
+      for (std::size_t n = 0; n < b.vx[j].size(); ++n) peak = std::max({peak, std::abs(b.vx[j][n]), std::abs(b.vz[j][n])});
+      for (int c = 0; c < 2; ++c) {
+        const std::vector<double>& u = c ? a.vz[j] : a.vx[j];
+        const std::vector<double>& ref = c ? b.vz[j] : b.vx[j];
+        double diff = 0;
+        for (std::size_t n = 0; n < ref.size(); ++n) diff = std::max(diff, std::abs(u[n] - ref[n]));
+        worst = std::max(worst, diff / peak);
+        row.push_back(fmt::format("{:.2e}", diff / peak));
+      }
+      t.rows.push_back(row);
     }
-    t.rows.push_back(row);
+    r.figures.push_back({fmt::format("alpha {}: largest boundary wave over the direct wave's peak, 0-60 deg incidence", name), 100 * worst, 0,
+                         1.0, Compare::at_most, "%"});
   }
   r.tables.push_back(t);
-  r.figures.push_back({"largest boundary wave over the direct wave's peak, 0-60 deg incidence", 100 * worst, 0, 1.0, Compare::at_most, "%"});
   return r;
 }
 

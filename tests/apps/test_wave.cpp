@@ -50,6 +50,16 @@ length = "0.45 s"
 snapshot_interval = "0.1 s"
 )";
 
+// The InputError message of loading an experiment ("" when it loads).
+std::string load_error(const std::string& path) {
+  try {
+    apps::load_wave(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 double misfit(const std::vector<double>& a, std::size_t offset, const std::vector<double>& ref) {
   double num = 0, den = 0;
   for (std::size_t n = 0; n < ref.size(); ++n) num += std::pow(a[offset + n] - ref[n], 2), den += ref[n] * ref[n];
@@ -163,12 +173,7 @@ z = ["0 m", "0 m", "10 m"]
 length = "-1 s"
 colour = "red"
 )");
-  std::string msg;
-  try {
-    apps::load_wave(path);
-  } catch (const InputError& e) {
-    msg = e.what();
-  }
+  const std::string msg = load_error(path);
   CHECK_THAT(msg, Contains(path + ":4 medium.vs") && Contains("sqrt(4/3)"));
   CHECK_THAT(msg, Contains("solver.order = 5") && Contains("2, 4, 6 or 8"));
   CHECK_THAT(msg, Contains("sources[0].type = \"acoustic\": the elastic solver takes"));
@@ -181,12 +186,7 @@ colour = "red"
   std::string off = kElastic;
   off.replace(off.find("x_max = \"500 m\""), 15, "x_max = \"502 m\"");
   off.replace(off.find("\"250 m\"]"), 8, "\"501 m\"]");
-  std::string off_msg;
-  try {
-    apps::load_wave(test::write_file(dir / "off.toml", off));
-  } catch (const InputError& e) {
-    off_msg = e.what();
-  }
+  const std::string off_msg = load_error(test::write_file(dir / "off.toml", off));
   CHECK_THAT(off_msg, Contains("receivers[1] at x = 501 m") && Contains("x in [-500, 500] m"));
   CHECK_FALSE(std::filesystem::exists(dir / "out"));
   // A dt above the stable limit stops before anything is written, naming the limit.
@@ -264,12 +264,7 @@ TEST_CASE("fourd wave picks the cheapest order and spacing for an accuracy targe
   // refused.
   std::string optimised = text;
   optimised.replace(optimised.find("accuracy = 0.005\n"), 17, "accuracy = 0.005\ncoefficients = \"optimised\"\ntime_dispersion = \"keep\"\n");
-  std::string msg;
-  try {
-    apps::load_wave(test::write_file(dir / "optimised.toml", optimised));
-  } catch (const InputError& e) {
-    msg = e.what();
-  }
+  const std::string msg = load_error(test::write_file(dir / "optimised.toml", optimised));
   CHECK_THAT(msg, Contains("coefficients = \"optimised\"") && Contains("time_dispersion = \"keep\""));
   // With grid.dx too: refused, naming both.
   const std::string both = test::write_file(dir / "both.toml", std::string(kElastic).replace(std::string(kElastic).find("order = 4\n"), 10, "accuracy = 0.005\n"));
@@ -298,15 +293,7 @@ TEST_CASE("fourd wave attenuates with qp and qs: its traces are the viscoelastic
   const seismic::VelocityTraces a = seismic::viscoelastic_line_force(cp, cs, 2000, false, 250, 0, w, 0.2e-3, static_cast<int>(cols), 60);
   CHECK(misfit(vz, cols, a.vz) < 0.005);
 
-  std::ostringstream log2;
-  const auto bad = [&](const std::string& name, const std::string& t) {
-    try {
-      apps::load_wave(test::write_file(dir / name, t));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto bad = [&](const std::string& name, const std::string& t) { return load_error(test::write_file(dir / name, t)); };
   CHECK_THAT(bad("ac.toml", test::replace_once(text, "type = \"elastic\"", "type = \"acoustic\"")), Contains("attenuation is for the elastic solver"));
   CHECK_THAT(bad("noq.toml", test::replace_once(test::replace_once(text, "qp = 40\n", ""), "qs = 25\n", "")),
              Contains("solver.q_f_min is for attenuation"));
