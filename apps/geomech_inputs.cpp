@@ -73,6 +73,8 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
   in.relax.max_cycles = static_cast<long>(s.geomech.max_cycles);
   in.failure.round_fraction = s.geomech.failure_round_fraction;
   in.failure.max_rounds = s.geomech.max_failure_rounds;
+  in.failure.round_radius = s.geomech.failure_round_radius;
+  in.failure.round_tolerance_factor = s.geomech.failure_round_tolerance;
   in.seed = s.geomech.seed;
   in.mesh.size_background = s.mesh.size_background;
   in.mesh.size_reservoir = s.mesh.size_reservoir;

@@ -159,6 +159,7 @@ rockphys::UnitRockPhysics rock_physics(const scene::Material& mat, bool liquid) 
             : mat.crack_model == "linear_slip"      ? rockphys::CrackModel::linear_slip
                                                     : rockphys::CrackModel::none;
   u.crack_aspect_ratio = mat.crack_aspect_ratio;
+  u.crack_window = mat.crack_window;
   u.G_min = mat.G_min;
   u.coordination = mat.coordination;
   u.walton_rough = mat.walton_limit != "smooth";

@@ -63,6 +63,7 @@ const KeySpec kSchema[] = {
     {"materials.*", "fluid_mixing", Type::string, D::dimensionless, "wood", 0, 0, false, false, "wood|brie", "Brine-hydrocarbon mixing: wood (uniform saturation) or brie (patchy, gas only; Brie et al. 1995)."},
     {"materials.*", "brie_exponent", Type::quantity, D::dimensionless, "3", 1, 40, false, false, "", "Brie exponent e: K = (K_brine - K_gas) sw^e + K_gas."},
     {"materials.*", "crack_model", Type::string, D::dimensionless, "none", 0, 0, false, false, "none|budiansky_oconnell|hudson|linear_slip", "Crack effect for engines that report a crack density (1.88): budiansky_oconnell (isotropic, self-consistent, dry), hudson (aligned penny cracks, first order: VTI or HTI stiffness, c11 c13 c33 c55 in rockphys.h5; densities up to about 0.1) or linear_slip (the same cracks as compliances added to the rock's, Schoenberg & Douma 1988: Hudson to first order, valid at any density). The Geertsma engine reports none."},
+    {"materials.*", "crack_window", Type::quantity, D::length, "0 m", 0, kInf, false, false, "", "Crack models with an engine's crack density: the side of the square representative area the density (and its orientation) is averaged over before the crack model takes it, over the nodes of the same region (reservoir or not). 0: per reporting cell, the fractures copied as they are (the thesis's §5.5); an effective-medium model wants an area of several crack lengths, below the seismic wavelength (docs/geomech.md \"Progressive failure\")."},
     {"materials.*", "crack_aspect_ratio", Type::quantity, D::dimensionless, "0.001", 0, 1, true, false, "", "Crack aspect ratio for hudson."},
     {"materials.*", "crack_normal", Type::string, D::dimensionless, "x3", 0, 0, false, false, "x1|x3|cracks", "Crack normal for hudson and linear_slip: x3 = horizontal cracks (VTI), x1 = vertical cracks (HTI), cracks = from the engine's cracks per node (mdem with a strength): the density split into the two sets by their <cos 2 theta>."},
     {"materials.*", "qp", Type::quantity, D::dimensionless, "", 0, kInf, true, false, "", "P-wave quality factor: attenuation by standard linear solids in the shots survey's elastic solver (docs/seismic.md \"Attenuation\"; constant over f_peak / 5 to 3 f_peak, vp the phase velocity at f_peak); absent: none. The zero-offset sections and angle stacks are not attenuated."},
@@ -114,7 +115,9 @@ const KeySpec kSchema[] = {
     {"geomech", "explicit_start", Type::string, D::dimensionless, "fem", 0, 0, false, false, "fem|previous", "mdem explicit: start each step's relaxation from the FEM solution on the same mesh (fem: an intact model is then already in equilibrium and the cycle confirms it) or from the previous step's answer (previous: the cycle does all the work)."},
     {"geomech", "seed", Type::quantity, D::dimensionless, "1", 0, 2147483647, false, false, "", "Seed of the per-cluster uniform draws of strengths given as [low, high] ranges (the same seed, the same draws)."},
     {"geomech", "failure_round_fraction", Type::quantity, D::dimensionless, "0.5", 0, 1, false, false, "", "mdem with strengths: each failure round fails the clusters whose excess over their criterion is at least this fraction of the round's largest (1: only the worst; 0: all at once), then relaxes (docs/geomech.md \"Progressive failure\")."},
-    {"geomech", "max_failure_rounds", Type::quantity, D::dimensionless, "100", 1, 100000, false, false, "", "mdem with strengths: failure rounds per schedule step at most (a step still failing then is reported)."},
+    {"geomech", "failure_round_radius", Type::quantity, D::dimensionless, "0", 0, 1e6, false, false, "", "mdem with strengths: the reach of failure_round_fraction's rule in cluster sizes (mean edge lengths): a cluster is judged against the largest excess within this many of its own sizes, so failure fronts farther apart advance in the same round (0: against the whole model's largest; docs/geomech.md \"Performance of progressive failure\")."},
+    {"geomech", "failure_round_tolerance", Type::quantity, D::dimensionless, "10", 1, 1e4, false, false, "", "mdem with strengths: failure rounds relax to this multiple of tolerance; once no cluster is past its criterion there, one relaxation to tolerance itself checks again (1: every round to tolerance)."},
+    {"geomech", "max_failure_rounds", Type::quantity, D::dimensionless, "1000", 1, 100000, false, false, "", "mdem with strengths: failure rounds per schedule step at most (a step still failing then is reported)."},
     {"geomech", "damping", Type::string, D::dimensionless, "cundall", 0, 0, false, false, "cundall|adaptive|fire", "mdem explicit: Cundall local damping (1.26), adaptive viscous damping (Underwood 1983) or FIRE (Bitzek et al. 2006; the fastest from rest, docs/geomech.md \"Performance\")."},
     {"geomech", "damping_alpha", Type::quantity, D::dimensionless, "0.7", 0, 1, false, true, "", "mdem explicit: Cundall damping factor alpha (1.26)."},
     {"geomech", "tolerance", Type::quantity, D::dimensionless, "1e-7", 0, 0.01, true, false, "", "mdem explicit: convergence when the unbalanced-force ratio (residual over the load) is below this."},
@@ -459,6 +462,7 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
         r.problem(line_of(node), "materials." + name + ".crack_model",
                   fmt::format("= \"{}\": cracks on an anisotropic (walton_anisotropic) frame are not supported", m.crack_model));
       m.crack_aspect_ratio = num(v, "crack_aspect_ratio", 1e-3);
+      m.crack_window = num(v, "crack_window", 0.0);
       m.crack_normal = v.count("crack_normal") ? v.at("crack_normal").text : "x3";
       if (has(v, "qp")) m.qp = num(v, "qp");
       if (has(v, "qs")) m.qs = num(v, "qs");
@@ -793,6 +797,8 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     sc.geomech.seed = static_cast<unsigned>(num(v, "seed"));
     sc.geomech.failure_round_fraction = num(v, "failure_round_fraction");
     sc.geomech.max_failure_rounds = static_cast<int>(num(v, "max_failure_rounds"));
+    sc.geomech.failure_round_radius = num(v, "failure_round_radius");
+    sc.geomech.failure_round_tolerance = num(v, "failure_round_tolerance");
     if (num(v, "seed") != std::floor(num(v, "seed")))
       r.problem(v.at("seed").line, "geomech.seed", fmt::format("= {:g}: must be a whole number", num(v, "seed")));
     sc.geomech.explicit_start = v.at("explicit_start").text;
@@ -1235,7 +1241,8 @@ std::string geomech_inputs(const Scene& s) {
     t += fmt::format("fault {} {:.17g} {} {} {:.17g} {}{}|", f.name, f.friction_angle, f.sliding, f.from_step, f.reduced_friction_angle,
                      f.reduced_from_step, points_text(f.points));
   if (g.engine == "mdem") {
-    t += strength_inputs(s) + fmt::format("failure {:.17g} {}|", g.failure_round_fraction, g.max_failure_rounds);
+    t += strength_inputs(s) + fmt::format("failure {:.17g} {} {:.17g} {:.17g}|", g.failure_round_fraction, g.max_failure_rounds,
+                                                g.failure_round_radius, g.failure_round_tolerance);
     for (const auto& [n, m] : s.materials) t += fmt::format("ks_kn {} {:.17g}|", n, m.ks_kn_ratio);
   }
   for (const auto& st : s.schedule) {
@@ -1254,7 +1261,7 @@ std::string rockphys_inputs(const Scene& s) {
                      m.fluid, m.temperature, m.salinity, m.oil_rho0, m.gor ? fmt::format("{:.17g}", *m.gor) : "dead",
                      m.gas_gravity);
     t += fmt::format("mix {} {:.17g} {} {:.17g}|", n, m.sw, m.fluid_mixing, m.brie_exponent);
-    t += fmt::format("cracks {} {} {:.17g} {}|", n, m.crack_model, m.crack_aspect_ratio, m.crack_normal);
+    t += fmt::format("cracks {} {} {:.17g} {} {:.17g}|", n, m.crack_model, m.crack_aspect_ratio, m.crack_normal, m.crack_window);
     t += fmt::format("walton {} {:.17g} {:.17g} {}|", n, m.G_min, m.coordination, m.walton_limit);
   }
   t += fmt::format("sgrid {:.17g} {:.17g}|", s.seismic_grid.dx, s.seismic_grid.depth);

@@ -34,6 +34,7 @@ struct Material {
   std::string walton_limit = "rough";   // rough | smooth
   std::string crack_model = "none";     // none | budiansky_oconnell | hudson
   double crack_aspect_ratio = 1e-3;
+  double crack_window = 0;              // m: side of the area the engine's crack density is averaged over (0: per cell)
   std::string crack_normal = "x3";      // x3 (horizontal cracks, VTI) | x1 (vertical, HTI)
   // Quality factors for the shots survey's elastic solver (infinite: no attenuation).
   double qp = std::numeric_limits<double>::infinity(), qs = std::numeric_limits<double>::infinity();
@@ -95,7 +96,9 @@ struct Geomech {
   std::string damping = "cundall";   // mdem explicit: cundall | adaptive | fire
   unsigned seed = 1;                 // per-cluster strength draws
   double failure_round_fraction = 0.5;
-  int max_failure_rounds = 100;
+  double failure_round_radius = 0;       // cluster sizes; 0: the whole model
+  double failure_round_tolerance = 10;   // x tolerance during the rounds
+  int max_failure_rounds = 1000;
   double damping_alpha = 0.7;
   double tolerance = 1e-7;           // unbalanced-force ratio
   double max_cycles = 2e6;

@@ -7,6 +7,7 @@
 #include <map>
 #include <cmath>
 #include <random>
+#include <unordered_map>
 
 #include "core/error.h"
 
@@ -28,6 +29,52 @@ Voigt3 failed_stress(const Cluster& c, const FailedContacts& fc, std::size_t e) 
     s(2) += c.length[m] * 0.5 * (nx * Fz + nz * Fx);
   }
   return s / c.area;
+}
+
+// Per cluster with excess > 0 the largest excess of the clusters with excess > 0 whose
+// centroids lie within radius x its own size (mean edge length) of its centroid (itself
+// included); 0 elsewhere. A uniform grid of cells as large as the largest such reach, so each
+// search looks at 3 x 3 cells.
+std::vector<double> local_worst(const TriMesh& mesh, const std::vector<Cluster>& cl, const std::vector<double>& excess,
+                                double radius) {
+  const std::size_t nt = cl.size();
+  std::vector<std::size_t> past;
+  std::vector<double> reach(nt, 0.0);
+  double cell = 0, x0 = 1e300, z0 = 1e300;
+  std::vector<Point2> c(nt);
+  for (std::size_t e = 0; e < nt; ++e) {
+    if (!(excess[e] > 0)) continue;
+    past.push_back(e);
+    c[e] = mesh.centroid(e);
+    reach[e] = radius * (cl[e].length[0] + cl[e].length[1] + cl[e].length[2]) / 3;
+    cell = std::max(cell, reach[e]);
+    x0 = std::min(x0, c[e][0]), z0 = std::min(z0, c[e][1]);
+  }
+  std::vector<double> out(nt, 0.0);
+  if (past.empty()) return out;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
+  auto key = [&](long i, long k) { return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint32_t>(k); };
+  auto index = [&](double v, double v0) { return static_cast<long>(std::floor((v - v0) / cell)); };
+  for (std::size_t e : past) cells[key(index(c[e][0], x0), index(c[e][1], z0))].push_back(e);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t n = 0; n < past.size(); ++n) {
+    const std::size_t e = past[n];
+    const long i = index(c[e][0], x0), k = index(c[e][1], z0);
+    const double r2 = reach[e] * reach[e];
+    double m = excess[e];
+    for (long di = -1; di <= 1; ++di)
+      for (long dk = -1; dk <= 1; ++dk) {
+        if (i + di < 0 || k + dk < 0) continue;
+        const auto it = cells.find(key(i + di, k + dk));
+        if (it == cells.end()) continue;
+        for (std::size_t j : it->second) {
+          const double dx = c[j][0] - c[e][0], dz = c[j][1] - c[e][1];
+          if (dx * dx + dz * dz <= r2) m = std::max(m, excess[j]);
+        }
+      }
+    out[e] = m;
+  }
+  return out;
 }
 
 double unit_draw(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0); }
@@ -56,13 +103,27 @@ StepFailure fail_progressively(const ExplicitSolver& solver, const ElasticProble
                                const std::vector<std::uint8_t>& can_fail, const std::vector<double>& ks_kn,
                                const std::vector<double>& f_eff0, int step, std::vector<double>& u, FailedContacts& fc,
                                std::vector<std::uint8_t>& mode, std::vector<int>& failed_step) {
-  if (!(opt.round_fraction >= 0 && opt.round_fraction <= 1) || opt.max_rounds < 1)
-    throw InputError(fmt::format("failure: round_fraction = {:g} (in [0, 1]) and max_rounds = {} (>= 1)", opt.round_fraction,
-                                 opt.max_rounds));
+  if (!(opt.round_fraction >= 0 && opt.round_fraction <= 1) || opt.max_rounds < 1 || !(opt.round_radius >= 0) ||
+      !(opt.round_tolerance_factor >= 1))
+    throw InputError(fmt::format("failure: round_fraction = {:g} (in [0, 1]), max_rounds = {} (>= 1), round_radius = {:g} "
+                                 "(>= 0) and round_tolerance_factor = {:g} (>= 1)",
+                                 opt.round_fraction, opt.max_rounds, opt.round_radius, opt.round_tolerance_factor));
+  StepFailure out;
+  RelaxOptions loose = relax;
+  loose.tolerance = relax.tolerance * opt.round_tolerance_factor;
+  bool tight = true;  // u is at the tolerance itself (the caller's relaxation)
+  bool sliding_joints = false;
+  for (auto s : fc.joints.sliding) sliding_joints = sliding_joints || s;
+  auto relax_now = [&](const RelaxOptions& o, FailureRound fr) {
+    const RelaxResult r = sliding_joints ? relax_stuck_first(solver, q, o, u, fc) : solver.relax(q, o, u, &fc);
+    u = r.u;
+    fr.cycles = r.cycles;
+    fr.seconds = r.seconds;
+    out.rounds.push_back(fr);
+  };
   const std::vector<Cluster>& cl = solver.clusters();
   const std::size_t nt = cl.size();
-  StepFailure out;
-  for (int round = 0;; ++round) {
+  for (int round = 0;;) {
     const std::vector<Voigt3> s = effective_cluster_stresses(solver, fc, f_eff0, u);
     std::vector<double> excess(nt, 0.0);
     std::vector<std::uint8_t> how(nt, 0);
@@ -85,26 +146,34 @@ StepFailure fail_progressively(const ExplicitSolver& solver, const ElasticProble
       ++past;
       worst = std::max(worst, excess[e]);
     }
-    if (past == 0) return out;
+    if (past == 0) {
+      if (tight) return out;
+      relax_now(relax, FailureRound{});  // confirm at the tolerance itself
+      tight = true;
+      continue;
+    }
     if (round == opt.max_rounds) {
+      if (!tight) {
+        relax_now(relax, FailureRound{});
+        tight = true;
+        continue;
+      }
       out.still_past = past;
       return out;
     }
+    const std::vector<double> ref = opt.round_radius > 0 ? local_worst(solver.mesh(), cl, excess, opt.round_radius)
+                                                         : std::vector<double>(nt, worst);
     FailureRound fr;
     for (std::size_t e = 0; e < nt; ++e) {
-      if (how[e] == 0 || excess[e] < opt.round_fraction * worst) continue;
+      if (how[e] == 0 || excess[e] < opt.round_fraction * ref[e]) continue;
       switch_to_contacts(solver, e, strength[e].friction_angle, ks_kn[e], f_eff0, u, fc);
       mode[e] = how[e];
       failed_step[e] = step;
       (how[e] == 1 ? fr.tensile : fr.shear) += 1;
     }
-    bool sliding_joints = false;
-    for (auto s : fc.joints.sliding) sliding_joints = sliding_joints || s;
-    const RelaxResult r = sliding_joints ? relax_stuck_first(solver, q, relax, u, fc) : solver.relax(q, relax, u, &fc);
-    u = r.u;
-    fr.cycles = r.cycles;
-    fr.seconds = r.seconds;
-    out.rounds.push_back(fr);
+    ++round;
+    relax_now(loose, fr);
+    tight = opt.round_tolerance_factor == 1;
   }
 }
 

@@ -11,7 +11,9 @@
 // over its stress scale |s1| + 2 S tan(beta) + T; a round fails every cluster whose excess is
 // at least `round_fraction` of the round's largest (0.5 by default: the most overstressed half
 // of the range first, so the load they shed is seen before the less overstressed are judged;
-// 1 fails only the worst, 0 all at once). At most `max_rounds` rounds per step; a step that
+// 1 fails only the worst, 0 all at once); with round_radius > 0 the largest within that many
+// cluster sizes instead (fronts far apart then advance in the same round). At most
+// `max_rounds` rounds per step; a step that
 // still has clusters past their criterion then says so (a runaway: the model does not find a
 // stable failed state under this load).
 //
@@ -49,7 +51,15 @@ struct Crack {
 
 struct FailureOptions {
   double round_fraction = 0.5;
-  int max_rounds = 100;
+  int max_rounds = 1000;
+  // The reach of the rule, in cluster sizes (a cluster's mean edge length): a cluster past its
+  // criterion is judged against the largest excess within round_radius of its own size (0: the
+  // whole model, the round's largest).
+  double round_radius = 0;
+  // Rounds relax to round_tolerance_factor x the relaxation's tolerance; once no cluster is past
+  // its criterion there, one relaxation to the tolerance itself and the check again (rounds go on
+  // if it finds more). 1: every round to the tolerance.
+  double round_tolerance_factor = 10;
 };
 
 struct FailureRound {
@@ -59,7 +69,12 @@ struct FailureRound {
 };
 
 struct StepFailure {
-  std::vector<FailureRound> rounds;
+  std::vector<FailureRound> rounds;  // with the confirming relaxations (nothing failed in them)
+  std::size_t failing_rounds() const {
+    std::size_t n = 0;
+    for (const FailureRound& r : rounds) n += r.tensile + r.shear > 0;
+    return n;
+  }
   std::size_t still_past = 0;  // clusters past their criterion when the rounds ran out (0: settled)
 };
 

@@ -421,16 +421,17 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
       std::size_t n_open = 0;
       for (const Crack& c : crack_steps.back()) n_open += c.mode == 1;
       md.log.push_back(fmt::format(
-          "step {}: failure in {} rounds (rule: excess >= {:g} of the round's largest): {} clusters failed in tension, {} in "
+          "step {}: failure in {} rounds (rule: excess >= {:g} of the {}): {} clusters failed in tension, {} in "
           "shear ({} failed in all); {} cycles, {:.3g} s; cracks {} ({} tensile, {} shear){}",
-          k + 1, sf.rounds.size(), in.failure.round_fraction, nt_tensile, nt_shear, fc.n_failed(), cycles, seconds,
+          k + 1, sf.failing_rounds(), in.failure.round_fraction,
+          in.failure.round_radius > 0 ? fmt::format("largest within {:g} cluster sizes", in.failure.round_radius) : "round's largest", nt_tensile, nt_shear, fc.n_failed(), cycles, seconds,
           crack_steps.back().size(), n_open, crack_steps.back().size() - n_open,
           sf.still_past ? fmt::format("; {} clusters still past their criterion after max_failure_rounds = {}: no stable "
                                       "failed state found (raise max_failure_rounds, or the load collapses the model)",
                                       sf.still_past, in.failure.max_rounds)
                         : ""));
-      md.failure.push_back({static_cast<int>(k + 1), sf.rounds.size(), nt_tensile, nt_shear, fc.n_failed(), cycles, seconds,
-                            first_seconds});
+      md.failure.push_back({static_cast<int>(k + 1), sf.failing_rounds(), nt_tensile, nt_shear, fc.n_failed(), cycles, seconds,
+                            first_seconds, sf.still_past});
       eff_steps.push_back(effective_cluster_stresses(*ex, fc, f_eff0, u_steps.back()));
       {
         std::vector<double> slip(nj, 0.0);

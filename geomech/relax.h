@@ -152,6 +152,7 @@ class ExplicitSolver {
   std::vector<double> prestress_forces(const ElasticProblem& q) const;
 
   std::size_t n_clusters() const { return node_.size() / 3; }
+  const TriMesh& mesh() const { return *mesh_; }
   const std::vector<Joint>& joints() const { return joints_; }
   const std::vector<double>& scaled_mass() const { return mass_; }
 

@@ -63,6 +63,7 @@ struct MeshData {
     std::size_t rounds = 0, tensile = 0, shear = 0, failed_total = 0;
     long cycles = 0;
     double seconds = 0, first_seconds = 0;
+    std::size_t still_past = 0;  // clusters past their criterion when max_failure_rounds ran out (0: settled)
   };
   std::vector<FailureLog> failure;
 };

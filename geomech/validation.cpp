@@ -808,6 +808,9 @@ Result crack_propagation() {
   // the first 40 new cracks have formed (the wings' onset; further on the block splits).
   {
     std::unique_ptr<Sample> s = make_sample(2, 2, h, 10e9, 0.25, sr, 1);
+    // The increment where the wings start runs away at its fixed displacement (the wings grow
+    // and the block splits, 3982 cracks in 1000 rounds): its first 100 rounds are the onset.
+    s->failure.max_rounds = 100;
     const double hx = 0.1 * std::cos(70 * pi / 180), hz = 0.1 * std::sin(70 * pi / 180);
     add_initial_crack(*s, 1.0 - hx, 1.0 + hz, 1.0 + hx, 1.0 - hz, h, std::tan(10 * pi / 180));
     double sigma = 0;

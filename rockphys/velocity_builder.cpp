@@ -25,6 +25,23 @@ double mean_effective_stress(const geomech::StepState& s, double biot, std::size
 
 namespace {
 
+// The mean of f over its nodes within a w x w square about (x, z) whose mask is `want` (a
+// per-area density's estimate over that representative area); interpolated where the square
+// holds none of them.
+double window_mean(const Field& f, const std::vector<std::uint8_t>& mask, std::uint8_t want, double x, double z, double w) {
+  const Grid2D& g = f.grid;
+  const int i0 = std::max(0, static_cast<int>(std::ceil((x - 0.5 * w - g.x0) / g.dx - 1e-9)));
+  const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((x + 0.5 * w - g.x0) / g.dx + 1e-9)));
+  const int k0 = std::max(0, static_cast<int>(std::ceil((z - 0.5 * w - g.z0) / g.dz - 1e-9)));
+  const int k1 = std::min(g.nz - 1, static_cast<int>(std::floor((z + 0.5 * w - g.z0) / g.dz + 1e-9)));
+  double sum = 0;
+  long n = 0;
+  for (int k = k0; k <= k1; ++k)
+    for (int i = i0; i <= i1; ++i)
+      if (mask[g.index(k, i)] == want) sum += f(k, i), ++n;
+  return n ? sum / static_cast<double>(n) : interpolate_masked(f, mask, want, x, z);
+}
+
 // Per-node Biot coefficient where the engine reports one (materials that differ), else the
 // state's single value.
 Field mean_effective_field(const geomech::StepState& s, const geomech::GeomechState& state) {
@@ -329,13 +346,17 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
           in.p1 = at(s.pp);
           in.sw1 = reg != 0 && s.sw ? *s.sw : unit.fluid.sw;
         }
-        in.e0 = has_cracks0 ? std::max(0.0, at(s0state.crack_density)) : 0.0;
-        in.e1 = has_cracks ? std::max(0.0, at(s.crack_density)) : 0.0;
+        // The crack density per reporting cell, or averaged over the unit's crack_window.
+        auto crack_at = [&](const Field& f) {
+          return unit.crack_window > 0 ? window_mean(f, state.region, reg, X, Z, unit.crack_window) : at(f);
+        };
+        in.e0 = has_cracks0 ? std::max(0.0, crack_at(s0state.crack_density)) : 0.0;
+        in.e1 = has_cracks ? std::max(0.0, crack_at(s.crack_density)) : 0.0;
         // <cos 2 theta> weighted by the density: interpolate e c and divide by the interpolated e
         // (the orientation alone is 0 where no crack is, and would pull its neighbours to 50/50).
-        const double e0raw = has_cracks0 ? at(s0state.crack_density) : 0.0, e1raw = has_cracks ? at(s.crack_density) : 0.0;
-        in.c0 = e0raw > 0 && !oriented0.data.empty() ? at(oriented0) / e0raw : 0.0;
-        in.c1 = e1raw > 0 && !oriented.data.empty() ? at(oriented) / e1raw : 0.0;
+        const double e0raw = has_cracks0 ? crack_at(s0state.crack_density) : 0.0, e1raw = has_cracks ? crack_at(s.crack_density) : 0.0;
+        in.c0 = e0raw > 0 && !oriented0.data.empty() ? crack_at(oriented0) / e0raw : 0.0;
+        in.c1 = e1raw > 0 && !oriented.data.empty() ? crack_at(oriented) / e1raw : 0.0;
         try {
           CellElastic c = evaluate_cell(in, step, s.dp);
           if (w_liquid > 0) c = mixed_with_liquid(c, w_liquid, std::exp(interpolate_masked(log_vp, liquid, 1, X, Z)),

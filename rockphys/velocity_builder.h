@@ -104,6 +104,11 @@ struct UnitRockPhysics {
   // x1 set (vertical cracks) and an x3 set by the node's <cos 2 theta> c, fractions (1 + c) / 2
   // and (1 - c) / 2, their first-order corrections added (Hudson 1981: dilute sets superpose).
   bool crack_normal_from_engine = false;
+  // The engine's crack density (and the orientation's product with it) averaged over a square of
+  // this side (m) about the point, over the reporting nodes of the point's region: a
+  // representative area of several cracks for the effective-medium model. 0: interpolated as
+  // every field (per reporting cell).
+  double crack_window = 0.0;
   // A liquid (vs = 0, the sea above the seabed): no stress model, no strain; it only moves.
   bool liquid = false;
 };

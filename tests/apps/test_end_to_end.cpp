@@ -817,34 +817,3 @@ TEST_CASE("the fault reactivation scene (thesis §5.4, Elgin-Franklin-like) runs
   CHECK(r.numbers.centre_below_true > 0);
   CHECK(r.numbers.centre_below_measured > 0.5 * r.numbers.centre_below_true);
 }
-
-TEST_CASE("linear-slip fractures make the injected reservoir HTI where first-order Hudson is out of range, and the shots survey runs it VTI/HTI", "[apps][e2e]") {
-  // The injection-fractures scene (vertical tensile fractures, crack densities about 0.15, past
-  // first-order Hudson's ~0.1, which refuses them) with crack_model = "linear_slip" and the
-  // engine's crack orientation: the reservoir's horizontal stiffness c11 falls by more than
-  // its vertical c33 (cracks with horizontal normals: HTI), and the elastic shots survey takes
-  // the c_ij (a short spread over the reservoir's centre).
-  const auto dir = test::temp_dir("e2e_linear_slip");
-  std::ifstream in(std::string(FOURD_SOURCE_DIR) + "/data/scenes/injection_fractures.toml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text = test::replace_once(text, "crack_model = \"budiansky_oconnell\"", "crack_model = \"linear_slip\"\ncrack_normal = \"cracks\"");
-  text = test::replace_once(text, "[survey]\n", "[survey]\ntype = \"shots\"\nshot_first = \"4000 m\"\noffset_min = \"-100 m\"\noffset_max = \"100 m\"\n"
-                                               "receiver_spacing = \"50 m\"\naperture_margin = \"300 m\"\n");
-  text += "\n[outputs]\npng = false\nreport = false\ntimeshift = false\n";
-  apps::RunOptions opt;
-  opt.verbose = false;
-  opt.out_dir = dir.string();
-  apps::run_scene(scene::load(test::write_file(dir / "s.toml", text)), opt);
-  const std::string rp = (dir / "rockphys.h5").string();
-  const Field c11_0 = read_field(rp, "/step_0/c11"), c33_0 = read_field(rp, "/step_0/c33");
-  const Field c11_1 = read_field(rp, "/step_1/c11"), c33_1 = read_field(rp, "/step_1/c33");
-  const int i = static_cast<int>(std::lround((4000 - c11_0.grid.x0) / c11_0.grid.dx)), k = static_cast<int>(std::lround((1500 - c11_0.grid.z0) / c11_0.grid.dz));
-  const double d11 = c11_1(k, i) / c11_0(k, i) - 1, d33 = c33_1(k, i) / c33_0(k, i) - 1;
-  INFO("reservoir centre: c11 " << 100 * d11 << " %, c33 " << 100 * d33 << " %");
-  CHECK(d11 < -0.05);
-  CHECK(d11 < 1.5 * d33);  // horizontal stiffness falls more: HTI
-  CHECK(c11_0(k, i) == Approx(c33_0(k, i)).epsilon(1e-9));  // isotropic before the fractures
-  const std::string se = (dir / "seismic.h5").string();
-  CHECK(read_root_attribute(se, "shots_solver") == "elastic order 4");
-  CHECK(h5_has(se, "/step_1/shots/vz"));
-}

@@ -7,6 +7,8 @@
 #include "geomech/cluster.h"
 #include "geomech/cluster_failure.h"
 #include "geomech/elastic_problem.h"
+#include "geomech/engine.h"
+#include "geomech/validation.h"
 #include "geomech/relax.h"
 
 using namespace fourd;
@@ -133,4 +135,54 @@ TEST_CASE("a cluster switched to contacts keeps its stress", "[geomech][failure]
   ex.relax(q, opt, {}, &fc);  // commits the contact forces at this u
   const Voigt3 after = effective_cluster_stresses(ex, fc, f_eff0, q.prescribed)[0];
   for (int c = 0; c < 3; ++c) CHECK(after(c) == Approx(before(c)).epsilon(1e-12).margin(1e-6));
+}
+
+namespace {
+
+struct InjectionOutcome {
+  std::vector<double> failure;  // per cluster, 0 intact, 1 tensile, 2 shear
+  std::size_t rounds = 0, failed = 0;
+  long cycles = 0;
+};
+
+// The §5.2.1 injection at +10 MPa on 25 m clusters (1435 in the reservoir), one step.
+InjectionOutcome injection(double radius, double tolerance_factor) {
+  GeomechInputs in = section_5_2_1_inputs({10e6}, 25, 300);
+  in.failure.round_radius = radius;
+  in.failure.round_tolerance_factor = tolerance_factor;
+  const GeomechState st = run_engine("mdem", in);
+  InjectionOutcome o;
+  o.failure = st.mesh->steps.back().cluster_failure;
+  o.rounds = st.mesh->failure.back().rounds;
+  o.failed = st.mesh->failure.back().failed_total;
+  o.cycles = st.mesh->failure.back().cycles;
+  REQUIRE(st.mesh->failure.back().still_past == 0);
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("failure rounds: a looser tolerance during the rounds and a reach as large as the model keep the failed set", "[geomech][failure]") {
+  // The rounds relaxed to 10 x the tolerance, then confirmed at it, fail the same clusters as
+  // rounds relaxed to the tolerance each (the check that ends the rounds is at the tolerance
+  // either way), in fewer cycles; a reach of 1e6 cluster sizes is the whole model, the round's
+  // largest (radius 0), cluster for cluster.
+  const InjectionOutcome tight = injection(0, 1), loose = injection(0, 10), wide = injection(1e6, 10);
+  INFO("rounds " << tight.rounds << " / " << loose.rounds << ", failed " << tight.failed << " / " << loose.failed << ", cycles "
+                 << tight.cycles << " / " << loose.cycles);
+  CHECK(tight.failed > 500);
+  CHECK(loose.failure == tight.failure);
+  CHECK(loose.cycles < 0.8 * tight.cycles);
+  CHECK(wide.failure == loose.failure);
+  CHECK(wide.rounds == loose.rounds);
+}
+
+TEST_CASE("failure rounds: a local reach lets fronts far apart fail in the same round", "[geomech][failure]") {
+  // With the rule's reach cut to 5 cluster sizes, the overstressed clusters at the reservoir's
+  // two ends and along its top are judged against their own neighbourhood's worst: fewer
+  // rounds, more clusters failed (a cluster is no longer held back by a worse one far away).
+  const InjectionOutcome global = injection(0, 10), local = injection(5, 10);
+  INFO("rounds " << global.rounds << " / " << local.rounds << ", failed " << global.failed << " / " << local.failed);
+  CHECK(local.rounds < global.rounds);
+  CHECK(local.failed >= global.failed);
 }
