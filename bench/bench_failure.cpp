@@ -4,8 +4,8 @@
 // the default rounds rule (the round's largest excess, 1000 rounds at most, rounds relaxed to 10
 // times the tolerance), and the 1e5 mesh again with the rule's reach cut to 20 cluster sizes
 // (failure_round_radius): per step the failure rounds, clusters failed, whether the step settled,
-// relaxation cycles and seconds, and per run the wall time and the time per round, on this
-// machine's threads.
+// relaxation cycles and seconds (the confirming relaxations included), those seconds per failing
+// round, and per run the wall time, on this machine's threads.
 #include <fmt/format.h>
 #include <omp.h>
 

@@ -33,25 +33,28 @@ Voigt3 failed_stress(const Cluster& c, const FailedContacts& fc, std::size_t e) 
 
 // Per cluster with excess > 0 the largest excess of the clusters with excess > 0 whose
 // centroids lie within radius x its own size (mean edge length) of its centroid (itself
-// included); 0 elsewhere. A uniform grid of cells as large as the largest such reach, so each
-// search looks at 3 x 3 cells.
+// included); 0 elsewhere. A uniform grid of cells as large as the median reach (at least 1/4096
+// of the clusters' extent), each search spanning ceil(reach / cell) cells each way.
 std::vector<double> local_worst(const TriMesh& mesh, const std::vector<Cluster>& cl, const std::vector<double>& excess,
                                 double radius) {
   const std::size_t nt = cl.size();
   std::vector<std::size_t> past;
   std::vector<double> reach(nt, 0.0);
-  double cell = 0, x0 = 1e300, z0 = 1e300;
+  double x0 = 1e300, z0 = 1e300, x1 = -1e300, z1 = -1e300;
   std::vector<Point2> c(nt);
+  std::vector<double> reaches;
   for (std::size_t e = 0; e < nt; ++e) {
     if (!(excess[e] > 0)) continue;
     past.push_back(e);
     c[e] = mesh.centroid(e);
     reach[e] = radius * (cl[e].length[0] + cl[e].length[1] + cl[e].length[2]) / 3;
-    cell = std::max(cell, reach[e]);
-    x0 = std::min(x0, c[e][0]), z0 = std::min(z0, c[e][1]);
+    reaches.push_back(reach[e]);
+    x0 = std::min(x0, c[e][0]), z0 = std::min(z0, c[e][1]), x1 = std::max(x1, c[e][0]), z1 = std::max(z1, c[e][1]);
   }
   std::vector<double> out(nt, 0.0);
   if (past.empty()) return out;
+  std::nth_element(reaches.begin(), reaches.begin() + reaches.size() / 2, reaches.end());
+  const double cell = std::max({reaches[reaches.size() / 2], (x1 - x0) / 4096, (z1 - z0) / 4096, 1e-9});
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
   auto key = [&](long i, long k) { return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint32_t>(k); };
   auto index = [&](double v, double v0) { return static_cast<long>(std::floor((v - v0) / cell)); };
@@ -61,9 +64,10 @@ std::vector<double> local_worst(const TriMesh& mesh, const std::vector<Cluster>&
     const std::size_t e = past[n];
     const long i = index(c[e][0], x0), k = index(c[e][1], z0);
     const double r2 = reach[e] * reach[e];
+    const long span = std::min(4096L, static_cast<long>(std::ceil(reach[e] / cell)));
     double m = excess[e];
-    for (long di = -1; di <= 1; ++di)
-      for (long dk = -1; dk <= 1; ++dk) {
+    for (long di = -span; di <= span; ++di)
+      for (long dk = -span; dk <= span; ++dk) {
         if (i + di < 0 || k + dk < 0) continue;
         const auto it = cells.find(key(i + di, k + dk));
         if (it == cells.end()) continue;

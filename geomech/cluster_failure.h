@@ -12,8 +12,10 @@
 // at least `round_fraction` of the round's largest (0.5 by default: the most overstressed half
 // of the range first, so the load they shed is seen before the less overstressed are judged;
 // 1 fails only the worst, 0 all at once); with round_radius > 0 the largest within that many
-// cluster sizes instead (fronts far apart then advance in the same round). At most
-// `max_rounds` rounds per step; a step that
+// cluster sizes instead (fronts far apart then advance in the same round). The rounds relax to
+// round_tolerance_factor x the tolerance; each time they settle there, one relaxation to the
+// tolerance itself checks again (so a step takes up to 2 max_rounds + 1 relaxations). At most
+// `max_rounds` failing rounds per step; a step that
 // still has clusters past their criterion then says so (a runaway: the model does not find a
 // stable failed state under this load).
 //

@@ -30,10 +30,12 @@ namespace {
 // holds none of them.
 double window_mean(const Field& f, const std::vector<std::uint8_t>& mask, std::uint8_t want, double x, double z, double w) {
   const Grid2D& g = f.grid;
-  const int i0 = std::max(0, static_cast<int>(std::ceil((x - 0.5 * w - g.x0) / g.dx - 1e-9)));
-  const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((x + 0.5 * w - g.x0) / g.dx + 1e-9)));
-  const int k0 = std::max(0, static_cast<int>(std::ceil((z - 0.5 * w - g.z0) / g.dz - 1e-9)));
-  const int k1 = std::min(g.nz - 1, static_cast<int>(std::floor((z + 0.5 * w - g.z0) / g.dz + 1e-9)));
+  // Node indices, clamped in double first (a window wider than the grid is the whole grid).
+  auto node = [](double v, int n) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(n))); };
+  const int i0 = std::max(0, node(std::ceil((x - 0.5 * w - g.x0) / g.dx - 1e-9), g.nx));
+  const int i1 = std::min(g.nx - 1, node(std::floor((x + 0.5 * w - g.x0) / g.dx + 1e-9), g.nx));
+  const int k0 = std::max(0, node(std::ceil((z - 0.5 * w - g.z0) / g.dz - 1e-9), g.nz));
+  const int k1 = std::min(g.nz - 1, node(std::floor((z + 0.5 * w - g.z0) / g.dz + 1e-9), g.nz));
   double sum = 0;
   long n = 0;
   for (int k = k0; k <= k1; ++k)
@@ -350,11 +352,11 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
         auto crack_at = [&](const Field& f) {
           return unit.crack_window > 0 ? window_mean(f, state.region, reg, X, Z, unit.crack_window) : at(f);
         };
-        in.e0 = has_cracks0 ? std::max(0.0, crack_at(s0state.crack_density)) : 0.0;
-        in.e1 = has_cracks ? std::max(0.0, crack_at(s.crack_density)) : 0.0;
+        const double e0raw = has_cracks0 ? crack_at(s0state.crack_density) : 0.0, e1raw = has_cracks ? crack_at(s.crack_density) : 0.0;
+        in.e0 = std::max(0.0, e0raw);
+        in.e1 = std::max(0.0, e1raw);
         // <cos 2 theta> weighted by the density: interpolate e c and divide by the interpolated e
         // (the orientation alone is 0 where no crack is, and would pull its neighbours to 50/50).
-        const double e0raw = has_cracks0 ? crack_at(s0state.crack_density) : 0.0, e1raw = has_cracks ? crack_at(s.crack_density) : 0.0;
         in.c0 = e0raw > 0 && !oriented0.data.empty() ? crack_at(oriented0) / e0raw : 0.0;
         in.c1 = e1raw > 0 && !oriented.data.empty() ? crack_at(oriented) / e1raw : 0.0;
         try {

@@ -6,9 +6,11 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -69,7 +71,9 @@ RayDelay ray_delay(const Models& m, double x_mid, double X, double z_s, double v
     }
     return x;
   };
-  double lo = 0, hi = 1 / 3000.0;
+  double v_max = v_w;  // the ray parameter is below 1 / v_max (no turning ray)
+  for (double z = 0.5 * dz; z < z_r; z += dz) v_max = std::max(v_max, vb(z));
+  double lo = 0, hi = 1 / v_max;
   for (int it = 0; it < 60; ++it) (spread(0.5 * (lo + hi)) < X ? lo : hi) = 0.5 * (lo + hi);
   const double p = 0.5 * (lo + hi);
   RayDelay r;
@@ -92,7 +96,7 @@ RayDelay ray_delay(const Models& m, double x_mid, double X, double z_s, double v
 
 struct Measured {
   std::vector<double> offset, shift, predicted;  // m, s, s
-  double c11_change = 0, c33_change = 0;         // at the reservoir's centre, z = 1450 m
+  double c11_change = 0, c33_change = 0;         // at x = 4 km, z = 1450 m (the reservoir's upper half)
   double growth() const { return shift.back() / shift.front() - 1; }
   double predicted_growth() const { return predicted.back() / predicted.front() - 1; }
 };
@@ -152,7 +156,8 @@ Measured run_cracked(const std::string& name, const std::string& crack_lines) {
     for (int q = nc - hw / 2; q <= nc + hw / 2; ++q)
       if (std::abs(b.trace(j)[q]) > std::abs(b.trace(j)[pk])) pk = q;
     out.offset.push_back(X);
-    out.shift.push_back(test::xcorr_lag(b.trace(j), mo.trace(j), b.samples, pk - hw, pk + hw + 1, -5, 20, b.dt));
+    const int lag_lo = static_cast<int>(std::floor(-0.01 / b.dt)), lag_hi = static_cast<int>(std::ceil(0.04 / b.dt));
+    out.shift.push_back(test::xcorr_lag(b.trace(j), mo.trace(j), b.samples, pk - hw, pk + hw + 1, lag_lo, lag_hi, b.dt));
     out.predicted.push_back(r.delay);
   }
   return out;
@@ -167,7 +172,7 @@ TEST_CASE("linear-slip fractures make the injected reservoir HTI, and the shots'
   for (std::size_t j = 0; j < hti.offset.size(); ++j)
     table += fmt::format("\n  offset {:4.0f} m: HTI {:.3f} ms (ray theory {:.3f}), isotropic {:.3f} ms (ray theory {:.3f})", hti.offset[j],
                          hti.shift[j] * 1e3, hti.predicted[j] * 1e3, iso.shift[j] * 1e3, iso.predicted[j] * 1e3);
-  INFO("reservoir centre, z = 1450 m: c11 " << 100 * hti.c11_change << " %, c33 " << 100 * hti.c33_change << " %; delay of the base "
+  INFO("x = 4 km, z = 1450 m: c11 " << 100 * hti.c11_change << " %, c33 " << 100 * hti.c33_change << " %; delay of the base "
        "reflection" << table << "\n  growth to 1 km: HTI " << 100 * hti.growth() << " % (ray theory " << 100 * hti.predicted_growth()
        << " %), isotropic " << 100 * iso.growth() << " % (ray theory " << 100 * iso.predicted_growth() << " %)");
   // The fractures' normals lie near x: the horizontal stiffness falls more (HTI), and the

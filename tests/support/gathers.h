@@ -1,6 +1,7 @@
 #pragma once
 // Shot gathers read back from seismic.h5 (/step_<k>/shots/<component>, traces x samples) and
 // the lag between two traces' events by windowed cross-correlation, for the tests.
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@ inline Gather read_gather(const std::string& file, const std::string& ds) {
 // Lag (s) of b against a that maximises their cross-correlation over samples [n0, n1) of a,
 // searched over [lag_lo, lag_hi] samples, refined by a parabola through the peak.
 inline double xcorr_lag(const double* a, const double* b, std::size_t n, int n0, int n1, int lag_lo, int lag_hi, double dt) {
+  n0 = std::max(n0, 0), n1 = std::min(n1, static_cast<int>(n));
   auto cc = [&](int lag) {
     double s = 0;
     for (int i = n0; i < n1; ++i)
