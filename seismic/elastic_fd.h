@@ -34,8 +34,10 @@
 // (3000 over 360, 6000 over 1000 m/s) in 20 s runs, not at 12.5 and 16.7).
 //
 // Free surface (optional) on the plane z = grid.z0 (the first row of cell centres): szz = 0
-// there and the stresses imaged antisymmetrically about it (Levander 1988): szz(-k) =
-// -szz(k), sxz(-(k + 1/2)) = -sxz(k + 1/2); on the surface sxx follows from szz = 0,
+// there, and the stress rows above it are images: the cubics through the zero traction at the
+// surface and the three rows below, extrapolated (elastic_kernel.h image_stresses; Levander
+// 1988's antisymmetric images, szz(-k) = -szz(k), left the surface row's d sxz / dz first-order
+// accurate); on the surface sxx follows from szz = 0,
 //   dsxx/dt = 4 mu (lambda + mu) / (lambda + 2 mu) dvx/dx;
 // the vertical derivatives of the velocities, which would reach above the surface, use the
 // highest staggered order that fits below it (2nd order half a cell down, 4th 1.5 cells down,

@@ -1,6 +1,7 @@
 #include "seismic/elastic_kernel.h"
 
 #include <algorithm>
+#include <array>
 
 #include "seismic/acoustic_kernel.h"
 #include "seismic/flush_subnormals.h"
@@ -226,15 +227,53 @@ void update_stress(const Layout& L, const Stencil& st, Fields f, Coefficients co
   }
 }
 
+namespace {
+
+// Image-row weights: the value at u (in cells from the surface, u < 0 above it) of the cubic
+// that is 0 at u = 0 and takes the values of the three rows at nodes[0..3), by Lagrange.
+std::array<double, 3> image_weights(const double (&nodes)[3], double u) {
+  std::array<double, 3> w{};
+  for (int m = 0; m < 3; ++m) {
+    double l = u / nodes[m];
+    for (int j = 0; j < 3; ++j)
+      if (j != m) l *= (u - nodes[j]) / (nodes[m] - nodes[j]);
+    w[m] = l;
+  }
+  return w;
+}
+
+struct ImageWeights {
+  std::array<std::array<double, 3>, Layout::halo> szz, sxz;  // image row k = 1 .. halo
+  ImageWeights() {
+    const double normal_rows[3] = {1, 2, 3}, shear_rows[3] = {0.5, 1.5, 2.5};  // z / dz of szz rows 1-3, sxz rows 0-2
+    for (int k = 1; k <= Layout::halo; ++k) {
+      szz[k - 1] = image_weights(normal_rows, -static_cast<double>(k));
+      sxz[k - 1] = image_weights(shear_rows, -(k - 0.5));
+    }
+  }
+};
+
+}  // namespace
+
 void image_stresses(const Layout& L, Fields f) {
+  static const ImageWeights iw;
   float* szz0 = f.szz + L.at(0, 0);
   for (int i = -Layout::halo; i < L.nx + Layout::halo; ++i) szz0[i] = 0.0f;
+  const float* __restrict n1 = f.szz + L.at(1, 0);
+  const float* __restrict n2 = f.szz + L.at(2, 0);
+  const float* __restrict n3 = f.szz + L.at(3, 0);
+  const float* __restrict s0 = f.sxz + L.at(0, 0);
+  const float* __restrict s1 = f.sxz + L.at(1, 0);
+  const float* __restrict s2 = f.sxz + L.at(2, 0);
   for (int k = 1; k <= Layout::halo; ++k) {
     float* __restrict up = f.szz + L.at(-k, 0);
-    const float* __restrict down = f.szz + L.at(k, 0);
     float* __restrict sup = f.sxz + L.at(-k, 0);
-    const float* __restrict sdown = f.sxz + L.at(k - 1, 0);
-    for (int i = -Layout::halo; i < L.nx + Layout::halo; ++i) up[i] = -down[i], sup[i] = -sdown[i];
+    const float a0 = static_cast<float>(iw.szz[k - 1][0]), a1 = static_cast<float>(iw.szz[k - 1][1]), a2 = static_cast<float>(iw.szz[k - 1][2]);
+    const float b0 = static_cast<float>(iw.sxz[k - 1][0]), b1 = static_cast<float>(iw.sxz[k - 1][1]), b2 = static_cast<float>(iw.sxz[k - 1][2]);
+    for (int i = -Layout::halo; i < L.nx + Layout::halo; ++i) {
+      up[i] = a0 * n1[i] + a1 * n2[i] + a2 * n3[i];
+      sup[i] = b0 * s0[i] + b1 * s1[i] + b2 * s2[i];
+    }
   }
 }
 

@@ -66,8 +66,14 @@ void update_velocity(const Layout& layout, const Stencil& st, Fields f, Coeffici
 // Stresses at t + dt from v(t + dt/2), rows [0, nz); with a free surface row 0 is the surface
 // (szz = 0, sxx from its c11) and the rows near it take reduced vertical orders.
 void update_stress(const Layout& layout, const Stencil& st, Fields f, Coefficients c, Cpml& cpml, bool free_surface);
-// The antisymmetric stress images above a free surface (after each stress update):
-// szz(0) = 0, szz(-k) = -szz(k), sxz(-1 - k) = -sxz(k) (sxz(k) sits at k + 1/2).
+// The stress images above a free surface (after each stress update): szz(0) = 0, and each image
+// row (szz rows -1 .. -4 at z = -k dz, sxz rows -1 .. -4 at -(k - 1/2) dz) is the cubic that
+// vanishes at z = 0 (the traction-free surface) through the three rows below (szz rows 1-3,
+// sxz rows 0-2), extrapolated. The antisymmetric images of Levander (1988), szz(-k) = -szz(k),
+// sxz(-1 - k) = -sxz(k), assume the stresses' even z-derivatives vanish at the surface, which
+// they do not in general: the surface row's
+// d sxz / dz was then first-order accurate, and Garvin's surface traces 0.5-0.85 % off at
+// dx 5 m (0.05-0.33 % with the cubic; docs/seismic.md).
 void image_stresses(const Layout& layout, Fields f);
 
 }  // namespace fourd::seismic::elastic_kernel

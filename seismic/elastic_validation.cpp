@@ -157,12 +157,14 @@ Result attenuation() {
 }
 
 // Garvin's problem: an explosion 200 m deep under a free surface, receivers on the surface out
-// to 10 source depths, against the frequency-wavenumber reference (seismic/half_space.h).
+// to 10 source depths, against the frequency-wavenumber reference (seismic/half_space.h). The
+// model is 1400 m deep: at 700 m the bottom CPML's grazing returns reached the 2000 m receiver
+// (its vz 0.48 % off, 0.25 % in the deeper model with the same scheme).
 Result garvin() {
   Result r;
   const double dx = 5, h = 200;
   const std::vector<double> offsets = {250, 500, 1000, 2000};
-  const ElasticModel m = homogeneous(-300, 2300, 700, dx);
+  const ElasticModel m = homogeneous(-300, 2300, 1400, dx);
   std::vector<double> rx(offsets), rz(offsets.size(), 0.0);
   Table t{"Explosion 200 m deep under a free surface (Garvin 1956), dx 5 m, 15 Hz Ricker; relative L2 misfit (%) of the surface "
           "velocities against the frequency-wavenumber reference",
@@ -189,12 +191,13 @@ Result garvin() {
       }
       if (remove)
         r.figures.push_back({fmt::format("order {}, default dt, time dispersion removed: worst surface misfit to 10 source depths", order),
-                             100 * worst, 0, 1.0, Compare::at_most, "%"});
+                             100 * worst, 0, 0.5, Compare::at_most, "%"});
     }
   r.tables.push_back(t);
-  r.notes.push_back("Bound 1 %, above the issue's 0.5 % target: the free surface's own error (stress imaging), not the interior's, "
-                    "sets the surface figures (orders 4 and 8 agree); one-sided stencils in the rows next to the surface were tried and "
-                    "left the 2000 m figure unchanged (docs/seismic.md). The peers measured 1.1-18 % here.");
+  r.notes.push_back("Bound 0.5 %, the issue's target. The stress images above the surface are the cubics through the zero traction "
+                    "and the three rows below (elastic_kernel.h); the antisymmetric images of Levander (1988) left the surface row's "
+                    "d sxz / dz first-order accurate and these figures at 0.49-0.85 % (vx). The vz receivers on the surface extrapolate "
+                    "from the rows below and set the worst figures now. The peers measured 1.1-18 % here.");
   return r;
 }
 

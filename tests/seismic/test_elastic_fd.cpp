@@ -139,10 +139,14 @@ TEST_CASE("fifty thousand elastic steps with a CPML and a free surface under a w
   // 1.41 times as the low frequencies, which a CPML with alpha = pi f_dominant absorbs slowly,
   // reach their periodic level); and once the source stops, the energy decays to below 1e-9 of
   // its peak (measured: to 0): nothing grows by itself, as a late-time instability would.
+  // Orders 4 and 8 (the latter's stencils reach all four image rows above the surface).
+  for (int order : {4, 8}) {
+  CAPTURE(order);
   ElasticModel m = homogeneous(60, 56, 5, 3000, 1500, 2400);
   for (int k = 0; k < 6; ++k)
     for (int i = 0; i < 60; ++i) m.vp[m.grid.index(k, i)] = 1500, m.vs[m.grid.index(k, i)] = 0, m.rho[m.grid.index(k, i)] = 1000;
   ElasticOptions o;
+  o.order = order;
   o.free_surface = true;
   o.f_dominant = 30;
   o.nan_check_interval = 1000;
@@ -166,6 +170,7 @@ TEST_CASE("fifty thousand elastic steps with a CPML and a free surface under a w
   REQUIRE(early > 0);
   CHECK(peak < 2 * early);
   CHECK(final_energy < 1e-9 * peak);
+  }
 }
 
 TEST_CASE("bad elastic models and options are refused with the value and the fix", "[seismic]") {

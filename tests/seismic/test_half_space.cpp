@@ -191,7 +191,8 @@ TEST_CASE("bad half-space inputs are refused with the value and the fix", "[seis
 namespace {
 
 // One FD run of Garvin's problem per order (shared by the tests below): dx = 5 m, dt at 0.2
-// of the CFL limit (leapfrog dispersion negligible), a 1600 x 600 m model with the source 300 m
+// of the CFL limit (leapfrog dispersion negligible), a 1600 x 1300 m model (600 m deep, the
+// bottom CPML's returns shifted the Rayleigh window's lag by 0.1 ms) with the source 300 m
 // from the left edge, surface receivers at offsets 0, 250, 500, 1000 m (5 source depths) and the
 // same offsets on the vz rows dz/2, 3dz/2, 5dz/2, 7dz/2, to 0.9 s (the Rayleigh wave has passed
 // 1000 m by 0.85 s). The references: Garvin's solution at z = 0 and z = dz/2.
@@ -209,7 +210,7 @@ const GarvinRun& garvin_run(int order) {
   const double margin = 300, xs = margin;
   ElasticModel m;
   m.grid.nx = static_cast<int>(std::lround((1000 + 2 * margin) / run_dx)) + 1;
-  m.grid.nz = static_cast<int>(std::lround(600 / run_dx)) + 1;
+  m.grid.nz = static_cast<int>(std::lround(1300 / run_dx)) + 1;
   m.grid.dx = m.grid.dz = run_dx;
   m.vp.assign(m.grid.size(), vp), m.vs.assign(m.grid.size(), vs), m.rho.assign(m.grid.size(), rho);
   ElasticOptions o;
@@ -240,13 +241,14 @@ TEST_CASE("the FD free surface reproduces Garvin's solution on its own nodes at 
   // below, z = dz/2, both without vertical interpolation; vz at z = 0 is extrapolated from the
   // rows dz/2 .. 7dz/2 by the cubic through them (Lagrange weights 35/16, -35/16, 21/16, -5/16),
   // whose own error, measured on the reference, is 0.14-0.31 %. The FD error is the free
-  // surface's (the rows next to it take 2nd-order vertical stencils) and the 5 m grid's (8
-  // points per S wavelength at 40 Hz). The brief's bound is 2 %; 1 % is kept here. [measured,
-  // order 4 / 8: vx 0.50-0.62 % / 0.50-0.62 %, vz(dz/2) 0.03-0.23 % / 0.03-0.28 %, extrapolated
-  // vz 0.15-0.58 % / 0.15-0.63 %; in a model 1000 m wider on each side and 1300 m deep, out to
-  // 2000 m: vx <= 0.89 %, vz(dz/2) <= 0.47 %, extrapolated vz <= 0.73 %]
+  // surface's (its images are cubics, the rows next to it take lower vertical orders) and the
+  // 5 m grid's (8 points per S wavelength at 40 Hz). The issue's target is 0.5 % for vx and the
+  // vz nodes, the extrapolated vz keeps 1 % (its extrapolation alone takes up to 0.31 %).
+  // [measured, order 4 / 8: vx 0.17-0.20 % / 0.20-0.24 %, vz(dz/2) 0.13-0.18 % / 0.12-0.25 %,
+  // extrapolated vz 0.35-0.47 % / 0.35-0.55 %; with the antisymmetric images of Levander (1988)
+  // vx was 0.50-0.62 %]
   // The Rayleigh wave's lag at 1000 m, windowed, must stay below 0.1 ms: at 15 Hz a phase
-  // error of 2 pi 15 Hz 0.1 ms = 0.009 rad, a 0.9 % misfit by itself [0.057 ms / 0.050 ms].
+  // error of 2 pi 15 Hz 0.1 ms = 0.009 rad, a 0.9 % misfit by itself [0.018 ms / 0.018 ms].
   const double lagrange[4] = {35.0 / 16, -35.0 / 16, 21.0 / 16, -5.0 / 16};
   const double cr = rayleigh_velocity(vp, vs);
   for (int order : {4, 8}) {
@@ -261,8 +263,8 @@ TEST_CASE("the FD free surface reproduces Garvin's solution on its own nodes at 
       std::vector<double> vz_extrapolated(n, 0.0);
       for (int q = 0; q < 4; ++q)
         for (int k = 0; k < n; ++k) vz_extrapolated[k] += lagrange[q] * rec.vz[((q + 1) * n_off + j) * n + k];
-      if (j > 0) CHECK(misfit(vx0, run.surface[j].vx) < 0.01);  // vx = 0 above the source
-      CHECK(misfit(vz_half, run.half_cell[j].vz) < 0.01);
+      if (j > 0) CHECK(misfit(vx0, run.surface[j].vx) < 0.005);  // vx = 0 above the source
+      CHECK(misfit(vz_half, run.half_cell[j].vz) < 0.005);
       CHECK(misfit(vz_extrapolated.data(), run.surface[j].vz) < 0.01);
       if (run_offsets[j] == 1000) {
         // Rayleigh window only (the P and S have passed): its lag behind the reference.
