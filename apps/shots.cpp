@@ -176,7 +176,7 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
     const double ratio = seismic::cpml_shear_ratio(window(models[0], i0, i1), so);
     if (ratio > 10)
       out.notes.push_back(fmt::format("vp_max / vs = {:.3g} > 10 at the absorbing layers of a shot's window: the CPML (its frequency shift "
-                                      "kept constant above 5) may still grow an unstable mode of the slow layer (docs/seismic.md); watch "
+                                      "kept constant above 5, 3 with a free surface) may still grow an unstable mode of the slow layer (docs/seismic.md); watch "
                                       "the gathers' late times", ratio));
   }
 

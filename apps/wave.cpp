@@ -61,7 +61,7 @@ const KeySpec kWave[] = {
     {"solver", "coefficients", Type::string, D::dimensionless, "taylor", 0, 0, false, false, "taylor|optimised", "Staggered-difference coefficients: Taylor, or dispersion-optimised (0.1 % over a wider band; seismic/fd_coefficients.h)."},
     {"solver", "free_surface", Type::boolean, D::dimensionless, "false", 0, 0, false, false, "", "true: traction-free (elastic) or p = 0 (acoustic) at z_min; false: absorbing there too."},
     {"solver", "cpml_width", Type::quantity, D::dimensionless, "20", 0, 1000, false, false, "", "CPML thickness in cells on each absorbing side."},
-    {"solver", "cpml_alpha", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|linear|constant", "The CPML's frequency shift alpha across the layer: linear (pi f0 at the inner edge to 0 at the outer, the usual profile), constant (pi f0 throughout: stable under a slow shear layer reaching the layer beneath fast rock, absorbs the lowest frequencies less), auto: constant where vp_max / vs at the absorbing edges exceeds 5 (docs/seismic.md)."},
+    {"solver", "cpml_alpha", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|linear|constant", "The CPML's frequency shift alpha across the layer: linear (pi f0 at the inner edge to 0 at the outer, the usual profile), constant (pi f0 throughout: stable under a slow shear layer reaching the layer beneath fast rock, absorbs the lowest frequencies less), auto: constant where vp_max / vs at the absorbing edges exceeds 5, or 3 with a free surface (docs/seismic.md)."},
     {"solver", "cpml_reflection", Type::quantity, D::dimensionless, "1e-4", 0, 1, true, true, "", "Nominal reflection coefficient of the CPML."},
     {"solver", "dt", Type::quantity, D::time, "", 0, kInf, true, true, "", "Time step; default 0.9 of the stable limit (a larger one is refused, naming the limit)."},
     {"solver", "accuracy", Type::quantity, D::dimensionless, "", 0, 1, true, true, "", "Instead of grid.dx and solver.order (elastic): the relative L2 misfit to reach (e.g. 0.005); the cheapest order (2, 4, 8) and spacing whose dispersion-predicted misfit meets it, for the slowest wave over the longest source-receiver distance (seismic/fd_accuracy.h), printed with the other orders' costs. A free surface's own error (docs/validation.md elastic.garvin) is not in the prediction."},
@@ -455,12 +455,14 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
                          sm.v_min / f_max / sm.needed);
   }
   // A slow shear layer reaching the side or bottom absorbing layers under a fast rock can make
-  // the CPML unstable (docs/seismic.md "Known limitation"): above a ratio of 5 the solver keeps
-  // the CPML's frequency shift constant (stable to 8.3 measured), above 10 it may still grow.
-  if (const double ratio = seismic::cpml_shear_ratio(em, so); ratio > 5) {
+  // the CPML unstable (docs/seismic.md "Known limitation"): above a ratio of 5 (3 with a free
+  // surface) the solver keeps the CPML's frequency shift constant (stable to 8.3 measured),
+  // above 10 it may still grow.
+  const double above = seismic::cpml_constant_alpha_above(so.solver);
+  if (const double ratio = seismic::cpml_shear_ratio(em, so); ratio > above) {
     if (e.cpml_alpha == "auto")
-      log << fmt::format("  CPML: vp_max / vs = {:.3g} > 5 over the cells at the absorbing layers: its frequency shift kept constant "
-                         "(solver.cpml_alpha = \"auto\"), stable under a slow shear layer\n", ratio);
+      log << fmt::format("  CPML: vp_max / vs = {:.3g} > {:g} over the cells at the absorbing layers: its frequency shift kept constant "
+                         "(solver.cpml_alpha = \"auto\"), stable under a slow shear layer\n", ratio, above);
     if (ratio > 10 || e.cpml_alpha == "linear")
       log << fmt::format("  warning: vp_max / vs = {:.3g} at the absorbing layers{}: the CPML may grow an unstable mode of the slow layer "
                          "(docs/seismic.md); widen the model so the slow layer ends inside it, or watch the traces' late times\n",

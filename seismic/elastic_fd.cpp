@@ -202,6 +202,8 @@ double cpml_shear_ratio(const ElasticModel& model, const ElasticOptions& options
   return std::isfinite(vs_edge) ? vp_max / vs_edge : 0.0;
 }
 
+double cpml_constant_alpha_above(const ElasticOptions& options) { return options.free_surface ? 3.0 : 5.0; }
+
 double elastic_max_stable_dt(const ElasticModel& model, const ElasticOptions& options) {
   validate_model(model);
   validate_options(options);
@@ -446,7 +448,8 @@ ElasticSolver::ElasticSolver(const ElasticModel& given, const ElasticOptions& op
   if (s.n_pml > 0) {
     const double vmax = fastest_velocity(model, fastest_cell(model));
     const bool constant = options.cpml_alpha == ElasticOptions::CpmlAlpha::constant ||
-                          (options.cpml_alpha == ElasticOptions::CpmlAlpha::automatic && cpml_shear_ratio(given, options) > 5);
+                          (options.cpml_alpha == ElasticOptions::CpmlAlpha::automatic &&
+                           cpml_shear_ratio(given, options) > cpml_constant_alpha_above(options));
     const double floor = constant ? 1.0 : 0.0;
     CpmlStrips x = cpml_strips(cp.n_left, cp.n_right, nx, s.n_pml, g.nx, s.n_pml, g.dx, vmax, options.pml_reflection, options.f_dominant, dt_, floor);
     CpmlStrips z = cpml_strips(cp.n_top, cp.n_bottom, nz, s.n_top, g.nz, s.n_pml, g.dx, vmax, options.pml_reflection, options.f_dominant, dt_, floor);

@@ -114,7 +114,8 @@ struct ElasticOptions {
   double f_dominant = 20;      // Hz, the CPML's frequency shift pi f_dominant
   // The CPML's frequency shift profile (seismic/cpml.h): linear (falling to 0 at the outer
   // edge), constant, or automatic: constant where vp_max / vs_min over the cells at the
-  // absorbing edges exceeds 5 (a slow shear layer under fast rock), linear otherwise.
+  // absorbing edges exceeds cpml_constant_alpha_above (a slow shear layer under fast rock),
+  // linear otherwise.
   enum class CpmlAlpha { automatic, linear, constant };
   CpmlAlpha cpml_alpha = CpmlAlpha::automatic;
   int nan_check_interval = 50; // steps between NaN/Inf checks (>= 1)
@@ -128,6 +129,12 @@ struct ElasticOptions {
 // vp_max / vs_min over the cells touching the absorbing edges (the sides, the bottom, and the
 // top without a free surface), vs > 0 only; 0 without CPML or shear there.
 double cpml_shear_ratio(const ElasticModel& model, const ElasticOptions& options);
+// The ratio above which the automatic profile keeps alpha constant: 5, or 3 with a free surface
+// (a surface layer's Rayleigh waves run along the surface into the side layers: measured, a
+// layer of vp 2000, vs 1100 over 4000 / 2300 m/s rock, ratio 3.6, grew without bound within
+// 30,000 steps with the linear profile and decayed with the constant one; 3.1 and 2.8 were
+// stable over 80,000 steps).
+double cpml_constant_alpha_above(const ElasticOptions& options);
 
 // Largest stable dt (s) for the model and options (order and coefficients).
 double elastic_max_stable_dt(const ElasticModel& model, const ElasticOptions& options);

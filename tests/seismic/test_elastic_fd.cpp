@@ -173,6 +173,49 @@ TEST_CASE("fifty thousand elastic steps with a CPML and a free surface under a w
   }
 }
 
+TEST_CASE("a slow surface layer reaching the side CPMLs under a free surface stays bounded", "[seismic]") {
+  // A 40 m layer of vp 2000, vs 1100 m/s over rock of 4000 / 2300 m/s, free surface on top,
+  // CPML on the sides and bottom (vp_max / vs at the edges 3.6); an explosion 20 m deep fires a
+  // 30 Hz Ricker every 0.25 s for 20,000 steps, then stops for 10,000. With the linear alpha
+  // profile the energy grew without bound (1e16 times its early level, measured); the automatic
+  // choice keeps alpha constant above a ratio of 3 with a free surface (elastic_fd.h
+  // cpml_constant_alpha_above): bounded while firing (twice its early peak, as the water-layer
+  // case above), and decaying to below 1e-6 of its peak after the source stops [measured
+  // peak / early 1.01-1.13, final / peak below 5e-9 at orders 4 and 8].
+  for (int order : {4, 8}) {
+    CAPTURE(order);
+    ElasticModel m = homogeneous(80, 70, 5, 4000, 2300, 2500);
+    for (int k = 0; k < 8; ++k)
+      for (int i = 0; i < 80; ++i) m.vp[m.grid.index(k, i)] = 2000, m.vs[m.grid.index(k, i)] = 1100, m.rho[m.grid.index(k, i)] = 1900;
+    ElasticOptions o;
+    o.order = order;
+    o.free_surface = true;
+    o.f_dominant = 30;
+    o.nan_check_interval = 1000;
+    CHECK(cpml_shear_ratio(m, o) == Approx(4000.0 / 1100.0));
+    CHECK(cpml_shear_ratio(m, o) > cpml_constant_alpha_above(o));
+    ElasticSolver probe(m, o);
+    o.t_max = 30000 * probe.dt();
+    ElasticSolver s(m, o);
+    const double t_stop = 20000 * s.dt();
+    s.add_moment(200, 20, 1e6, 1e6, 0, [t_stop](double t) { return t < t_stop ? ricker(std::fmod(t, 0.25) - 0.05, 30) : 0.0; });
+    double early = 0, peak = 0;
+    for (int n = 0; n < s.n_steps(); ++n) {
+      s.step();
+      if (n % 50) continue;
+      const double e = s.energy();
+      if (n >= 1000 && n < 6000) early = std::max(early, e);
+      peak = std::max(peak, e);
+    }
+    s.check_finite();
+    const double final_energy = s.energy();
+    CAPTURE(early, peak, final_energy);
+    REQUIRE(early > 0);
+    CHECK(peak < 2 * early);
+    CHECK(final_energy < 1e-6 * peak);
+  }
+}
+
 TEST_CASE("bad elastic models and options are refused with the value and the fix", "[seismic]") {
   ElasticModel m = homogeneous(20, 20, 5, 3000, 1732, 2000);
   ElasticOptions o;
