@@ -1,5 +1,6 @@
 #include "seismic/elastic_fd.h"
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -316,8 +317,41 @@ struct ElasticSolver::Impl {
   };
   std::vector<Force> forces;
   std::vector<Moment> moments;
+  // A vz receiver above the first vz row under a free surface (z - z0 < dz / 2): per vz column
+  // x_i of its x stencil, the cubic p(u) (u = (z - z0) / dz) through vz at u = 1/2, 3/2, 5/2
+  // whose slope at the surface is the traction-free one, dvz/dz = -(c13 / c33) dvx/dx (szz = 0;
+  // dvx/dx from the surface row's vx by the staggered stencil), evaluated at the receiver: vz
+  // weights on the three rows and vx weights on the surface row (the cubic Lagrange
+  // extrapolation from four rows below, without the surface condition, was 0.29-0.42 % off
+  // Garvin's surface vz at dx 5 m).
+  void surface_vz(double x, double z, PointStencil& vz, PointStencil& vz_vx) const {
+    const double u = (z - grid.z0) / grid.dz;
+    std::vector<int> ni;
+    std::vector<double> wi;
+    sinc_weights((x - grid.x0) / grid.dx + n_pml, ni, wi);
+    // p(u) = c0 + c1 u + c2 u^2 + c3 u^3, c1 = dz dvz/dz(0); [c0 c2 c3] = A^-1 (v - u_m c1).
+    const double um[3] = {0.5, 1.5, 2.5};
+    Eigen::Matrix3d A;
+    for (int m = 0; m < 3; ++m) A.row(m) << 1.0, um[m] * um[m], um[m] * um[m] * um[m];
+    const Eigen::Vector3d e(1.0, u * u, u * u * u);
+    const Eigen::Vector3d G = A.transpose().fullPivLu().solve(e);  // p(u) = G . v + H c1
+    const double H = u - (G(0) * um[0] + G(1) * um[1] + G(2) * um[2]);
+    vz = PointStencil{}, vz_vx = PointStencil{};
+    for (std::size_t b = 0; b < ni.size(); ++b) {
+      for (int m = 0; m < 3; ++m) vz.cell.push_back(layout.at(m, ni[b])), vz.weight.push_back(static_cast<float>(wi[b] * G(m)));
+      // c1 = -(c13 / c33) sum_n c_n (vx[i + n - 1] - vx[i - n]) (vx[i] sits at x_i + dx/2).
+      const std::size_t at = layout.at(0, ni[b]);
+      const double ratio = c33[at] != 0.0f ? static_cast<double>(c13[at]) / c33[at] : 0.0;
+      for (int n = 1; n <= stencil.n; ++n) {
+        const double w = -wi[b] * H * ratio * stencil.c[n - 1];
+        vz_vx.cell.push_back(layout.at(0, ni[b] + n - 1)), vz_vx.weight.push_back(static_cast<float>(w));
+        vz_vx.cell.push_back(layout.at(0, ni[b] - n)), vz_vx.weight.push_back(static_cast<float>(-w));
+      }
+    }
+  }
+
   struct Receiver {
-    PointStencil vx, vz, centre;
+    PointStencil vx, vz, centre, vz_vx;  // vz_vx: a surface vz receiver's weights on vx (surface_vz)
     double vx_half = 0, vz_half = 0;  // at the last half step
   };
   std::vector<Receiver> receivers;
@@ -486,6 +520,7 @@ int ElasticSolver::add_receivers(const std::vector<double>& x, const std::vector
     Impl::Receiver r;
     r.vx = s.point(x[j], z[j], 0.5, 0, "receiver");
     r.vz = s.point(x[j], z[j], 0, 0.5, "receiver");
+    if (s.options.free_surface && (z[j] - s.grid.z0) / s.grid.dz < 0.5 - 1e-9) s.surface_vz(x[j], z[j], r.vz, r.vz_vx);
     r.centre = s.point(x[j], z[j], 0, 0, "receiver");
     s.receivers.push_back(r);
     recording_.x.push_back(x[j]);
@@ -513,7 +548,7 @@ void ElasticSolver::step() {
   const int n = recording_.n_samples;
   for (std::size_t r = 0; r < s.receivers.size(); ++r) {
     auto& rc = s.receivers[r];
-    const double vx = Impl::sample(rc.vx, s.vx), vz = Impl::sample(rc.vz, s.vz);
+    const double vx = Impl::sample(rc.vx, s.vx), vz = Impl::sample(rc.vz, s.vz) + Impl::sample(rc.vz_vx, s.vx);
     if (step_ < n) {
       recording_.vx[r * n + step_] = static_cast<float>(0.5 * (vx + rc.vx_half));
       recording_.vz[r * n + step_] = static_cast<float>(0.5 * (vz + rc.vz_half));

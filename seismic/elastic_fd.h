@@ -43,8 +43,10 @@
 // highest staggered order that fits below it (2nd order half a cell down, 4th 1.5 cells down,
 // ...; Graves 1996 uses 2nd order next to the surface). With mu = 0 there it is p = 0.
 // Sources and receivers within 3 rows of the surface interpolate in z by cubic Lagrange
-// weights on the component's rows at and below it (a vz receiver on the surface extrapolates
-// from the four rows under it); the image rows hold no field.
+// weights on the component's rows at and below it; a vz receiver above the first vz row (less
+// than dz/2 down) takes the cubic through the three vz rows below whose slope at the surface is
+// the traction-free one, dvz/dz = -(c13 / c33) dvx/dx, from the surface row's vx. The image rows
+// hold no field.
 //
 // Attenuation (optional; Robertsson, Blanch & Symes 1994; the tau-method of Blanch et al. 1995,
 // seismic/viscoelastic.h): the stencils above carry the unrelaxed moduli P_U = P_R (1 + L tau_p),

@@ -196,8 +196,8 @@ Result garvin() {
   r.tables.push_back(t);
   r.notes.push_back("Bound 0.5 %, the issue's target. The stress images above the surface are the cubics through the zero traction "
                     "and the three rows below (elastic_kernel.h); the antisymmetric images of Levander (1988) left the surface row's "
-                    "d sxz / dz first-order accurate and these figures at 0.49-0.85 % (vx). The vz receivers on the surface extrapolate "
-                    "from the rows below and set the worst figures now. The peers measured 1.1-18 % here.");
+                    "d sxz / dz first-order accurate and these figures at 0.49-0.85 % (vx). The surface vz receivers use the "
+                    "traction-free slope at the surface (0.21-0.42 % without it). The peers measured 1.1-18 % here.");
   return r;
 }
 

@@ -279,10 +279,11 @@ TEST_CASE("the FD free surface reproduces Garvin's solution on its own nodes at 
 }
 
 TEST_CASE("the FD solver's receivers on the free surface match Garvin's solution at orders 4 and 8", "[seismic]") {
-  // Receivers at z = 0 as a user puts them: vx on its own surface nodes, vz extrapolated by the
-  // solver's cubic Lagrange weights from the four vz rows below (elastic_fd.h). Before the rows
-  // under the surface were used alone, the vz receiver read an image row that holds no field,
-  // 9-12 % off; the 1 % bound is the test above's (the brief's target is 2 %).
+  // Receivers at z = 0 as a user puts them: vx on its own surface nodes, vz by the solver's
+  // cubic through the three vz rows below with the traction-free slope at the surface
+  // (elastic_fd.cpp surface_vz). Read from an image row, which holds no field, the surface vz
+  // was 9-12 % off; by the cubic Lagrange extrapolation from four rows below (the test above's)
+  // 0.35-0.55 %. Bound 0.5 %, the issue's target [measured 0.03-0.21 %, orders 4 and 8].
   for (int order : {4, 8}) {
     const GarvinRun& run = garvin_run(order);
     const int n = run.recording.n_samples;
@@ -291,8 +292,8 @@ TEST_CASE("the FD solver's receivers on the free surface match Garvin's solution
       const double mz = misfit(run.recording.vz.data() + j * n, run.surface[j].vz);
       const double mx = j > 0 ? misfit(run.recording.vx.data() + j * n, run.surface[j].vx) : 0.0;
       CAPTURE(mz, mx);
-      CHECK(mz < 0.01);
-      CHECK(mx < 0.01);
+      CHECK(mz < 0.005);
+      CHECK(mx < 0.005);
     }
   }
 }
