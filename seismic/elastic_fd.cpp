@@ -249,7 +249,8 @@ struct ElasticSolver::Impl {
   // or under it hold the field (row 0 of each component; the stresses' image rows and vz's
   // extrapolated row -1 do not): where the sinc would reach above row 0, the z weights are the
   // cubic Lagrange ones on the four rows nearest the point from row 0 down (4th order; they
-  // extrapolate to a point above row 0, e.g. vz at the surface itself from rows 1/2 .. 7/2).
+  // extrapolate to a point above row 0, e.g. a vz source at the surface itself from rows
+  // 1/2 .. 7/2; a vz receiver there takes surface_vz instead).
   // InputError outside the model's cell centres.
   struct PointStencil {
     std::vector<std::size_t> cell;
@@ -322,7 +323,7 @@ struct ElasticSolver::Impl {
   // whose slope at the surface is the traction-free one, dvz/dz = -(c13 / c33) dvx/dx (szz = 0;
   // dvx/dx from the surface row's vx by the staggered stencil), evaluated at the receiver: vz
   // weights on the three rows and vx weights on the surface row (the cubic Lagrange
-  // extrapolation from four rows below, without the surface condition, was 0.29-0.42 % off
+  // extrapolation from four rows below, without the surface condition, was 0.21-0.42 % off
   // Garvin's surface vz at dx 5 m).
   void surface_vz(double x, double z, PointStencil& vz, PointStencil& vz_vx) const {
     const double u = (z - grid.z0) / grid.dz;
@@ -330,6 +331,8 @@ struct ElasticSolver::Impl {
     std::vector<double> wi;
     sinc_weights((x - grid.x0) / grid.dx + n_pml, ni, wi);
     // p(u) = c0 + c1 u + c2 u^2 + c3 u^3, c1 = dz dvz/dz(0); [c0 c2 c3] = A^-1 (v - u_m c1).
+    // The stencil below gives dx dvx/dx: c1 in those units takes dz / dx (1: the cells are
+    // square, validate_model refuses others).
     const double um[3] = {0.5, 1.5, 2.5};
     Eigen::Matrix3d A;
     for (int m = 0; m < 3; ++m) A.row(m) << 1.0, um[m] * um[m], um[m] * um[m] * um[m];
@@ -343,7 +346,7 @@ struct ElasticSolver::Impl {
       const std::size_t at = layout.at(0, ni[b]);
       const double ratio = c33[at] != 0.0f ? static_cast<double>(c13[at]) / c33[at] : 0.0;
       for (int n = 1; n <= stencil.n; ++n) {
-        const double w = -wi[b] * H * ratio * stencil.c[n - 1];
+        const double w = -wi[b] * H * ratio * stencil.c[n - 1] * (grid.dz / grid.dx);
         vz_vx.cell.push_back(layout.at(0, ni[b] + n - 1)), vz_vx.weight.push_back(static_cast<float>(w));
         vz_vx.cell.push_back(layout.at(0, ni[b] - n)), vz_vx.weight.push_back(static_cast<float>(-w));
       }

@@ -72,8 +72,8 @@ void update_stress(const Layout& layout, const Stencil& st, Fields f, Coefficien
 // sxz rows 0-2), extrapolated. The antisymmetric images of Levander (1988), szz(-k) = -szz(k),
 // sxz(-1 - k) = -sxz(k), assume the stresses' even z-derivatives vanish at the surface, which
 // they do not in general: the surface row's
-// d sxz / dz was then first-order accurate, and Garvin's surface traces 0.5-0.85 % off at
-// dx 5 m (0.05-0.33 % with the cubic; docs/seismic.md).
+// d sxz / dz was then first-order accurate, and Garvin's surface vx 0.49-0.85 % off at
+// dx 5 m (0.05-0.16 % with the cubic; docs/seismic.md).
 void image_stresses(const Layout& layout, Fields f);
 
 }  // namespace fourd::seismic::elastic_kernel

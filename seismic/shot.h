@@ -69,8 +69,8 @@ Sampling wave_sampling(const ElasticModel& model, const ShotOptions& options, do
 
 // vp_max / vs_min over the cells touching the absorbing edges (the sides, the bottom, and the
 // top without a free surface), vs > 0 only; 0 for the acoustic solver or without CPML
-// (elastic_fd.h's for the elastic one). Above 5 the elastic solver keeps the CPML's frequency
-// shift constant (a slow shear layer under fast rock); above 10 it may still grow an unstable
+// (elastic_fd.h's for the elastic one). Above 5 (3 with a free surface: elastic_fd.h
+// cpml_constant_alpha_above) the elastic solver keeps the CPML's frequency shift constant (a slow shear layer under fast rock); above 10 it may still grow an unstable
 // mode (docs/seismic.md "Known limitation").
 double cpml_shear_ratio(const ElasticModel& model, const ShotOptions& options);
 

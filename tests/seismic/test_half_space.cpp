@@ -199,7 +199,9 @@ namespace {
 struct GarvinRun {
   ElasticRecording recording;
   std::vector<VelocityTraces> surface, half_cell;  // reference at z = 0 and z = dz/2
+  std::vector<VelocityTraces> off_node;            // at z = 0, 0.37 dz beyond each offset (between the grid's columns)
 };
+constexpr double off_node_shift = 0.37;
 constexpr double run_dx = 5;
 const std::vector<double> run_offsets = {0, 250, 500, 1000};
 
@@ -224,6 +226,8 @@ const GarvinRun& garvin_run(int order) {
   std::vector<double> rx, rz;
   for (double depth : {0.0, 0.5, 1.5, 2.5, 3.5})
     for (double x : run_offsets) rx.push_back(xs + x), rz.push_back(depth * run_dx);
+  std::vector<double> off_offsets;
+  for (double x : run_offsets) off_offsets.push_back(x + off_node_shift * run_dx), rx.push_back(xs + off_offsets.back()), rz.push_back(0.0);
   s.add_receivers(rx, rz);
   s.run();
   GarvinRun run;
@@ -231,6 +235,7 @@ const GarvinRun& garvin_run(int order) {
   const int n = run.recording.n_samples;
   run.surface = garvin_line_explosion(vp, vs, rho, h, run_offsets, 0.0, moment, run.recording.dt, n, 5 * f0);
   run.half_cell = garvin_line_explosion(vp, vs, rho, h, run_offsets, 0.5 * run_dx, moment, run.recording.dt, n, 5 * f0);
+  run.off_node = garvin_line_explosion(vp, vs, rho, h, off_offsets, 0.0, moment, run.recording.dt, n, 5 * f0);
   return runs.emplace(order, std::move(run)).first->second;
 }
 
@@ -294,6 +299,16 @@ TEST_CASE("the FD solver's receivers on the free surface match Garvin's solution
       CAPTURE(mz, mx);
       CHECK(mz < 0.005);
       CHECK(mx < 0.005);
+      // Between the grid's columns (0.37 dx on): the x sinc combined with the vx derivative's
+      // stencil in the vz receiver, and the vx receiver's own sinc; vx left out beside the
+      // source's axis, where it is nearly 0 [measured: vz 0.05-0.25 %, vx
+      // 0.19-0.27 %, orders 4 and 8; on the columns 0.03-0.21 % and 0.16-0.24 %].
+      const std::size_t off = 5 * run_offsets.size() + j;
+      const double oz = misfit(run.recording.vz.data() + off * n, run.off_node[j].vz);
+      const double ox = j > 0 ? misfit(run.recording.vx.data() + off * n, run.off_node[j].vx) : 0.0;
+      CAPTURE(oz, ox);
+      CHECK(oz < 0.005);
+      CHECK(ox < 0.005);
     }
   }
 }
