@@ -130,6 +130,51 @@ TEST_CASE("the elastic scheme's spatial error falls at its order under refinemen
   }
 }
 
+namespace {
+
+// A long run with a free surface: a surface layer of n_layer rows (vp, vs, rho) over the rock of
+// m, an explosion at (xs, zs) firing a 30 Hz Ricker every 0.25 s for n_fire steps of n_steps:
+// the largest energy of steps 1,000-6,000, the largest overall, and the energy at the end.
+struct LongRun {
+  double early = 0, peak = 0, final_energy = 0;
+};
+LongRun long_run(ElasticModel m, int n_layer, float vp, float vs, float rho, int order, double xs, double zs, int n_steps, int n_fire) {
+  for (int k = 0; k < n_layer; ++k)
+    for (int i = 0; i < m.grid.nx; ++i) m.vp[m.grid.index(k, i)] = vp, m.vs[m.grid.index(k, i)] = vs, m.rho[m.grid.index(k, i)] = rho;
+  ElasticOptions o;
+  o.order = order;
+  o.free_surface = true;
+  o.f_dominant = 30;
+  o.nan_check_interval = 1000;
+  ElasticSolver probe(m, o);
+  o.t_max = n_steps * probe.dt();
+  ElasticSolver s(m, o);
+  REQUIRE(s.n_steps() == n_steps);
+  const double t_stop = n_fire * s.dt();
+  s.add_moment(xs, zs, 1e6, 1e6, 0, [t_stop](double t) { return t < t_stop ? ricker(std::fmod(t, 0.25) - 0.05, 30) : 0.0; });
+  LongRun r;
+  for (int n = 0; n < s.n_steps(); ++n) {
+    s.step();
+    if (n % 50) continue;
+    const double e = s.energy();
+    if (n >= 1000 && n < 6000) r.early = std::max(r.early, e);
+    r.peak = std::max(r.peak, e);
+  }
+  s.check_finite();
+  r.final_energy = s.energy();
+  return r;
+}
+
+// Bounded: the largest energy within twice the early one, and at the end below `decay` of it.
+void check_bounded(const LongRun& r, double decay) {
+  CAPTURE(r.early, r.peak, r.final_energy);
+  REQUIRE(r.early > 0);
+  CHECK(r.peak < 2 * r.early);
+  CHECK(r.final_energy < decay * r.peak);
+}
+
+}  // namespace
+
 TEST_CASE("fifty thousand elastic steps with a CPML and a free surface under a water layer stay bounded", "[seismic]") {
   // A 60 x 50 cell rock (vp 3000, vs 1500) under a 6-cell water layer (vp 1500, vs 0), free
   // surface on top, CPML elsewhere; an explosion in the rock fires a 30 Hz Ricker every 0.25 s
@@ -141,35 +186,8 @@ TEST_CASE("fifty thousand elastic steps with a CPML and a free surface under a w
   // its peak (measured: to 0): nothing grows by itself, as a late-time instability would.
   // Orders 4 and 8 (the latter's stencils reach all four image rows above the surface).
   for (int order : {4, 8}) {
-  CAPTURE(order);
-  ElasticModel m = homogeneous(60, 56, 5, 3000, 1500, 2400);
-  for (int k = 0; k < 6; ++k)
-    for (int i = 0; i < 60; ++i) m.vp[m.grid.index(k, i)] = 1500, m.vs[m.grid.index(k, i)] = 0, m.rho[m.grid.index(k, i)] = 1000;
-  ElasticOptions o;
-  o.order = order;
-  o.free_surface = true;
-  o.f_dominant = 30;
-  o.nan_check_interval = 1000;
-  ElasticSolver probe(m, o);
-  o.t_max = 50000 * probe.dt();
-  ElasticSolver s(m, o);
-  REQUIRE(s.n_steps() == 50000);
-  const double t_stop = 40000 * s.dt();
-  s.add_moment(150, 150, 1e6, 1e6, 0, [t_stop](double t) { return t < t_stop ? ricker(std::fmod(t, 0.25) - 0.05, 30) : 0.0; });
-  double early = 0, peak = 0;
-  for (int n = 0; n < s.n_steps(); ++n) {
-    s.step();
-    if (n % 50) continue;
-    const double e = s.energy();
-    if (n >= 1000 && n < 6000) early = std::max(early, e);
-    peak = std::max(peak, e);
-  }
-  s.check_finite();
-  const double final_energy = s.energy();
-  CAPTURE(early, peak, final_energy);
-  REQUIRE(early > 0);
-  CHECK(peak < 2 * early);
-  CHECK(final_energy < 1e-9 * peak);
+    CAPTURE(order);
+    check_bounded(long_run(homogeneous(60, 56, 5, 3000, 1500, 2400), 6, 1500, 0, 1000, order, 150, 150, 50000, 40000), 1e-9);
   }
 }
 
@@ -182,37 +200,16 @@ TEST_CASE("a slow surface layer reaching the side CPMLs under a free surface sta
   // cpml_constant_alpha_above): bounded while firing (twice its early peak, as the water-layer
   // case above), and decaying to below 1e-6 of its peak after the source stops [measured
   // peak / early 1.01-1.13, final / peak below 5e-9 at orders 4 and 8].
+  ElasticModel m = homogeneous(80, 70, 5, 4000, 2300, 2500);
+  for (int k = 0; k < 8; ++k)
+    for (int i = 0; i < 80; ++i) m.vs[m.grid.index(k, i)] = 1100;
+  ElasticOptions o;
+  o.free_surface = true;
+  CHECK(cpml_shear_ratio(m, o) == Approx(4000.0 / 1100.0));
+  CHECK(cpml_shear_ratio(m, o) > cpml_constant_alpha_above(o));
   for (int order : {4, 8}) {
     CAPTURE(order);
-    ElasticModel m = homogeneous(80, 70, 5, 4000, 2300, 2500);
-    for (int k = 0; k < 8; ++k)
-      for (int i = 0; i < 80; ++i) m.vp[m.grid.index(k, i)] = 2000, m.vs[m.grid.index(k, i)] = 1100, m.rho[m.grid.index(k, i)] = 1900;
-    ElasticOptions o;
-    o.order = order;
-    o.free_surface = true;
-    o.f_dominant = 30;
-    o.nan_check_interval = 1000;
-    CHECK(cpml_shear_ratio(m, o) == Approx(4000.0 / 1100.0));
-    CHECK(cpml_shear_ratio(m, o) > cpml_constant_alpha_above(o));
-    ElasticSolver probe(m, o);
-    o.t_max = 30000 * probe.dt();
-    ElasticSolver s(m, o);
-    const double t_stop = 20000 * s.dt();
-    s.add_moment(200, 20, 1e6, 1e6, 0, [t_stop](double t) { return t < t_stop ? ricker(std::fmod(t, 0.25) - 0.05, 30) : 0.0; });
-    double early = 0, peak = 0;
-    for (int n = 0; n < s.n_steps(); ++n) {
-      s.step();
-      if (n % 50) continue;
-      const double e = s.energy();
-      if (n >= 1000 && n < 6000) early = std::max(early, e);
-      peak = std::max(peak, e);
-    }
-    s.check_finite();
-    const double final_energy = s.energy();
-    CAPTURE(early, peak, final_energy);
-    REQUIRE(early > 0);
-    CHECK(peak < 2 * early);
-    CHECK(final_energy < 1e-6 * peak);
+    check_bounded(long_run(homogeneous(80, 70, 5, 4000, 2300, 2500), 8, 2000, 1100, 1900, order, 200, 20, 30000, 20000), 1e-6);
   }
 }
 
