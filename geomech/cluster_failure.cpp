@@ -150,18 +150,13 @@ StepFailure fail_progressively(const ExplicitSolver& solver, const ElasticProble
       ++past;
       worst = std::max(worst, excess[e]);
     }
-    if (past == 0) {
-      if (tight) return out;
-      relax_now(relax, FailureRound{});  // confirm at the tolerance itself
+    if (!tight && (past == 0 || round == opt.max_rounds)) {  // settled, or out of rounds: judge at the tolerance itself
+      relax_now(relax, FailureRound{});
       tight = true;
       continue;
     }
+    if (past == 0) return out;
     if (round == opt.max_rounds) {
-      if (!tight) {
-        relax_now(relax, FailureRound{});
-        tight = true;
-        continue;
-      }
       out.still_past = past;
       return out;
     }

@@ -308,17 +308,23 @@ Stiffness hudson_first_order(double K0, double G0, double crack_density, double 
   return C;
 }
 
-Stiffness linear_slip_dry(double K0, double G0, double e_x1, double e_x3) {
+Stiffness linear_slip_excess_compliance(double K0, double G0, double e_x1, double e_x3) {
   constexpr const char* where = "linear_slip_dry";
   check_mineral(where, K0, G0);
   check_crack_density(where, e_x1);
   check_crack_density(where, e_x3);
   const double lambda = K0 - 2.0 / 3.0 * G0, mu = G0, P = lambda + 2.0 * mu;
   const double U1 = 16.0 * P / (3.0 * (3.0 * lambda + 4.0 * mu)), U3 = 4.0 * P / (3.0 * (lambda + mu));
-  Eigen::Matrix<double, 6, 6> S = isotropic_stiffness(K0, G0).inverse();
+  Stiffness dS = Stiffness::Zero();
   // Normal x3: Z_N on 33, Z_T on 44 (23) and 55 (13). Normal x1: Z_N on 11, Z_T on 55 (13) and 66 (12).
-  S(2, 2) += e_x3 * U3 / mu, S(3, 3) += e_x3 * U1 / mu, S(4, 4) += e_x3 * U1 / mu;
-  S(0, 0) += e_x1 * U3 / mu, S(4, 4) += e_x1 * U1 / mu, S(5, 5) += e_x1 * U1 / mu;
+  dS(2, 2) += e_x3 * U3 / mu, dS(3, 3) += e_x3 * U1 / mu, dS(4, 4) += e_x3 * U1 / mu;
+  dS(0, 0) += e_x1 * U3 / mu, dS(4, 4) += e_x1 * U1 / mu, dS(5, 5) += e_x1 * U1 / mu;
+  return dS;
+}
+
+Stiffness linear_slip_dry(double K0, double G0, double e_x1, double e_x3) {
+  constexpr const char* where = "linear_slip_dry";
+  const Stiffness S = Stiffness(isotropic_stiffness(K0, G0).inverse()) + linear_slip_excess_compliance(K0, G0, e_x1, e_x3);
   const Stiffness Ci = S.inverse();
   const Stiffness C = 0.5 * (Ci + Ci.transpose());  // exactly symmetric (the inverse's rounding is not)
   check_positive_definite(where, C, e_x1 + e_x3);

@@ -118,6 +118,8 @@ Stiffness hudson_first_order(double K0, double G0, double crack_density, double 
 // interact: Kachanov 1992's non-interaction approximation). Two sets: normals x1 (density e_x1,
 // vertical cracks in the x-z plane: HTI) and x3 (e_x3, horizontal: VTI); each e >= 0. Pa.
 Stiffness linear_slip_dry(double K0, double G0, double e_x1, double e_x3);
+// The two sets' excess compliance Delta S alone (1/Pa; linear_slip_dry's C = (S0 + Delta S)^-1).
+Stiffness linear_slip_excess_compliance(double K0, double G0, double e_x1, double e_x3);
 
 // Thesis (1.91)-(1.95), one crack set (N = 1) normal to the given axis, as printed:
 //    C*_ij = C0_ij (1 - Q_ij zeta),  Q11 = Q22 = nu^2/(1 - 2 nu),  Q12 = nu (1 - nu)/(1 - 2 nu),

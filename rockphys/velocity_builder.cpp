@@ -44,6 +44,15 @@ double window_mean(const Field& f, const std::vector<std::uint8_t>& mask, std::u
   return n ? sum / static_cast<double>(n) : interpolate_masked(f, mask, want, x, z);
 }
 
+// A crack density e as the densities of its x1 (vertical cracks) and x3 (horizontal) sets: with
+// the engine's orientation split by its <cos 2 theta> c, fractions (1 + c) / 2 and (1 - c) / 2;
+// else all in the unit's one set.
+std::pair<double, double> crack_sets(const UnitRockPhysics& unit, double e, double c) {
+  if (!unit.crack_normal_from_engine) return unit.crack_normal_vertical ? std::pair{0.0, e} : std::pair{e, 0.0};
+  const double f1 = 0.5 * (1 + std::clamp(c, -1.0, 1.0));
+  return {e * f1, e * (1 - f1)};
+}
+
 // Per-node Biot coefficient where the engine reports one (materials that differ), else the
 // state's single value.
 Field mean_effective_field(const geomech::StepState& s, const geomech::GeomechState& state) {
@@ -174,31 +183,23 @@ CellElastic evaluate_cell(const CellInputs& in, std::size_t step, double dp) {
       const auto b = budiansky_oconnell_dry(K, mu, in.e1, CrackForm::self_consistent);
       return isotropic_cell(rho, K * (b.K / a.K), mu * (b.G / a.G));
     }
-    case CrackModel::hudson: {
-      auto sets = [&](double e, double c) {  // the correction of density e split by <cos 2 theta> c
-        if (!unit.crack_normal_from_engine)
-          return hudson_first_order(K, mu, e, unit.crack_aspect_ratio, 0.0, 0.0,
-                                    unit.crack_normal_vertical ? CrackNormal::x3 : CrackNormal::x1);
-        const double f1 = 0.5 * (1 + std::clamp(c, -1.0, 1.0));
-        return Stiffness(hudson_first_order(K, mu, e * f1, unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x1) +
-                         hudson_first_order(K, mu, e * (1 - f1), unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x3));
+    case CrackModel::hudson: {  // C = C0 + dC(e1) - dC(e0), first order, the sets' corrections added
+      const Stiffness C0 = isotropic_stiffness(K, mu);
+      auto correction = [&](double e, double c) {  // hudson_first_order returns C0 + its set's dC
+        const auto [e_x1, e_x3] = crack_sets(unit, e, c);
+        return Stiffness(hudson_first_order(K, mu, e_x1, unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x1) +
+                         hudson_first_order(K, mu, e_x3, unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x3) - 2 * C0);
       };
-      const Stiffness C = isotropic_stiffness(K, mu) + sets(in.e1, in.c1) - sets(in.e0, in.c0);
+      const Stiffness C = C0 + correction(in.e1, in.c1) - correction(in.e0, in.c0);
       return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4)};
     }
-    case CrackModel::linear_slip: {
-      // The compliances of density e split into the x1 and x3 sets (by <cos 2 theta> c, or all
-      // in the unit's one set): S = S(K, mu) + dS(e1) - dS(e0).
-      auto split = [&](double e, double c) {
-        if (!unit.crack_normal_from_engine) return unit.crack_normal_vertical ? std::pair{0.0, e} : std::pair{e, 0.0};
-        const double f1 = 0.5 * (1 + std::clamp(c, -1.0, 1.0));
-        return std::pair{e * f1, e * (1 - f1)};
+    case CrackModel::linear_slip: {  // S = S(K, mu) + dS(e1) - dS(e0)
+      auto excess = [&](double e, double c) {
+        const auto [e_x1, e_x3] = crack_sets(unit, e, c);
+        return linear_slip_excess_compliance(K, mu, e_x1, e_x3);
       };
-      const auto [a1, a3] = split(in.e1, in.c1);
-      const auto [b1, b3] = split(in.e0, in.c0);
-      const Stiffness S0 = isotropic_stiffness(K, mu).inverse();
-      const Stiffness dS1 = linear_slip_dry(K, mu, a1, a3).inverse() - S0, dS0 = linear_slip_dry(K, mu, b1, b3).inverse() - S0;
-      const Stiffness C = (S0 + dS1 - dS0).inverse();
+      const Stiffness S = Stiffness(isotropic_stiffness(K, mu).inverse()) + excess(in.e1, in.c1) - excess(in.e0, in.c0);
+      const Stiffness C = S.inverse();
       return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4)};
     }
   }
