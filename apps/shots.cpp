@@ -174,10 +174,10 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
                                       sm.points_per_wavelength, sm.v_min, f_max, out.solver, sm.needed, sm.v_min / f_max / sm.needed));
     const auto [i0, i1] = window_of(0);
     const double ratio = seismic::cpml_shear_ratio(window(models[0], i0, i1), so);
-    if (ratio > 10)
-      out.notes.push_back(fmt::format("vp_max / vs = {:.3g} > 10 at the absorbing layers of a shot's window: the CPML (its frequency shift "
-                                      "kept constant above 5, 3 with a free surface) may still grow an unstable mode of the slow layer (docs/seismic.md); watch "
-                                      "the gathers' late times", ratio));
+    if (ratio > 33)
+      out.notes.push_back(fmt::format("vp_max / vs = {:.3g} > 33 at the absorbing layers of a shot's window, beyond the ratio measured stable "
+                                      "with the CPML's constant frequency shift and sponge (docs/seismic.md): it may grow an unstable mode of "
+                                      "the slow layer; watch the gathers' late times", ratio));
   }
 
   // Every (model, shot) is a task; with at least as many tasks as threads each runs on one

@@ -61,7 +61,7 @@ const KeySpec kWave[] = {
     {"solver", "coefficients", Type::string, D::dimensionless, "taylor", 0, 0, false, false, "taylor|optimised", "Staggered-difference coefficients: Taylor, or dispersion-optimised (0.1 % over a wider band; seismic/fd_coefficients.h)."},
     {"solver", "free_surface", Type::boolean, D::dimensionless, "false", 0, 0, false, false, "", "true: traction-free (elastic) or p = 0 (acoustic) at z_min; false: absorbing there too."},
     {"solver", "cpml_width", Type::quantity, D::dimensionless, "20", 0, 1000, false, false, "", "CPML thickness in cells on each absorbing side."},
-    {"solver", "cpml_alpha", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|linear|constant", "The CPML's frequency shift alpha across the layer: linear (pi f0 at the inner edge to 0 at the outer, the usual profile), constant (pi f0 throughout: stable under a slow shear layer reaching the layer beneath fast rock, absorbs the lowest frequencies less), auto: constant where vp_max / vs at the absorbing edges exceeds 5, or 3 with a free surface (docs/seismic.md)."},
+    {"solver", "cpml_alpha", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|linear|constant", "The CPML's frequency shift alpha across the layer: linear (pi f0 at the inner edge to 0 at the outer, the usual profile), constant (pi f0 throughout, with a sponge of pi f0 1/s at the outer edge in the layers' cells of slow shear: stable under a slow shear layer reaching the layer beneath fast rock, to vp_max / vs of 33 measured; absorbs the lowest frequencies less), auto: constant where vp_max / vs at the absorbing edges exceeds 5, or 3 with a free surface (docs/seismic.md)."},
     {"solver", "cpml_reflection", Type::quantity, D::dimensionless, "1e-4", 0, 1, true, true, "", "Nominal reflection coefficient of the CPML."},
     {"solver", "dt", Type::quantity, D::time, "", 0, kInf, true, true, "", "Time step; default 0.9 of the stable limit (a larger one is refused, naming the limit)."},
     {"solver", "accuracy", Type::quantity, D::dimensionless, "", 0, 1, true, true, "", "Instead of grid.dx and solver.order (elastic): the relative L2 misfit to reach (e.g. 0.005); the cheapest order (2, 4, 8) and spacing whose dispersion-predicted misfit meets it, for the slowest wave over the longest source-receiver distance (seismic/fd_accuracy.h), printed with the other orders' costs. A free surface's own error (docs/validation.md elastic.garvin) is not in the prediction."},
@@ -456,17 +456,18 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
   }
   // A slow shear layer reaching the side or bottom absorbing layers under a fast rock can make
   // the CPML unstable (docs/seismic.md "Known limitation"): above a ratio of 5 (3 with a free
-  // surface) the solver keeps the CPML's frequency shift constant (stable to 8.3 measured),
-  // above 10 it may still grow.
+  // surface) the solver keeps the CPML's frequency shift constant and adds a sponge in the slow
+  // cells of the layers (ElasticOptions::cpml_sponge; measured stable to a ratio of 33).
   const double above = seismic::cpml_constant_alpha_above(so.solver);
   if (const double ratio = seismic::cpml_shear_ratio(em, so); ratio > above) {
-    if (e.cpml_alpha == "auto")
+    if (e.cpml_alpha != "linear")
       log << fmt::format("  CPML: vp_max / vs = {:.3g} > {:g} over the cells at the absorbing layers: its frequency shift kept constant "
-                         "(solver.cpml_alpha = \"auto\"), stable under a slow shear layer\n", ratio, above);
-    if (ratio > 10 || e.cpml_alpha == "linear")
+                         "(solver.cpml_alpha = \"{}\") and a sponge of {:.3g} 1/s at the outer edge in the layers' slow-shear cells, "
+                         "stable under a slow shear layer\n", ratio, above, e.cpml_alpha, 3.14159265358979323846 * so.solver.f_dominant);
+    if (ratio > 33 || e.cpml_alpha == "linear")
       log << fmt::format("  warning: vp_max / vs = {:.3g} at the absorbing layers{}: the CPML may grow an unstable mode of the slow layer "
                          "(docs/seismic.md); widen the model so the slow layer ends inside it, or watch the traces' late times\n",
-                         ratio, e.cpml_alpha == "linear" ? " with cpml_alpha = \"linear\"" : "");
+                         ratio, e.cpml_alpha == "linear" ? " with cpml_alpha = \"linear\"" : ", beyond the 33 measured stable");
   }
   if (limit > 0 && bytes > 0.8 * limit)
     throw InputError(fmt::format("{}: the run needs about {:.3g} GB, more than 80 % of this machine's {:.3g} GB: coarsen grid.dx or shrink the grid",

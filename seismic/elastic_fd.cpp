@@ -127,6 +127,8 @@ void validate_options(const ElasticOptions& o) {
     throw InputError(fmt::format("ElasticOptions: pml_reflection = {} must be in (0, 1)", o.pml_reflection));
   if (!(o.f_dominant > 0) || !std::isfinite(o.f_dominant))
     throw InputError(fmt::format("ElasticOptions: f_dominant = {} Hz must be > 0", o.f_dominant));
+  if (!(o.cpml_sponge >= 0 || o.cpml_sponge == -1) || !std::isfinite(o.cpml_sponge))
+    throw InputError(fmt::format("ElasticOptions: cpml_sponge = {} 1/s must be >= 0 (0: none) or -1 (automatic)", o.cpml_sponge));
   if (o.nan_check_interval < 1) throw InputError(fmt::format("ElasticOptions: nan_check_interval = {} must be >= 1", o.nan_check_interval));
   if (o.sls_mechanisms < 1 || o.sls_mechanisms > 8)
     throw InputError(fmt::format("ElasticOptions: sls_mechanisms = {} must be 1 to 8", o.sls_mechanisms));
@@ -222,6 +224,7 @@ struct ElasticSolver::Impl {
   ek::Stencil stencil;
   std::vector<float> vx, vz, sxx, szz, sxz, bx, bz, c11, c13, c33, mxz;
   ek::Cpml cpml;
+  ek::Sponge sponge;
   std::vector<Stiffness> stiffness_model;  // per model cell, for energy()
   std::vector<double> rho_model;
   // Attenuation: the stresses before the update, per cell alpha, beta (centres) and gamma (sxz
@@ -495,6 +498,25 @@ ElasticSolver::ElasticSolver(const ElasticModel& given, const ElasticOptions& op
     const std::size_t nsx = cp.n_left + cp.n_right, nsz = cp.n_top + cp.n_bottom;
     for (auto* v : {&cp.x_dsxx, &cp.x_dsxz, &cp.x_dvx, &cp.x_dvz}) v->assign(static_cast<std::size_t>(nz) * nsx, 0.0f);
     for (auto* v : {&cp.z_dsxz, &cp.z_dszz, &cp.z_dvz, &cp.z_dvx}) v->assign(nsz * nx, 0.0f);
+    // The sponge (ElasticOptions::cpml_sponge) on the layer cells whose (clamped) model cell is
+    // of slow shear, in ascending index order.
+    const double gamma = options.cpml_sponge < 0 ? (constant ? 3.14159265358979323846 * options.f_dominant : 0.0) : options.cpml_sponge;
+    if (gamma > 0) {
+      double vp_max = 0;
+      for (float v : given.vp) vp_max = std::max<double>(vp_max, v);
+      const double above = cpml_constant_alpha_above(options);
+      auto depth = [&](int i, int n_before, int n_model) {  // normalised depth into the layer, as cpml_strips
+        return std::min(1.0, std::max({0.0, (n_before - 0.5 - i) / s.n_pml, (i - (n_before + n_model - 0.5)) / s.n_pml}));
+      };
+      for (int k = 0; k < nz; ++k)
+        for (int i = 0; i < nx; ++i) {
+          const double sx = depth(i, s.n_pml, g.nx), sz = depth(k, s.n_top, g.nz);
+          const float vs = given.vs[cell(k, i)];
+          if ((sx <= 0 && sz <= 0) || !(vs > 0) || vp_max / vs <= above) continue;
+          s.sponge.at.push_back(s.layout.at(k, i));
+          s.sponge.factor.push_back(static_cast<float>(std::exp(-gamma * (std::pow(sx, 4) + std::pow(sz, 4)) * dt_)));
+        }
+    }
   }
   recording_.dt = dt_;
   recording_.n_samples = n_steps_ + 1;
@@ -539,6 +561,7 @@ void ElasticSolver::step() {
   const bool fs = s.options.free_surface;
   const double t = step_ * dt_, area = s.grid.dx * s.grid.dz;
   ek::update_velocity(s.layout, s.stencil, s.fields(), s.coefficients(), s.cpml);
+  if (!s.sponge.at.empty()) ek::damp(s.layout, s.sponge, s.vx.data(), s.vz.data(), nullptr);
   // Forces at t (centred in the velocity step): v += dt b F / (dx dz); bx, bz hold dt b / dx.
   for (const auto& f : s.forces) {
     const double w = f.f(t);
@@ -581,6 +604,7 @@ void ElasticSolver::step() {
     }
     for (std::size_t c = 0; c < m.shear.cell.size(); ++c) s.sxz[m.shear.cell[c]] -= static_cast<float>(dm * m.mxz * m.shear.weight[c]);
   }
+  if (!s.sponge.at.empty()) ek::damp(s.layout, s.sponge, s.sxx.data(), s.szz.data(), s.sxz.data());
   if (fs) ek::image_stresses(s.layout, s.fields());
   ++step_;
   if (step_ < n)

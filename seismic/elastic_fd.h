@@ -120,6 +120,19 @@ struct ElasticOptions {
   // linear otherwise.
   enum class CpmlAlpha { automatic, linear, constant };
   CpmlAlpha cpml_alpha = CpmlAlpha::automatic;
+  // A sponge in the absorbing layers' cells of slow shear (vp_max / vs of the cell above
+  // cpml_constant_alpha_above): velocities and stresses multiplied each step by exp(-gamma dt),
+  // gamma = cpml_sponge (s_x^4 + s_z^4), s the normalised depth into the layer (so cpml_sponge
+  // is the rate at its outer edge, 1/s). The same factor on both halves of the scheme damps
+  // without changing the impedance at normal incidence (rho -> rho (1 + i gamma / w),
+  // M -> M / (1 + i gamma / w)). It removes the slowly growing modes that the constant profile
+  // alone leaves above vp_max / vs of about 10. Measured: a 20 m layer of 1800 / 360 m/s over
+  // 4500 / 2600 m/s rock under a free surface grew 10^5-fold in 12 s at f_dominant 30 Hz and
+  // 10^31-fold at 15 Hz without it; with it bounded over 120 s, also for 1800 / 225 m/s
+  // (ratio 20) and 1500 / 150 m/s over 5000 m/s rock (33), and half the sponge still held at
+  // 20. -1: pi f_dominant (the frequency shift's value) whenever the profile is constant, none
+  // with the linear one (where it does not help); 0: none.
+  double cpml_sponge = -1;
   int nan_check_interval = 50; // steps between NaN/Inf checks (>= 1)
   // Attenuation (with model.qp, qs): relaxation mechanisms and the band where Q is constant
   // (0: f_dominant / 5 to 3 f_dominant, the Ricker's band), and the frequency at which vp, vs

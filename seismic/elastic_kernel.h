@@ -59,6 +59,13 @@ struct Cpml {
   std::vector<float> z_dsxz, z_dszz, z_dvz, z_dvx;
 };
 
+// A sponge in the CPML's cells of slow shear (elastic_fd.h ElasticOptions::cpml_sponge): the
+// fields at each listed index (ascending) multiplied by its factor exp(-gamma dt) < 1.
+struct Sponge {
+  std::vector<std::size_t> at;
+  std::vector<float> factor;
+};
+
 bool use_threads(const Layout& layout);
 
 // v(t + dt/2) from the stresses at t (with a free surface, their images above it), rows [0, nz).
@@ -75,5 +82,7 @@ void update_stress(const Layout& layout, const Stencil& st, Fields f, Coefficien
 // d sxz / dz was then first-order accurate, and Garvin's surface vx 0.49-0.85 % off at
 // dx 5 m (0.05-0.16 % with the cubic; docs/seismic.md).
 void image_stresses(const Layout& layout, Fields f);
+// Multiplies a, b (and c, if not null) at the sponge's indices by its factors.
+void damp(const Layout& layout, const Sponge& sponge, float* a, float* b, float* c);
 
 }  // namespace fourd::seismic::elastic_kernel

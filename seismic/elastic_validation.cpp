@@ -247,6 +247,50 @@ Result cpml() {
                          1.0, Compare::at_most, "%"});
   }
   r.tables.push_back(t);
+
+  // A slow surface layer reaching the side layer under hard rock (vp_max / vs 12.5), where the
+  // solver adds its sponge to the constant profile (ElasticOptions::cpml_sponge): a 20 m layer of
+  // 1800 / 360 m/s over 4500 / 2600 m/s, free surface, an explosion 10 m deep 400 m from the
+  // left layer, vz and vx at receivers 5 m deep in the layer 100-300 m from it over 2 s (the
+  // surface waves reach the layer and return), against a grid 1 km wider on that side.
+  {
+    auto layered = [&](double x_min, double x_max) {
+      ElasticModel m = homogeneous(x_min, x_max, 495, dx);
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < m.grid.nx; ++i) m.vp[m.grid.index(k, i)] = 1800, m.vs[m.grid.index(k, i)] = 360, m.rho[m.grid.index(k, i)] = 1900;
+      for (int k = 4; k < m.grid.nz; ++k)
+        for (int i = 0; i < m.grid.nx; ++i) m.vp[m.grid.index(k, i)] = 4500, m.vs[m.grid.index(k, i)] = 2600, m.rho[m.grid.index(k, i)] = 2500;
+      return m;
+    };
+    ElasticOptions so;
+    so.t_max = 2, so.f_dominant = f0, so.free_surface = true, so.dt = 0.5e-3;
+    const std::vector<double> lx = {100, 200, 300}, lz(3, 5.0);
+    Table ts{"Slow surface layer (vp 1800, vs 360 m/s, 20 m) over 4500 / 2600 m/s rock reaching the side layer, free surface: the "
+             "boundary wave at receivers 5 m deep 100-300 m from the layer over 2 s, relative to the direct wave's peak; alpha "
+             "constant (the solver's choice above vp_max / vs of 3 with a free surface) with and without the sponge",
+             {"sponge (1/s)", "largest boundary wave / direct peak (%)"},
+             {}};
+    const Traces b = run(layered(-1000, 795), so, Source::explosion, 400, 10, lx, lz, false);
+    for (double gamma : {0.0, -1.0}) {
+      so.cpml_sponge = gamma;
+      const Traces a = run(layered(0, 795), so, Source::explosion, 400, 10, lx, lz, false);
+      double peak = 0, diff = 0;
+      for (std::size_t j = 0; j < lx.size(); ++j)
+        for (int c = 0; c < 2; ++c) {
+          const std::vector<double>& u = c ? a.vz[j] : a.vx[j];
+          const std::vector<double>& ref = c ? b.vz[j] : b.vx[j];
+          for (std::size_t n = 0; n < ref.size(); ++n) peak = std::max(peak, std::abs(ref[n])), diff = std::max(diff, std::abs(u[n] - ref[n]));
+        }
+      ts.rows.push_back({gamma == 0 ? "0" : fmt::format("{:.4g} (pi f_dominant)", 3.14159265358979323846 * f0), fmt::format("{:.3g}", 100 * diff / peak)});
+      if (gamma < 0)
+        r.figures.push_back({"slow surface layer, alpha constant with the sponge: largest boundary wave over the direct wave's peak", 100 * diff / peak,
+                             0, 1.0, Compare::at_most, "%"});
+    }
+    r.tables.push_back(ts);
+    r.notes.push_back("Without the sponge this layer grows a mode inside the side layer (its energy 1e31 times its early level after 12 s "
+                      "at f_dominant 15 Hz, measured; the first seconds show none of it); the sponge's price is the boundary wave above, "
+                      "against the constant profile alone.");
+  }
   return r;
 }
 

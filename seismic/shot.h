@@ -70,8 +70,9 @@ Sampling wave_sampling(const ElasticModel& model, const ShotOptions& options, do
 // vp_max / vs_min over the cells touching the absorbing edges (the sides, the bottom, and the
 // top without a free surface), vs > 0 only; 0 for the acoustic solver or without CPML
 // (elastic_fd.h's for the elastic one). Above 5 (3 with a free surface: elastic_fd.h
-// cpml_constant_alpha_above) the elastic solver keeps the CPML's frequency shift constant (a slow shear layer under fast rock); above 10 it may still grow an unstable
-// mode (docs/seismic.md "Known limitation").
+// cpml_constant_alpha_above) the elastic solver keeps the CPML's frequency shift constant and
+// adds a sponge in the layers' slow-shear cells (a slow shear layer under fast rock; stable to
+// 33 measured, docs/seismic.md).
 double cpml_shear_ratio(const ElasticModel& model, const ShotOptions& options);
 
 // The time step model_shot uses when options.solver.dt = 0.

@@ -132,20 +132,27 @@ TEST_CASE("the elastic scheme's spatial error falls at its order under refinemen
 
 namespace {
 
-// A long run with a free surface: a surface layer of n_layer rows (vp, vs, rho) over the rock of
-// m, an explosion at (xs, zs) firing a 30 Hz Ricker every 0.25 s for n_fire steps of n_steps:
-// the largest energy of steps 1,000-6,000, the largest overall, and the energy at the end.
+// Rows [k0, k1) of m set to (vp, vs, rho).
+void set_rows(ElasticModel& m, int k0, int k1, float vp, float vs, float rho) {
+  for (int k = k0; k < k1; ++k)
+    for (int i = 0; i < m.grid.nx; ++i) m.vp[m.grid.index(k, i)] = vp, m.vs[m.grid.index(k, i)] = vs, m.rho[m.grid.index(k, i)] = rho;
+}
+
+// A long run with a free surface: an explosion at (xs, zs) firing a 30 Hz Ricker every 0.25 s
+// for n_fire steps of n_steps: the largest energy of steps 1,000-6,000, the largest overall,
+// and the energy at the end.
 struct LongRun {
   double early = 0, peak = 0, final_energy = 0;
 };
-LongRun long_run(ElasticModel m, int n_layer, float vp, float vs, float rho, int order, double xs, double zs, int n_steps, int n_fire) {
-  for (int k = 0; k < n_layer; ++k)
-    for (int i = 0; i < m.grid.nx; ++i) m.vp[m.grid.index(k, i)] = vp, m.vs[m.grid.index(k, i)] = vs, m.rho[m.grid.index(k, i)] = rho;
+ElasticOptions long_run_options(int order) {
   ElasticOptions o;
   o.order = order;
   o.free_surface = true;
   o.f_dominant = 30;
   o.nan_check_interval = 1000;
+  return o;
+}
+LongRun long_run(const ElasticModel& m, ElasticOptions o, double xs, double zs, int n_steps, int n_fire) {
   ElasticSolver probe(m, o);
   o.t_max = n_steps * probe.dt();
   ElasticSolver s(m, o);
@@ -187,7 +194,9 @@ TEST_CASE("fifty thousand elastic steps with a CPML and a free surface under a w
   // Orders 4 and 8 (the latter's stencils reach all four image rows above the surface).
   for (int order : {4, 8}) {
     CAPTURE(order);
-    check_bounded(long_run(homogeneous(60, 56, 5, 3000, 1500, 2400), 6, 1500, 0, 1000, order, 150, 150, 50000, 40000), 1e-9);
+    ElasticModel m = homogeneous(60, 56, 5, 3000, 1500, 2400);
+    set_rows(m, 0, 6, 1500, 0, 1000);
+    check_bounded(long_run(m, long_run_options(order), 150, 150, 50000, 40000), 1e-9);
   }
 }
 
@@ -209,8 +218,38 @@ TEST_CASE("a slow surface layer reaching the side CPMLs under a free surface sta
   CHECK(cpml_shear_ratio(m, o) > cpml_constant_alpha_above(o));
   for (int order : {4, 8}) {
     CAPTURE(order);
-    check_bounded(long_run(homogeneous(80, 70, 5, 4000, 2300, 2500), 8, 2000, 1100, 1900, order, 200, 20, 30000, 20000), 1e-6);
+    ElasticModel layered = homogeneous(80, 70, 5, 4000, 2300, 2500);
+    set_rows(layered, 0, 8, 2000, 1100, 1900);
+    check_bounded(long_run(layered, long_run_options(order), 200, 20, 30000, 20000), 1e-6);
   }
+}
+
+TEST_CASE("water over a soft sediment of Vp/Vs 5 over hard rock and a land weathering layer stay bounded with the sponge", "[seismic]") {
+  // Marine: 30 m of water (1500 m/s) over 20 m of sediment (vp 1800, vs 360 m/s: Vp/Vs 5) over
+  // rock of 4500 / 2600 m/s, free surface on the water; land: the same sediment as a surface
+  // layer over the rock. vp_max / vs at the side layers is 12.5, where the constant CPML
+  // profile alone grows a mode of the slow layer (elastic_fd.h ElasticOptions::cpml_sponge).
+  // Bounded over 50,000 steps (the criterion of the water-layer case above), and 10,000 steps
+  // after the source stops the energy is below 1e-3 of its peak [measured 1.4e-4 and 5.0e-4
+  // marine at orders 4 and 8, the water layer's reverberation decaying slowly; 1.5e-5 land].
+  // Without the sponge the land case grows [measured: 6.7e7 times its early energy at the end],
+  // so the test can fail.
+  ElasticModel marine = homogeneous(80, 70, 5, 4500, 2600, 2500);
+  set_rows(marine, 0, 6, 1500, 0, 1000);
+  set_rows(marine, 6, 10, 1800, 360, 1900);
+  ElasticModel land = homogeneous(80, 70, 5, 4500, 2600, 2500);
+  set_rows(land, 0, 4, 1800, 360, 1900);
+  CHECK(cpml_shear_ratio(marine, long_run_options(4)) == Approx(4500.0 / 360));
+  for (int order : {4, 8}) {
+    CAPTURE(order);
+    check_bounded(long_run(marine, long_run_options(order), 200, 40, 50000, 40000), 1e-3);
+  }
+  check_bounded(long_run(land, long_run_options(4), 200, 20, 50000, 40000), 1e-3);
+  ElasticOptions without = long_run_options(4);
+  without.cpml_sponge = 0;
+  const LongRun grown = long_run(land, without, 200, 20, 50000, 10000);
+  CAPTURE(grown.early, grown.final_energy);
+  CHECK(grown.final_energy > 1e3 * grown.early);
 }
 
 TEST_CASE("bad elastic models and options are refused with the value and the fix", "[seismic]") {
