@@ -212,6 +212,7 @@ std::vector<std::string> run_geomech(Context& c, const std::string& hash) {
       w.write(g + "/crack_density", st.crack_density);
       w.write_array(g + "/cracks", st.cracks, st.cracks.size() / 6, 6, "x m, z m, normal angle rad, mode 1 tensile / 2 shear, step, length m");
       if (!st.crack_orientation.data.empty()) w.write(g + "/crack_orientation", st.crack_orientation);
+      if (!st.crack_orientation_sin.data.empty()) w.write(g + "/crack_orientation_sin", st.crack_orientation_sin);
     }
   }
   for (const auto& f : c.geo->faults) {
@@ -263,6 +264,7 @@ void load_geomech(Context& c) {
       s.crack_density = read_field(f, g + "/crack_density");
       if (h5_has(f, g + "/cracks")) s.cracks = read_array(f, g + "/cracks");
       if (h5_has(f, g + "/crack_orientation")) s.crack_orientation = read_field(f, g + "/crack_orientation");
+      if (h5_has(f, g + "/crack_orientation_sin")) s.crack_orientation_sin = read_field(f, g + "/crack_orientation_sin");
     }
     st.steps.push_back(std::move(s));
   }
@@ -325,6 +327,13 @@ void run_rockphys(Context& c, const std::string& hash) {
       w.write(g + "/c13", (*c.models)[k].c13);
       w.write(g + "/c33", (*c.models)[k].c33);
       w.write(g + "/c55", (*c.models)[k].c55);
+      // Tilted crack sets (crack_normal = "cracks" with cracks whose axes are not x and z).
+      const auto& m = (*c.models)[k];
+      const auto nonzero = [](const Field& f) { return std::any_of(f.data.begin(), f.data.end(), [](double v) { return v != 0; }); };
+      if (nonzero(m.c15) || nonzero(m.c35)) {
+        w.write(g + "/c15", m.c15);
+        w.write(g + "/c35", m.c35);
+      }
     }
   }
   // With an engine's cracks and a unit that feels them: the models without the crack change,
@@ -334,7 +343,7 @@ void run_rockphys(Context& c, const std::string& hash) {
   for (const auto& u : base.units) feels = feels || u.crack != rockphys::CrackModel::none;
   if (cracked && feels) {
     geomech::GeomechState no = *c.geo;
-    for (auto& st : no.steps) st.crack_density = Field(), st.crack_orientation = Field();
+    for (auto& st : no.steps) st.crack_density = Field(), st.crack_orientation = Field(), st.crack_orientation_sin = Field();
     const std::vector<rockphys::ElasticModel> nc = rockphys::build_velocity_models(base, no);
     for (std::size_t k = 1; k < nc.size(); ++k) w.write(step_group(k) + "/vp_no_cracks", nc[k].vp);
     say(c, "  rockphys: the models also without the cracks' change (vp_no_cracks), for the report");
@@ -348,12 +357,16 @@ void load_rockphys(Context& c) {
   std::vector<rockphys::ElasticModel> m;
   for (std::size_t k = 0; k < c.n_steps(); ++k) {
     const std::string g = step_group(k);
-    rockphys::ElasticModel e{read_field(f, g + "/vp"), read_field(f, g + "/vs"), read_field(f, g + "/rho"), {}, {}, {}, {}};
+    rockphys::ElasticModel e{read_field(f, g + "/vp"), read_field(f, g + "/vs"), read_field(f, g + "/rho"), {}, {}, {}, {}, {}, {}};
     if (h5_has(f, g + "/c33")) {
       e.c11 = read_field(f, g + "/c11");
       e.c13 = read_field(f, g + "/c13");
       e.c33 = read_field(f, g + "/c33");
       e.c55 = read_field(f, g + "/c55");
+    }
+    if (h5_has(f, g + "/c15")) {
+      e.c15 = read_field(f, g + "/c15");
+      e.c35 = read_field(f, g + "/c35");
     }
     m.push_back(std::move(e));
   }

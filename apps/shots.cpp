@@ -33,6 +33,7 @@ seismic::ElasticModel window(const rockphys::ElasticModel& m, int i0, int i1) {
   };
   cut(m.vp, w.vp), cut(m.vs, w.vs), cut(m.rho, w.rho);
   cut(m.c11, w.c11), cut(m.c13, w.c13), cut(m.c33, w.c33), cut(m.c55, w.c55);
+  cut(m.c15, w.c15), cut(m.c35, w.c35);
   return w;
 }
 
@@ -90,10 +91,11 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
 
   // The solver, and why.
   double vs_max = 0;
-  bool anisotropic = false;
+  bool anisotropic = false, tilted = false;
   for (const auto& m : models) {
     for (double v : m.vs.data) vs_max = std::max(vs_max, v);
     anisotropic = anisotropic || !m.c33.data.empty();
+    tilted = tilted || std::any_of(m.c15.data.begin(), m.c15.data.end(), [](double v) { return v != 0; });
   }
   if (sh.solver == "elastic") {
     out.elastic = true, out.why = "survey.solver = \"elastic\"";
@@ -105,7 +107,9 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
                                         "the AVO of the shear contrast need the elastic solver", vs_max)
                           : "survey.solver = \"auto\": the models carry no shear (vs = 0 everywhere)";
   }
-  if (out.elastic && anisotropic) out.why += "; VTI from the anisotropic units' c11, c13, c33, c55";
+  if (out.elastic && anisotropic)
+    out.why += tilted ? "; TTI from the anisotropic units' c11, c13, c33, c55 and the tilted crack sets' c15, c35"
+                      : "; VTI from the anisotropic units' c11, c13, c33, c55";
   const QFields q = out.elastic ? q_fields(s, mg) : QFields{};
   if (!q.qp.empty())
     out.why += fmt::format("; attenuation from the materials' qp, qs (3 standard linear solids over {:.3g}-{:.3g} Hz, velocities at {:.3g} Hz)",

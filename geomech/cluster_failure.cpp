@@ -272,14 +272,14 @@ Field crack_density_on_grid(const std::vector<Crack>& cracks_in, const Grid2D& g
   return f;
 }
 
-Field crack_orientation_on_grid(const std::vector<Crack>& cracks_in, const Grid2D& grid) {
+Field crack_orientation_on_grid(const std::vector<Crack>& cracks_in, const Grid2D& grid, CrackMoment moment) {
   const std::vector<Crack> cracks = merge_crack_shares(cracks_in);
   Field num(grid, "1", 0.0), den(grid, "1", 0.0);
   for (const Crack& c : cracks) {
     const int i = static_cast<int>(std::lround((c.x - grid.x0) / grid.dx));
     const int k = static_cast<int>(std::lround((c.z - grid.z0) / grid.dz));
     if (i < 0 || k < 0 || i >= grid.nx || k >= grid.nz) continue;
-    num(k, i) += c.length * c.length * std::cos(2 * c.angle);
+    num(k, i) += c.length * c.length * (moment == CrackMoment::cos2 ? std::cos(2 * c.angle) : std::sin(2 * c.angle));
     den(k, i) += c.length * c.length;
   }
   for (std::size_t n = 0; n < num.data.size(); ++n) num.data[n] = den.data[n] > 0 ? num.data[n] / den.data[n] : 0.0;

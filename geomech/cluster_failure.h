@@ -123,8 +123,11 @@ std::vector<Crack> merge_crack_shares(const std::vector<Crack>& cracks);
 // thesis says of its crack-to-velocity step): taking the trace as a random chord (mean pi a / 2)
 // would give 1.6 times more, plane-strain ribbons sum L^2 / (4 A).
 Field crack_density_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid);
-// Per node the L^2-weighted <cos 2 theta> of the (merged) cracks in its cell (0 where none).
-Field crack_orientation_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid);
+// Per node the L^2-weighted <cos 2 theta> (or <sin 2 theta>) of the (merged) cracks in its cell
+// (0 where none). With the density they give the 2D crack tensor's principal directions:
+// <n n> = [[1 + <cos 2 theta>, <sin 2 theta>], [<sin 2 theta>, 1 - <cos 2 theta>]] / 2.
+enum class CrackMoment { cos2, sin2 };
+Field crack_orientation_on_grid(const std::vector<Crack>& cracks, const Grid2D& grid, CrackMoment moment = CrackMoment::cos2);
 
 // Per-cluster strengths, uniform draws between [low, high] of the materials' ranges from a
 // 64-bit Mersenne twister seeded with `seed`, three per cluster in cluster order (cohesion,

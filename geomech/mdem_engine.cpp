@@ -589,6 +589,7 @@ GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress) 
         s.cracks.insert(s.cracks.end(), {c.x, c.z, c.angle, static_cast<double>(c.mode), static_cast<double>(c.step), c.length});
       s.crack_density = crack_density_on_grid(crack_steps[k], grid);
       s.crack_orientation = crack_orientation_on_grid(crack_steps[k], grid);
+      s.crack_orientation_sin = crack_orientation_on_grid(crack_steps[k], grid, CrackMoment::sin2);
     }
     for (std::size_t fi = 0; fi < g.faults.size(); ++fi) {
       std::vector<double> r(profiles[fi].x.size(), 0.0);

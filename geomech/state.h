@@ -33,8 +33,13 @@ struct StepState {
   std::vector<double> cracks;
   // Per node with crack_density: the cracks' length^2-weighted <cos 2 theta> of their normals
   // (theta from the x axis): +1 all vertical cracks (normals along x), -1 all horizontal ones,
-  // 0 isotropic or none. rockphys splits the density into the two aligned Hudson sets by it.
+  // 0 isotropic or none. With crack_orientation_sin below rockphys splits the density into two
+  // orthogonal sets along the crack tensor's principal axes.
   Field crack_orientation;
+  // Beside it the cracks' <sin 2 theta> (theta toward +z, down): 0 for sets with normals along
+  // x or z; with crack_orientation the principal directions of the crack tensor, whose tilt
+  // rockphys turns into c15, c35 (velocity_builder.h).
+  Field crack_orientation_sin;
   // Along x on the reporting grid's columns (NaN where a column misses every reservoir):
   // compaction = uz(top) - uz(bottom) of each compartment the column crosses, measured inside
   // it and summed (mesh engines; a column cut by a sliding fault does not count its slip), and

@@ -254,6 +254,43 @@ CrackedModuli budiansky_oconnell_saturated(double K0, double G0, double crack_de
   return {K, G, nu_star};
 }
 
+namespace {
+
+// The Bond stress-transformation matrix of the rotation a (Voigt 11 22 33 23 13 12).
+Stiffness bond_matrix(const Eigen::Matrix3d& a) {
+  Stiffness M;
+  const int p[3] = {1, 2, 0}, q[3] = {2, 0, 1};  // the shear rows 4, 5, 6 pair (2,3), (3,1), (1,2)
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) M(i, j) = a(i, j) * a(i, j);
+    for (int j = 0; j < 3; ++j) M(i, 3 + j) = 2 * a(i, p[j]) * a(i, q[j]);
+  }
+  for (int r = 0; r < 3; ++r) {
+    const int i = p[r], k = q[r];
+    for (int j = 0; j < 3; ++j) M(3 + r, j) = a(i, j) * a(k, j);
+    for (int j = 0; j < 3; ++j) M(3 + r, 3 + j) = a(i, p[j]) * a(k, q[j]) + a(i, q[j]) * a(k, p[j]);
+  }
+  return M;
+}
+
+Eigen::Matrix3d rotation_xz(double phi) {
+  const double c = std::cos(phi), s = std::sin(phi);
+  Eigen::Matrix3d a;
+  a << c, 0, -s, 0, 1, 0, s, 0, c;
+  return a;
+}
+
+}  // namespace
+
+Stiffness rotated_xz(const Stiffness& C, double phi) {
+  const Stiffness M = bond_matrix(rotation_xz(phi));
+  return M * C * M.transpose();
+}
+
+Stiffness rotated_xz_compliance(const Stiffness& S, double phi) {
+  const Stiffness N = bond_matrix(rotation_xz(phi)).inverse().transpose();
+  return N * S * N.transpose();
+}
+
 Stiffness isotropic_stiffness(double K, double G) {
   if (!(std::isfinite(K) && std::isfinite(G) && K > 0.0 && G > 0.0)) {
     throw InputError(fmt::format("rockphys::isotropic_stiffness: K = {}, G = {} (nu = {}): moduli must be finite "

@@ -88,6 +88,16 @@ using Stiffness = Eigen::Matrix<double, 6, 6>;
 // Crack-plane normal: x3 gives VTI (horizontal cracks), x1 gives HTI (vertical cracks).
 enum class CrackNormal { x1, x3 };
 
+// The stiffness of a material turned by phi (rad) about x2 in the x1-x3 plane, its axis x1 going
+// to (cos phi, 0, sin phi) (toward +x3, down): c'_ijkl = a_ip a_jq a_kr a_ls c_pqrs with
+// a = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]], by the Bond matrix M (Auld 1973, Acoustic
+// Fields and Waves in Solids, vol. 1 §3; Mavko et al., The Rock Physics Handbook §1.4):
+// C' = M C M^T. A VTI or HTI stiffness turned by phi gains C15, C35 (the x-z plane's tilt
+// couplings) and C46. The compliance (engineering shear strain) turns as S' = N S N^T,
+// N = M^-T, so that rotated_compliance(C^-1) = rotated(C)^-1.
+Stiffness rotated_xz(const Stiffness& C, double phi);
+Stiffness rotated_xz_compliance(const Stiffness& S, double phi);
+
 // Isotropic stiffness: C11 = K + 4G/3, C12 = K - 2G/3, C44 = G (Pa). K > 0, G > 0.
 Stiffness isotropic_stiffness(double K, double G);
 

@@ -44,13 +44,23 @@ double window_mean(const Field& f, const std::vector<std::uint8_t>& mask, std::u
   return n ? sum / static_cast<double>(n) : interpolate_masked(f, mask, want, x, z);
 }
 
-// A crack density e as the densities of its x1 (vertical cracks) and x3 (horizontal) sets: with
-// the engine's orientation split by its <cos 2 theta> c, fractions (1 + c) / 2 and (1 - c) / 2;
-// else all in the unit's one set.
-std::pair<double, double> crack_sets(const UnitRockPhysics& unit, double e, double c) {
-  if (!unit.crack_normal_from_engine) return unit.crack_normal_vertical ? std::pair{0.0, e} : std::pair{e, 0.0};
-  const double f1 = 0.5 * (1 + std::clamp(c, -1.0, 1.0));
-  return {e * f1, e * (1 - f1)};
+// A crack density e as two orthogonal sets: density e_a with its normal at phi from x (toward
+// +z) and e_b with its normal at phi + 90 deg. With the engine's orientation, the principal
+// axes of the 2D crack tensor e <n n> = e [[1 + c, s], [s, 1 - c]] / 2 (c, s the cracks'
+// <cos 2 theta>, <sin 2 theta>): phi = atan(s / c) / 2 in [-45, 45] deg, e_a = e (1 + c cos 2 phi
+// + s sin 2 phi) / 2, e_b = e - e_a (s = 0: phi = 0, e_a = e (1 + c) / 2 the vertical cracks'
+// set, e_b the horizontal ones'). Else all of e in the unit's one set, phi = 0.
+struct CrackSets {
+  double e_a = 0, e_b = 0, phi = 0;
+};
+CrackSets crack_sets(const UnitRockPhysics& unit, double e, double c, double s) {
+  if (!unit.crack_normal_from_engine) return unit.crack_normal_vertical ? CrackSets{0.0, e, 0.0} : CrackSets{e, 0.0, 0.0};
+  // |(c, s)| <= 1 for a mean of unit vectors; interpolation keeps it so, clamped for round-off.
+  const double r = std::hypot(c, s);
+  if (r > 1) c /= r, s /= r;
+  const double phi = c != 0 ? 0.5 * std::atan(s / c) : (s > 0 ? 0.25 : s < 0 ? -0.25 : 0.0) * 3.14159265358979323846;
+  const double e_a = 0.5 * e * (1 + c * std::cos(2 * phi) + s * std::sin(2 * phi));
+  return {e_a, e - e_a, phi};
 }
 
 // Per-node Biot coefficient where the engine reports one (materials that differ), else the
@@ -100,6 +110,7 @@ bool needs_stress(StressModel m) {
 // 55 of the 6x6, Pa); an isotropic cell has C11 = C33 = M, C13 = M - 2 mu, C55 = mu.
 struct CellElastic {
   double rho, c11, c13, c33, c55;
+  double c15 = 0, c35 = 0;  // tilt couplings (cracks whose principal axes are not x and z)
 };
 
 CellElastic isotropic_cell(double rho, double K, double mu) {
@@ -115,7 +126,11 @@ CellElastic mixed_with_liquid(const CellElastic& c, double w, double vp_l, doubl
   const double vp = 1.0 / ((1 - w) / std::sqrt(c.c33 / c.rho) + w / vp_l);
   const double vs = (1 - w) * std::sqrt(c.c55 / c.rho);
   const double c33 = rho * vp * vp;
-  return {rho, c.c11 * c33 / c.c33, c.c13 * c33 / c.c33, c33, rho * vs * vs};
+  // The tilt couplings by sqrt(a b) (a = c33' / c33, b = c55' / c55): the congruence D C D,
+  // D = diag(sqrt a, sqrt a, sqrt b), keeps [[c11, c13, c15], [c13, c33, c35], [c15, c35, c55]]
+  // positive definite at any w, and the tilt vanishes as the cell turns liquid.
+  const double c55 = rho * vs * vs, k = c.c55 > 0 ? std::sqrt(c33 / c.c33 * c55 / c.c55) : 0.0;
+  return {rho, c.c11 * c33 / c.c33, c.c13 * c33 / c.c33, c33, c55, c.c15 * k, c.c35 * k};
 }
 
 // What the rock physics of one cell needs, gathered at its material point X.
@@ -129,6 +144,7 @@ struct CellInputs {
   double sw1;              // water saturation now (only with a fluid)
   double e0, e1;           // crack density, initial and now
   double c0, c1;           // the cracks' <cos 2 theta>, initial and now (Hudson from the engine)
+  double s0, s1;           // and their <sin 2 theta>
 };
 
 // The stress model, fluid substitution and cracks of one cell (see the header). Throws Error
@@ -185,22 +201,24 @@ CellElastic evaluate_cell(const CellInputs& in, std::size_t step, double dp) {
     }
     case CrackModel::hudson: {  // C = C0 + dC(e1) - dC(e0), first order, the sets' corrections added
       const Stiffness C0 = isotropic_stiffness(K, mu);
-      auto correction = [&](double e, double c) {  // hudson_first_order returns C0 + its set's dC
-        const auto [e_x1, e_x3] = crack_sets(unit, e, c);
-        return Stiffness(hudson_first_order(K, mu, e_x1, unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x1) +
-                         hudson_first_order(K, mu, e_x3, unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x3) - 2 * C0);
+      auto correction = [&](double e, double c, double sn) {  // hudson_first_order returns C0 + its set's dC
+        const CrackSets q = crack_sets(unit, e, c, sn);
+        const Stiffness d = hudson_first_order(K, mu, q.e_a, unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x1) +
+                            hudson_first_order(K, mu, q.e_b, unit.crack_aspect_ratio, 0.0, 0.0, CrackNormal::x3) - 2 * C0;
+        return q.phi != 0 ? rotated_xz(d, q.phi) : d;  // the sets' frame turned to theirs
       };
-      const Stiffness C = C0 + correction(in.e1, in.c1) - correction(in.e0, in.c0);
-      return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4)};
+      const Stiffness C = C0 + correction(in.e1, in.c1, in.s1) - correction(in.e0, in.c0, in.s0);
+      return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4), C(0, 4), C(2, 4)};
     }
     case CrackModel::linear_slip: {  // S = S(K, mu) + dS(e1) - dS(e0)
-      auto excess = [&](double e, double c) {
-        const auto [e_x1, e_x3] = crack_sets(unit, e, c);
-        return linear_slip_excess_compliance(K, mu, e_x1, e_x3);
+      auto excess = [&](double e, double c, double sn) {
+        const CrackSets q = crack_sets(unit, e, c, sn);
+        const Stiffness d = linear_slip_excess_compliance(K, mu, q.e_a, q.e_b);
+        return q.phi != 0 ? rotated_xz_compliance(d, q.phi) : d;
       };
-      const Stiffness S = Stiffness(isotropic_stiffness(K, mu).inverse()) + excess(in.e1, in.c1) - excess(in.e0, in.c0);
+      const Stiffness S = Stiffness(isotropic_stiffness(K, mu).inverse()) + excess(in.e1, in.c1, in.s1) - excess(in.e0, in.c0, in.s0);
       const Stiffness C = S.inverse();
-      return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4)};
+      return {rho, C(0, 0), C(0, 2), C(2, 2), C(4, 4), C(0, 4), C(2, 4)};
     }
   }
   return isotropic_cell(rho, K, mu);
@@ -212,7 +230,7 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
                                                 const geomech::GeomechState& state,
                                                 const std::function<void(long, long)>& progress) {
   std::vector<ElasticModel> out;
-  out.push_back({base.vp, base.vs, base.rho, {}, {}, {}, {}});
+  out.push_back({base.vp, base.vs, base.rho, {}, {}, {}, {}, {}, {}});
   if (state.steps.empty()) return out;
   const Field sm0 = mean_effective_field(state.steps[0], state);
   // Hertz-Mindlin, MacBeth and Walton need a compressive initial state wherever a unit uses
@@ -244,7 +262,11 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
   bool anisotropic = false;
   for (const auto& u : base.units)
     anisotropic = anisotropic || u.crack == CrackModel::hudson || u.crack == CrackModel::linear_slip || u.stress == StressModel::walton_anisotropic;
-  auto store = [anisotropic](ElasticModel& m, std::size_t n, const CellElastic& c) {
+  // Tilt (c15, c35) only from the engine's crack orientation with an anisotropic crack model.
+  bool tilt = false;
+  for (const auto& u : base.units)
+    tilt = tilt || (u.crack_normal_from_engine && (u.crack == CrackModel::hudson || u.crack == CrackModel::linear_slip));
+  auto store = [anisotropic, tilt](ElasticModel& m, std::size_t n, const CellElastic& c) {
     m.rho.data[n] = c.rho;
     m.vp.data[n] = std::sqrt(c.c33 / c.rho);  // vertical velocities (isotropic: the velocities)
     m.vs.data[n] = std::sqrt(c.c55 / c.rho);
@@ -253,6 +275,9 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
     m.c13.data[n] = c.c13;
     m.c33.data[n] = c.c33;
     m.c55.data[n] = c.c55;
+    if (!tilt) return;
+    m.c15.data[n] = c.c15;
+    m.c35.data[n] = c.c35;
   };
   if (anisotropic) {  // the base model as an (isotropic) stiffness too
     out[0].c11 = out[0].c13 = out[0].c33 = out[0].c55 = Field(g, "Pa");
@@ -264,6 +289,7 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
       out[0].c33.data[n] = c.c33;
       out[0].c55.data[n] = c.c55;
     }
+    if (tilt) out[0].c15 = out[0].c35 = Field(g, "Pa", 0.0);
   }
   std::vector<std::uint8_t> liquid(g.size(), 0);
   bool any_liquid = false;
@@ -286,8 +312,11 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
     };
     const Field oriented = product(s.crack_density, s.crack_orientation);
     const Field oriented0 = product(s0state.crack_density, s0state.crack_orientation);
-    ElasticModel m{Field(g, "m/s"), Field(g, "m/s"), Field(g, "kg/m^3"), {}, {}, {}, {}};
+    const Field tilted = product(s.crack_density, s.crack_orientation_sin);
+    const Field tilted0 = product(s0state.crack_density, s0state.crack_orientation_sin);
+    ElasticModel m{Field(g, "m/s"), Field(g, "m/s"), Field(g, "kg/m^3"), {}, {}, {}, {}, {}, {}};
     if (anisotropic) m.c11 = m.c13 = m.c33 = m.c55 = Field(g, "Pa");
+    if (tilt) m.c15 = m.c35 = Field(g, "Pa", 0.0);
     std::string failure;
 #pragma omp parallel for schedule(dynamic, 4)
     for (int k = 0; k < g.nz; ++k) {
@@ -360,6 +389,8 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
         // (the orientation alone is 0 where no crack is, and would pull its neighbours to 50/50).
         in.c0 = e0raw > 0 && !oriented0.data.empty() ? crack_at(oriented0) / e0raw : 0.0;
         in.c1 = e1raw > 0 && !oriented.data.empty() ? crack_at(oriented) / e1raw : 0.0;
+        in.s0 = e0raw > 0 && !tilted0.data.empty() ? crack_at(tilted0) / e0raw : 0.0;
+        in.s1 = e1raw > 0 && !tilted.data.empty() ? crack_at(tilted) / e1raw : 0.0;
         try {
           CellElastic c = evaluate_cell(in, step, s.dp);
           if (w_liquid > 0) c = mixed_with_liquid(c, w_liquid, std::exp(interpolate_masked(log_vp, liquid, 1, X, Z)),

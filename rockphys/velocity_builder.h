@@ -100,9 +100,12 @@ struct UnitRockPhysics {
   CrackModel crack = CrackModel::none;
   double crack_aspect_ratio = 1e-3;  // Hudson
   bool crack_normal_vertical = true; // Hudson: normal x3 (horizontal cracks, VTI) or x1 (HTI)
-  // Hudson with the engine's orientation (crack_normal = "cracks"): the density split into an
-  // x1 set (vertical cracks) and an x3 set by the node's <cos 2 theta> c, fractions (1 + c) / 2
-  // and (1 - c) / 2, their first-order corrections added (Hudson 1981: dilute sets superpose).
+  // Hudson or linear slip with the engine's orientation (crack_normal = "cracks"): the density
+  // split into two orthogonal sets along the principal axes of the node's crack tensor, from its
+  // <cos 2 theta> c and <sin 2 theta> s: the axes at phi = atan(s / c) / 2 from x and z, the
+  // sets' densities e (1 +- sqrt(c^2 + s^2)) / 2 (s = 0: an x1 set of vertical cracks, fraction
+  // (1 + c) / 2, and an x3 set), their corrections added (Hudson 1981: dilute sets superpose) in
+  // the sets' frame and turned by phi (c15, c35 in ElasticModel).
   bool crack_normal_from_engine = false;
   // The engine's crack density (and the orientation's product with it) averaged over a square of
   // this side (m) about the point, over the reporting nodes of the point's region: a
@@ -127,6 +130,12 @@ struct ElasticModel {
   // when a unit uses Hudson cracks; then vp = sqrt(C33 / rho), vs = sqrt(C55 / rho) are the
   // vertical velocities.
   Field c11, c13, c33, c55;
+  // The tilt couplings C15, C35 (Pa), filled when a unit takes the cracks' orientation from the
+  // engine (crack_normal = "cracks") with Hudson or linear-slip cracks: the two sets lie along
+  // the crack tensor's principal axes (crack_sets in velocity_builder.cpp), which tilt where the
+  // cracks' <sin 2 theta> is not 0, and their stiffness is turned by that angle
+  // (rockphys/cracks.h rotated_xz). 0 where the axes are x and z.
+  Field c15, c35;
 };
 
 // steps[k] for each geomech step k (steps[0] = base). Throws InputError where the mean

@@ -463,21 +463,35 @@ ElasticSolver::ElasticSolver(const ElasticModel& given, const ElasticOptions& op
 
   for (std::size_t m = 0; m < g.size() && !s.tilted; ++m) s.tilted = s.stiffness_model[m].c15 != 0 || s.stiffness_model[m].c35 != 0;
   if (s.tilted) {
-    if (options.free_surface) throw InputError("ElasticSolver: a tilted (c15, c35) model with a free surface is not supported; use an absorbing top");
+    // With a free surface the top rows stay untilted: the surface row's sxx (from szz = 0) and
+    // the couplings' four-point means, which would reach the image rows, assume c15 = c35 = 0 in
+    // the rows the stencils near the surface reach (halo + 1).
+    if (options.free_surface)
+      for (int k = 0; k <= ek::Layout::halo && k < g.nz; ++k)
+        for (int i = 0; i < g.nx; ++i)
+          if (const Stiffness& c = s.stiffness_model[g.index(k, i)]; c.c15 != 0 || c.c35 != 0)
+            throw InputError(fmt::format("ElasticSolver: a tilted cell (c15 = {:.4g}, c35 = {:.4g} Pa) at x = {} m, z = {} m, within {} rows of the free "
+                                         "surface: the tilt must start deeper (or use an absorbing top)",
+                                         c.c15, c.c35, g.x(i), g.z(k), ek::Layout::halo + 1));
     for (auto* v : {&s.sxx0, &s.szz0, &s.sxz0, &s.i11, &s.i13, &s.i33, &s.t15, &s.t35, &s.i55, &s.n15, &s.n35, &s.rate_x, &s.rate_z, &s.rate_g})
       v->assign(size, 0.0f);
     for (int k = 0; k < nz; ++k)
       for (int i = 0; i < nx; ++i) {
         const std::size_t at = s.layout.at(k, i), m = cell(k, i);
         const Stiffness& c = s.stiffness_model[m];
+        // A fluid cell (c11 = c13 = c33, c55 = 0) has no tilt and a singular [[c11, c13], [c13,
+        // c33]]: its rates are left 0 (they only enter its neighbours' four-point means), and a
+        // sxz node next to it (mu = 0 there, no shear) takes no coupling.
         const double d = c.c11 * c.c33 - c.c13 * c.c13;
-        s.i11[at] = static_cast<float>(c.c33 / d), s.i13[at] = static_cast<float>(-c.c13 / d), s.i33[at] = static_cast<float>(c.c11 / d);
+        const bool solid = c.c55 > 0 && d > 0;
+        s.i11[at] = solid ? static_cast<float>(c.c33 / d) : 0.0f, s.i13[at] = solid ? static_cast<float>(-c.c13 / d) : 0.0f;
+        s.i33[at] = solid ? static_cast<float>(c.c11 / d) : 0.0f;
         s.t15[at] = static_cast<float>(c.c15), s.t35[at] = static_cast<float>(c.c35);
         const std::size_t m4[4] = {m, cell(k, i + 1), cell(k + 1, i), cell(k + 1, i + 1)};
         double a15 = 0, a35 = 0;
         for (std::size_t q4 : m4) a15 += 0.25 * s.stiffness_model[q4].c15, a35 += 0.25 * s.stiffness_model[q4].c35;
-        s.n15[at] = static_cast<float>(a15), s.n35[at] = static_cast<float>(a35);
         const double mu = s.mxz[at] / q;  // the sxz node's (harmonic-mean) c55
+        s.n15[at] = mu > 0 ? static_cast<float>(a15) : 0.0f, s.n35[at] = mu > 0 ? static_cast<float>(a35) : 0.0f;
         s.i55[at] = mu > 0 ? static_cast<float>(1.0 / mu) : 0.0f;
       }
   }

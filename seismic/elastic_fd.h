@@ -31,7 +31,8 @@
 // shift alpha falls linearly to 0 across the layer, or stays constant where a slow shear layer
 // reaches it under fast rock (ElasticOptions::cpml_alpha; measured: the linear profile grows
 // an unstable mode for vp_max / vs_edge of 6 and more, the constant one is stable to 8.3 and 6
-// (3000 over 360, 6000 over 1000 m/s) in 20 s runs, not at 12.5 and 16.7).
+// (3000 over 360, 6000 over 1000 m/s) in 20 s runs, not at 12.5 and 16.7, which the sponge in
+// the layers' slow-shear cells (ElasticOptions::cpml_sponge) holds, to 33 measured).
 //
 // Free surface (optional) on the plane z = grid.z0 (the first row of cell centres): szz = 0
 // there, and the stress rows above it are images: the cubics through the zero traction at the
@@ -96,7 +97,7 @@ namespace fourd::seismic {
 // Optional tilt (TTI, with c11, c13, c33, c55): c15, c35 (Pa), the couplings of the normal
 // stresses to the shear strain and back, sxx_t += c15 (vx_z + vz_x), szz_t += c35 (...),
 // sxz_t += c15 vx_x + c35 vz_z; the 3 x 3 [[c11, c13, c15], [c13, c33, c35], [c15, c35, c55]]
-// positive definite. No free surface with it (refused).
+// positive definite. With a free surface the top 5 rows must be untilted (refused otherwise).
 struct ElasticModel {
   Grid2D grid;
   std::vector<float> vp, vs, rho;

@@ -270,9 +270,10 @@ Result cpml() {
              "constant (the solver's choice above vp_max / vs of 3 with a free surface) with and without the sponge",
              {"sponge (1/s)", "largest boundary wave / direct peak (%)"},
              {}};
-    const Traces b = run(layered(-1000, 795), so, Source::explosion, 400, 10, lx, lz, false);
     for (double gamma : {0.0, -1.0}) {
+      // The reference with the same sponge: its right edge is the test grid's, and cancels.
       so.cpml_sponge = gamma;
+      const Traces b = run(layered(-1000, 795), so, Source::explosion, 400, 10, lx, lz, false);
       const Traces a = run(layered(0, 795), so, Source::explosion, 400, 10, lx, lz, false);
       double peak = 0, diff = 0;
       for (std::size_t j = 0; j < lx.size(); ++j)

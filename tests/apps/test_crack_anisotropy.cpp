@@ -26,8 +26,8 @@ namespace {
 
 // The models of one run: the base's vp, the monitor's vp and (anisotropic runs) c_ij, rho.
 struct Models {
-  Field vp0, vp1, c11, c13, c33, c55, rho;
-  bool aniso = false;
+  Field vp0, vp1, c11, c13, c33, c55, c15, c35, rho;
+  bool aniso = false, tilted = false;
 };
 
 double bilinear(const Field& f, double x, double z) {
@@ -38,13 +38,15 @@ double bilinear(const Field& f, double x, double z) {
   return (1 - a) * (1 - b) * f(k, i) + a * (1 - b) * f(k, i + 1) + (1 - a) * b * f(k + 1, i) + a * b * f(k + 1, i + 1);
 }
 
-// The monitor's qP phase slowness (s/m) at (x, z) along a direction at sin_t from the vertical:
-// the larger root of the 2D Christoffel matrix of c11 c13 c33 c55 (isotropic runs: 1 / vp).
-double monitor_slowness(const Models& m, double x, double z, double sin_t) {
+// The monitor's qP phase slowness (s/m) at (x, z) along the direction (sin_t, +-cos_t) (x, z;
+// `up`: the upgoing leg, toward -z): the larger root of the 2D Christoffel matrix of c11 c13 c33
+// c55 and, where the crack sets tilt, c15 c35 (isotropic runs: 1 / vp).
+double monitor_slowness(const Models& m, double x, double z, double sin_t, bool up) {
   if (!m.aniso) return 1 / bilinear(m.vp1, x, z);
-  const double s2 = sin_t * sin_t, c2 = 1 - s2, sc = sin_t * std::sqrt(c2);
+  const double s2 = sin_t * sin_t, c2 = 1 - s2, sc = (up ? -1 : 1) * sin_t * std::sqrt(c2);
   const double c11 = bilinear(m.c11, x, z), c13 = bilinear(m.c13, x, z), c33 = bilinear(m.c33, x, z), c55 = bilinear(m.c55, x, z);
-  const double g11 = c11 * s2 + c55 * c2, g33 = c55 * s2 + c33 * c2, g13 = (c13 + c55) * sc;
+  const double c15 = m.tilted ? bilinear(m.c15, x, z) : 0.0, c35 = m.tilted ? bilinear(m.c35, x, z) : 0.0;
+  const double g11 = c11 * s2 + 2 * c15 * sc + c55 * c2, g33 = c55 * s2 + 2 * c35 * sc + c33 * c2, g13 = c15 * s2 + (c13 + c55) * sc + c35 * c2;
   const double tr = g11 + g33, det = g11 * g33 - g13 * g13;
   return std::sqrt(bilinear(m.rho, x, z) / (0.5 * (tr + std::sqrt(tr * tr - 4 * det))));
 }
@@ -87,7 +89,7 @@ RayDelay ray_delay(const Models& m, double x_mid, double X, double z_s, double v
       const double xr = x_mid + sign * (0.5 * X - x);
       double sum = 0;
       int n = 0;
-      for (double q = -w; q <= w + 1e-9; q += 10, ++n) sum += monitor_slowness(m, xr + q, z, s) - 1 / bilinear(m.vp0, xr + q, z);
+      for (double q = -w; q <= w + 1e-9; q += 10, ++n) sum += monitor_slowness(m, xr + q, z, s, sign > 0) - 1 / bilinear(m.vp0, xr + q, z);
       r.delay += ds * sum / n;
     }
   }
@@ -97,6 +99,7 @@ RayDelay ray_delay(const Models& m, double x_mid, double X, double z_s, double v
 struct Measured {
   std::vector<double> offset, shift, predicted;  // m, s, s
   double c11_change = 0, c33_change = 0;         // at x = 4 km, z = 1450 m (the reservoir's upper half)
+  double tilt = 0;                               // the largest |c15| / c11 (tilted crack sets)
   double growth() const { return shift.back() / shift.front() - 1; }
   double predicted_growth() const { return predicted.back() / predicted.front() - 1; }
 };
@@ -124,12 +127,15 @@ Measured run_cracked(const std::string& name, const std::string& crack_lines) {
 
   const std::string rp = (dir / "rockphys.h5").string(), se = (dir / "seismic.h5").string();
   Models m;
+  Measured out;
   m.vp0 = read_field(rp, "/step_0/vp"), m.vp1 = read_field(rp, "/step_1/vp");
   m.aniso = h5_has(rp, "/step_1/c11");
-  Measured out;
   if (m.aniso) {
     m.c11 = read_field(rp, "/step_1/c11"), m.c13 = read_field(rp, "/step_1/c13"), m.c33 = read_field(rp, "/step_1/c33");
     m.c55 = read_field(rp, "/step_1/c55"), m.rho = read_field(rp, "/step_1/rho");
+    m.tilted = h5_has(rp, "/step_1/c15");
+    if (m.tilted) m.c15 = read_field(rp, "/step_1/c15"), m.c35 = read_field(rp, "/step_1/c35");
+    for (std::size_t n = 0; m.tilted && n < m.c15.data.size(); ++n) out.tilt = std::max(out.tilt, std::abs(m.c15.data[n]) / m.c11.data[n]);
     const Field c11_0 = read_field(rp, "/step_0/c11"), c33_0 = read_field(rp, "/step_0/c33");
     const int i = static_cast<int>(std::lround((4000 - c11_0.grid.x0) / c11_0.grid.dx));
     const int k = static_cast<int>(std::lround((1450 - c11_0.grid.z0) / c11_0.grid.dz));
@@ -174,15 +180,21 @@ TEST_CASE("linear-slip fractures make the injected reservoir HTI, and the shots'
                          hti.shift[j] * 1e3, hti.predicted[j] * 1e3, iso.shift[j] * 1e3, iso.predicted[j] * 1e3);
   INFO("x = 4 km, z = 1450 m: c11 " << 100 * hti.c11_change << " %, c33 " << 100 * hti.c33_change << " %; delay of the base "
        "reflection" << table << "\n  growth to 1 km: HTI " << 100 * hti.growth() << " % (ray theory " << 100 * hti.predicted_growth()
-       << " %), isotropic " << 100 * iso.growth() << " % (ray theory " << 100 * iso.predicted_growth() << " %)");
+       << " %), isotropic " << 100 * iso.growth() << " % (ray theory " << 100 * iso.predicted_growth() << " %); largest |c15| / c11 "
+       << hti.tilt);
   // The fractures' normals lie near x: the horizontal stiffness falls more (HTI), and the
   // models were isotropic before them.
   CHECK(hti.c11_change < -0.05);
   CHECK(hti.c11_change < 1.5 * hti.c33_change);
+  // The cracks' normals scatter about x: the crack tensor's principal axes tilt cell by cell, so
+  // the sets' stiffness carries c15, c35 and the shots run TTI.
+  CHECK(hti.tilt > 1e-3);
   // The delays are slowdowns, and the HTI one grows with offset: the qP slowness of vertical
   // cracks rises away from the vertical (ray theory: +20 % at 1 km, the isotropic case +3 %,
-  // its longer path alone). Measured +18.8 % and +1.1 % (25 Hz, dx 5 m, order 4); at 12 Hz
-  // (dx 10 m, order 8) +15.9 % and +5.2 % against the same +20.1 % and +3.0 %: the finite-
+  // its longer path alone). Measured +17.1 % and +1.1 % (25 Hz, dx 5 m, order 4) against ray
+  // theory's +19.5 % (through c11..c55 and the tilted sets' c15, c35) and +3.0 %. Before the sets
+  // tilted (x and z sets only, no c15, c35): +18.8 % against +20.1 %, and at 12 Hz (dx 10 m,
+  // order 8) +15.9 % and +5.2 % against +20.1 % and +3.0 %: the finite-
   // frequency wave averages the directions and the cracks' heterogeneity in its Fresnel zone, so
   // it departs from the infinite-frequency ray by a few points, less as the frequency rises.
   // Bound: 5 points of growth (the isotropic case misses the HTI prediction by 19).
@@ -194,7 +206,7 @@ TEST_CASE("linear-slip fractures make the injected reservoir HTI, and the shots'
   CHECK(iso.growth() == Approx(iso.predicted_growth()).margin(0.05));
   CHECK(hti.growth() > iso.growth() + 0.1);
   // The zero-offset delays' level: the ray through the cracks' 100 m averages against the wave
-  // through them (measured -8 % for HTI and -11 % isotropic at 25 Hz, +14 % and +1.5 % at 12 Hz:
+  // through them (measured -4 % for HTI, tilted sets, and -10 % isotropic at 25 Hz, +14 % and +1.5 % at 12 Hz:
   // the cracks' lateral heterogeneity within the Fresnel zone). Bound 15 %.
   CHECK(hti.shift.front() == Approx(hti.predicted.front()).epsilon(0.15));
   CHECK(iso.shift.front() == Approx(iso.predicted.front()).epsilon(0.15));

@@ -99,6 +99,14 @@ TEST_CASE("cracks lie on the cluster's share of the contact facet; their density
   std::vector<Crack> two = {cr[0], cr[0]};
   two[1].z = 0.2, two[1].length = 0.25;
   CHECK(crack_density_on_grid(two, g)(0, 1) == Approx((1.0 / 3 + 0.25) * (1.0 / 3 + 0.25) / (8 * 0.25)));
+  // The orientation moments, L^2-weighted: cracks of lengths 1 and 2 with normals at 30 and
+  // -60 deg in one cell (edges 1 and 2: not merged) give <cos 2 theta> = (cos 60 + 4 cos(-120)) / 5
+  // = -0.3 and <sin 2 theta> = (sin 60 + 4 sin(-120)) / 5 = -0.6 sqrt 3 / 2.
+  const double deg = 3.14159265358979323846 / 180;
+  std::vector<Crack> pair = {{0.3, 0.3, 30 * deg, 1, 1, 1.0, 1}, {0.35, 0.3, -60 * deg, 1, 1, 2.0, 2}};
+  CHECK(crack_orientation_on_grid(pair, g)(0, 0) == Approx(-0.3).epsilon(1e-12));
+  CHECK(crack_orientation_on_grid(pair, g, CrackMoment::sin2)(0, 0) == Approx(-0.6 * std::sqrt(3.0) / 2).epsilon(1e-12));
+  CHECK(crack_orientation_on_grid(pair, g, CrackMoment::sin2)(1, 1) == 0.0);  // no crack there
 }
 
 TEST_CASE("strength draws are uniform in their ranges and the same for the same seed", "[geomech][failure]") {

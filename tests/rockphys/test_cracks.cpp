@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "core/error.h"
 #include "rockphys/cracks.h"
@@ -440,4 +441,65 @@ TEST_CASE("linear-slip cracks are Hudson's to first order and stay positive defi
   const rockphys::Stiffness both = rockphys::linear_slip_dry(K, G, 0.1, 0.1);
   CHECK(both(0, 0) < rockphys::linear_slip_dry(K, G, 0, 0.1)(0, 0));
   CHECK(both(2, 2) < rockphys::linear_slip_dry(K, G, 0.1, 0)(2, 2));
+}
+
+namespace {
+
+// The fourth-order tensor c_ijkl of a Voigt stiffness (11 22 33 23 13 12, C44 = mu), turned
+// index by index, c'_ijkl = a_ip a_jq a_kr a_ls c_pqrs: an implementation independent of the
+// Bond matrix rotated_xz uses.
+Stiffness tensor_rotated(const Stiffness& C, double phi) {
+  const int voigt[3][3] = {{0, 5, 4}, {5, 1, 3}, {4, 3, 2}};
+  const double c = std::cos(phi), s = std::sin(phi);
+  const double a[3][3] = {{c, 0, -s}, {0, 1, 0}, {s, 0, c}};
+  double t[3][3][3][3], u[3][3][3][3] = {};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) t[i][j][k][l] = C(voigt[i][j], voigt[k][l]);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l)
+          for (int p = 0; p < 3; ++p)
+            for (int q = 0; q < 3; ++q)
+              for (int r = 0; r < 3; ++r)
+                for (int v = 0; v < 3; ++v) u[i][j][k][l] += a[i][p] * a[j][q] * a[k][r] * a[l][v] * t[p][q][r][v];
+  Stiffness out;
+  const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+  for (int m = 0; m < 6; ++m)
+    for (int n = 0; n < 6; ++n) out(m, n) = u[pairs[m][0]][pairs[m][1]][pairs[n][0]][pairs[n][1]];
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a stiffness turned in the x-z plane: Bond's matrix is the tensor rotation, isotropy is kept, HTI turned 90 deg is VTI", "[rockphys][cracks]") {
+  const double K = 20 * GPa, G = 12 * GPa;
+  const Stiffness hti = hudson_first_order(K, G, 0.08, 1e-3, 0, 0, CrackNormal::x1);
+  const Stiffness vti = hudson_first_order(K, G, 0.08, 1e-3, 0, 0, CrackNormal::x3);
+  const double scale = hti.cwiseAbs().maxCoeff();
+  // Against the tensor rotation at several angles: round-off only (about 10 operations deep).
+  for (double deg : {-60.0, 15.0, 30.0, 45.0, 80.0}) {
+    CAPTURE(deg);
+    const Stiffness a = rotated_xz(hti, deg * kPi / 180), b = tensor_rotated(hti, deg * kPi / 180);
+    CHECK((a - b).cwiseAbs().maxCoeff() < 1e-13 * scale);
+    // A tilt couples the normal stresses to the x-z shear.
+    CHECK(std::abs(a(0, 4)) > 1e-3 * scale);
+    CHECK(std::abs(a(2, 4)) > 1e-3 * scale);
+    // The compliance turns consistently.
+    const Stiffness s = rotated_xz_compliance(hti.inverse(), deg * kPi / 180);
+    CHECK((s.inverse() - a).cwiseAbs().maxCoeff() < 1e-11 * scale);
+  }
+  const Stiffness iso = isotropic_stiffness(K, G);
+  CHECK((rotated_xz(iso, 0.7) - iso).cwiseAbs().maxCoeff() < 1e-13 * iso.cwiseAbs().maxCoeff());
+  // The normal x1 turned by 90 deg (toward +x3) is the normal x3.
+  CHECK((rotated_xz(hti, kPi / 2) - vti).cwiseAbs().maxCoeff() < 1e-12 * scale);
+  // The qP velocity along the turned normal is the one along the unturned normal (rho 1).
+  const double phi = 0.5, n1 = std::cos(phi), n3 = std::sin(phi);
+  const Stiffness t = rotated_xz(hti, phi);
+  const double g11 = t(0, 0) * n1 * n1 + 2 * t(0, 4) * n1 * n3 + t(4, 4) * n3 * n3, g33 = t(4, 4) * n1 * n1 + 2 * t(2, 4) * n1 * n3 + t(2, 2) * n3 * n3,
+               g13 = t(0, 4) * n1 * n1 + (t(0, 2) + t(4, 4)) * n1 * n3 + t(2, 4) * n3 * n3;
+  const double qp2 = 0.5 * (g11 + g33 + std::sqrt((g11 - g33) * (g11 - g33) + 4 * g13 * g13));
+  CHECK(qp2 == Approx(hti(0, 0)).epsilon(1e-12));
 }

@@ -310,3 +310,54 @@ TEST_CASE("uniaxial compaction of a Walton pack stiffens C33 more than C11", "[r
   CHECK(same[1].c33(5, 5) == Approx(M).epsilon(1e-12));
   CHECK(same[1].vp(5, 5) == Approx(2000.0).epsilon(1e-12));
 }
+
+TEST_CASE("tilted crack sets from the engine's orientation: the sets' stiffness turned by the crack tensor's principal angle", "[rockphys]") {
+  // Linear-slip cracks with crack_normal = "cracks": the monitor's cracks of density 0.06 given
+  // as the <cos 2 theta>, <sin 2 theta> of two orthogonal sets, normals at phi (density e_a) and
+  // phi + 90 deg (e_b): c = (e_a - e_b) / e cos 2 phi, s = (e_a - e_b) / e sin 2 phi. The builder
+  // must recover the sets from the crack tensor and give their stiffness, linear_slip_dry(e_a,
+  // e_b) in their frame, turned by phi (rotated_xz, itself checked against the tensor rotation in
+  // test_cracks.cpp). Round-off only: 1e-10.
+  auto base = two_layer_base(false);
+  base.units[0].stress = rockphys::StressModel::none;
+  base.units[0].crack = rockphys::CrackModel::linear_slip;
+  base.units[0].crack_normal_from_engine = true;
+  const double rho = 2000, G = rho * 1000 * 1000, K = rho * 2000 * 2000 - 4.0 / 3.0 * G, e = 0.06, deg = 3.14159265358979323846 / 180;
+  struct Case {
+    double phi_deg, e_a;
+  };
+  for (const Case cs : {Case{30, 0.06}, Case{50, 0.045}, Case{-20, 0.04}, Case{0, 0.06}}) {
+    CAPTURE(cs.phi_deg, cs.e_a);
+    const double phi = cs.phi_deg * deg, f = (2 * cs.e_a - e) / e;
+    auto st = cracked_state(0.0, e);
+    st.steps[0].crack_orientation = st.steps[0].crack_orientation_sin = Field(st.grid, "1", 0.0);
+    st.steps[1].crack_orientation = Field(st.grid, "1", f * std::cos(2 * phi));
+    st.steps[1].crack_orientation_sin = Field(st.grid, "1", f * std::sin(2 * phi));
+    const auto m = rockphys::build_velocity_models(base, st);
+    REQUIRE_FALSE(m[1].c15.data.empty());
+    const rockphys::Stiffness c = rockphys::rotated_xz(rockphys::linear_slip_dry(K, G, cs.e_a, e - cs.e_a), phi);
+    const double scale = c(0, 0);
+    CHECK(std::abs(m[1].c11(5, 5) - c(0, 0)) < 1e-10 * scale);
+    CHECK(std::abs(m[1].c13(5, 5) - c(0, 2)) < 1e-10 * scale);
+    CHECK(std::abs(m[1].c33(5, 5) - c(2, 2)) < 1e-10 * scale);
+    CHECK(std::abs(m[1].c55(5, 5) - c(4, 4)) < 1e-10 * scale);
+    CHECK(std::abs(m[1].c15(5, 5) - c(0, 4)) < 1e-10 * scale);
+    CHECK(std::abs(m[1].c35(5, 5) - c(2, 4)) < 1e-10 * scale);
+    if (cs.phi_deg == 0) CHECK((m[1].c15(5, 5) == 0.0 && m[1].c35(5, 5) == 0.0));  // sets along x and z: no tilt
+    if (cs.e_a == e) {
+      // One set: the qP phase velocity is slowest along its normal (within the 1 deg scan).
+      double slowest = 1e30, at = 0;
+      for (int a = 0; a < 180; ++a) {
+        const double n1 = std::cos(a * deg), n3 = std::sin(a * deg);
+        const double c11 = m[1].c11(5, 5), c13 = m[1].c13(5, 5), c33 = m[1].c33(5, 5), c55 = m[1].c55(5, 5), c15 = m[1].c15(5, 5), c35 = m[1].c35(5, 5);
+        const double g11 = c11 * n1 * n1 + 2 * c15 * n1 * n3 + c55 * n3 * n3, g33 = c55 * n1 * n1 + 2 * c35 * n1 * n3 + c33 * n3 * n3,
+                     g13 = c15 * n1 * n1 + (c13 + c55) * n1 * n3 + c35 * n3 * n3;
+        const double qp2 = 0.5 * (g11 + g33 + std::sqrt((g11 - g33) * (g11 - g33) + 4 * g13 * g13));
+        if (qp2 < slowest) slowest = qp2, at = a;
+      }
+      CHECK(std::abs(at - std::fmod(cs.phi_deg + 180, 180)) <= 1);
+    }
+  }
+  // The base (no cracks) has no tilt.
+  CHECK(rockphys::build_velocity_models(base, cracked_state(0.0, e))[0].c15(5, 5) == 0.0);
+}

@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 #include <array>
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
+#include "rockphys/cracks.h"
 #include "seismic/elastic_fd.h"
 #include "seismic/fd_accuracy.h"
 #include "seismic/fd_coefficients.h"
@@ -525,4 +527,49 @@ TEST_CASE("a tilted (TTI) medium is the VTI medium rotated: the pressure of an e
     INFO("direction " << j << ": pressure misfit tilted against rotated VTI " << misfit(bi.data(), ref));
     CHECK(misfit(bi.data(), ref) < 0.02);
   }
+}
+
+TEST_CASE("tilted cells under water and a free surface: refused within five rows of it, bounded deeper", "[seismic]") {
+  // The pipeline's case: a water layer (6 rows) over rock whose crack sets tilt cell by cell.
+  // Rock VTI (vp0 3000, vs0 1500 m/s, rho 2400, epsilon 0.15, delta 0.05) turned per cell by a
+  // random angle in [-40, 40] deg (rockphys::rotated_xz), free surface on the water. The water's
+  // cells (c55 = 0, singular [[c11, c13], [c13, c33]]) gave NaN within 50 steps before their
+  // strain rates were left out of the couplings. Bounded over 20,000 steps (the water-layer
+  // criterion above), the energy after the source stops below 1e-3 of its peak.
+  const double rho = 2400, c33 = rho * 3000 * 3000, c55 = rho * 1500 * 1500, eps = 0.15, delta = 0.05;
+  const double c11 = c33 * (1 + 2 * eps), c13 = std::sqrt(2 * delta * c33 * (c33 - c55) + (c33 - c55) * (c33 - c55)) - c55;
+  rockphys::Stiffness vti = rockphys::Stiffness::Zero();
+  vti(0, 0) = vti(1, 1) = c11, vti(2, 2) = c33, vti(0, 2) = vti(2, 0) = vti(1, 2) = vti(2, 1) = c13;
+  vti(0, 1) = vti(1, 0) = c11 - 2 * c55, vti(3, 3) = vti(4, 4) = vti(5, 5) = c55;  // the 6x6 of the x-z constants
+  auto model = [&](int first_tilted_row) {
+    ElasticModel m = homogeneous(80, 70, 5, 3000, 1500, static_cast<float>(rho));
+    const std::size_t n = m.grid.size();
+    m.c11.assign(n, 0), m.c13.assign(n, 0), m.c33.assign(n, 0), m.c55.assign(n, 0), m.c15.assign(n, 0), m.c35.assign(n, 0);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> angle(-40, 40);
+    for (int k = 0; k < m.grid.nz; ++k)
+      for (int i = 0; i < m.grid.nx; ++i) {
+        const std::size_t c = m.grid.index(k, i);
+        if (k < 6) {  // water
+          m.vp[c] = 1500, m.vs[c] = 0, m.rho[c] = 1000;
+          m.c11[c] = m.c13[c] = m.c33[c] = static_cast<float>(1000.0 * 1500 * 1500);
+          continue;
+        }
+        const rockphys::Stiffness t = rockphys::rotated_xz(vti, k >= first_tilted_row ? angle(rng) * 3.14159265358979323846 / 180 : 0.0);
+        m.c11[c] = static_cast<float>(t(0, 0)), m.c13[c] = static_cast<float>(t(0, 2)), m.c33[c] = static_cast<float>(t(2, 2));
+        m.c55[c] = static_cast<float>(t(4, 4)), m.c15[c] = static_cast<float>(t(0, 4)), m.c35[c] = static_cast<float>(t(2, 4));
+      }
+    return m;
+  };
+  // Tilted rock from the surface down (the water rows replaced by row 10's tilted rock).
+  ElasticModel near = model(0);
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < near.grid.nx; ++i) {
+      const std::size_t c = near.grid.index(k, i), below = near.grid.index(10, i);
+      near.vp[c] = near.vp[below], near.vs[c] = near.vs[below], near.rho[c] = near.rho[below];
+      for (auto* f : {&near.c11, &near.c13, &near.c33, &near.c55, &near.c15, &near.c35}) (*f)[c] = (*f)[below];
+    }
+  REQUIRE_THROWS_WITH(ElasticSolver(near, long_run_options(4)), Catch::Matchers::Contains("within 5 rows of the free surface"));
+  const ElasticModel deep = model(6);
+  check_bounded(long_run(deep, long_run_options(4), 200, 100, 20000, 15000), 1e-3);
 }
