@@ -95,6 +95,20 @@ struct AcousticSolver::Impl {
   };
   std::vector<Receiver> receivers;
 
+  // For two steps per sweep (advance): the sources' cells and the receivers' cells by row, in
+  // their original order within a row (so each cell sums its terms as step() does), rebuilt
+  // when sources or receivers are added; the first step's wavelet values, and the receivers'
+  // cell values of the first step.
+  struct ByRow {
+    std::vector<std::size_t> start;  // nz + 1
+    std::vector<std::size_t> index;  // (term << 32 | cell) for sources, receiver * 4 + corner for receivers
+  };
+  bool rows_stale = true, rows_inside = true;
+  ByRow source_rows, receiver_rows;
+  std::vector<float> wavelet_now, receiver_cells;
+  void build_rows();
+  void after_first(int k);
+
   // Computational (padded) indices of model cell (k, i).
   int column(int i) const { return i + n_pml; }
   int row(int k) const { return k + n_top; }
@@ -222,6 +236,7 @@ void AcousticSolver::add_point_source(double x, double z, Wavelet wavelet) {
   }
   term.wavelet = std::move(wavelet);
   s.sources.push_back(std::move(term));
+  s.rows_stale = true;
 }
 
 void AcousticSolver::add_distributed_source(const std::vector<float>& density, Wavelet wavelet,
@@ -249,6 +264,7 @@ void AcousticSolver::add_distributed_source(const std::vector<float>& density, W
     }
   term.wavelet = std::move(wavelet);
   s.sources.push_back(std::move(term));
+  s.rows_stale = true;
 }
 
 int AcousticSolver::add_receivers(const std::vector<double>& x, const std::vector<double>& z) {
@@ -261,6 +277,7 @@ int AcousticSolver::add_receivers(const std::vector<double>& x, const std::vecto
     Impl::Receiver r;
     s.bilinear(x[j], z[j], "receiver", r.cell, r.weight);
     s.receivers.push_back(r);
+    s.rows_stale = true;
     recording_.x.push_back(x[j]);
     recording_.z.push_back(z[j]);
   }
@@ -268,6 +285,92 @@ int AcousticSolver::add_receivers(const std::vector<double>& x, const std::vecto
   recording_.samples.resize(s.receivers.size() * static_cast<std::size_t>(recording_.n_samples),
                             0.0f);
   return first;
+}
+
+void AcousticSolver::Impl::build_rows() {
+  const int nz = layout.nz;
+  rows_inside = true;
+  auto row_of = [&](std::size_t cell) { return static_cast<int>(cell / static_cast<std::size_t>(layout.stride)) - kernel::Layout::halo; };
+  auto build = [&](ByRow& by, const std::vector<std::pair<int, std::size_t>>& entries) {
+    by.start.assign(static_cast<std::size_t>(nz) + 1, 0);
+    for (const auto& [k, e] : entries) ++by.start[static_cast<std::size_t>(k) + 1];
+    for (int k = 0; k < nz; ++k) by.start[k + 1] += by.start[k];
+    by.index.assign(entries.size(), 0);
+    std::vector<std::size_t> fill(by.start.begin(), by.start.end() - 1);
+    for (const auto& [k, e] : entries) by.index[fill[k]++] = e;
+  };
+  std::vector<std::pair<int, std::size_t>> e;
+  for (std::size_t t = 0; t < sources.size(); ++t)
+    for (std::size_t c = 0; c < sources[t].cells.size(); ++c) {
+      const int k = row_of(sources[t].cells[c]);
+      rows_inside = rows_inside && k >= 0 && k < nz && c < (std::size_t{1} << 32);
+      if (k >= 0 && k < nz) e.push_back({k, t << 32 | c});
+    }
+  build(source_rows, e);
+  e.clear();
+  for (std::size_t r = 0; r < receivers.size(); ++r)
+    for (int c = 0; c < 4; ++c) {
+      const int k = row_of(receivers[r].cell[c]);
+      rows_inside = rows_inside && k >= 0 && k < nz;
+      if (k >= 0 && k < nz) e.push_back({k, r * 4 + static_cast<std::size_t>(c)});
+    }
+  build(receiver_rows, e);
+  wavelet_now.assign(sources.size(), 0.0f);
+  receiver_cells.assign(receivers.size() * 4, 0.0f);
+  rows_stale = false;
+}
+
+// Row k's pressure at the first step of a pair is done: its sources added (as step() adds them,
+// term by term), then its receiver cells read.
+void AcousticSolver::Impl::after_first(int k) {
+  float* pp = p.data();
+  for (std::size_t q = source_rows.start[k]; q < source_rows.start[k + 1]; ++q) {
+    const std::size_t t = source_rows.index[q] >> 32, c = source_rows.index[q] & 0xffffffffu;
+    if (wavelet_now[t] != 0.0f) pp[sources[t].cells[c]] += wavelet_now[t] * sources[t].weights[c];
+  }
+  for (std::size_t q = receiver_rows.start[k]; q < receiver_rows.start[k + 1]; ++q) {
+    const std::size_t r = receiver_rows.index[q] / 4, c = receiver_rows.index[q] % 4;
+    receiver_cells[receiver_rows.index[q]] = pp[receivers[r].cell[c]];
+  }
+}
+
+void AcousticSolver::advance() {
+  Impl& s = *impl_;
+  if (s.rows_stale) s.build_rows();
+  if (n_steps_ - step_ < 2 || !s.rows_inside) return step();
+  const bool free_surface = s.options.free_surface;
+  // The first step's wavelet values: p(t + dt) += dt f(t + dt/2), as step().
+  for (std::size_t t = 0; t < s.sources.size(); ++t) s.wavelet_now[t] = static_cast<float>(s.sources[t].wavelet((step_ + 0.5) * dt_));
+  kernel::update_fused_two(s.layout, s.p.data(), s.vx.data(), s.vz.data(), s.cbx.data(), s.cbz.data(), s.ck.data(), s.cpml, free_surface,
+                           [&s](int k) { s.after_first(k); });
+  ++step_;
+  const int n = recording_.n_samples;
+  if (step_ < n)
+    for (std::size_t r = 0; r < s.receivers.size(); ++r) {
+      double v = 0;
+      for (int c = 0; c < 4; ++c) v += static_cast<double>(s.receivers[r].weight[c]) * s.receiver_cells[r * 4 + c];
+      recording_.samples[r * n + step_] = static_cast<float>(v);
+    }
+  // The second step's sources, mirror and receivers, as step() does after its sweep.
+  const double t_half = (step_ + 0.5) * dt_;
+  for (const auto& term : s.sources) {
+    const double w = term.wavelet(t_half);
+    if (w == 0.0) continue;
+    const float wf = static_cast<float>(w);
+    float* p = s.p.data();
+    for (std::size_t c = 0; c < term.cells.size(); ++c) p[term.cells[c]] += wf * term.weights[c];
+  }
+  if (free_surface) kernel::mirror_pressure_free_surface(s.layout, s.p.data());
+  ++step_;
+  if (step_ < n) {
+    const float* p = s.p.data();
+    for (std::size_t r = 0; r < s.receivers.size(); ++r) {
+      const auto& rc = s.receivers[r];
+      double v = 0;
+      for (int c = 0; c < 4; ++c) v += static_cast<double>(rc.weight[c]) * p[rc.cell[c]];
+      recording_.samples[r * n + step_] = static_cast<float>(v);
+    }
+  }
 }
 
 void AcousticSolver::step() {

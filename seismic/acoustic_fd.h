@@ -72,17 +72,19 @@ double max_stable_dt(const AcousticModel& model);
 
 // Source time function, evaluated at the half steps t = (n + 1/2) dt.
 using Wavelet = std::function<double(double t)>;
-// Called from the driver loop after each step (never from inside the kernel).
+// Called from the driver loop after each advance, one step or two (never from inside the kernel).
 using ProgressCallback = std::function<void(long step, long n_steps)>;
 
 // The driver loop of a solver (AcousticSolver, ElasticSolver): steps to n_steps(), checks the
-// wavefield every check_interval steps and at the end, reports progress after each step.
+// wavefield every check_interval steps (at the first advance past it) and at the end, reports
+// progress after each advance (one step, or two for the acoustic solver).
 template <class Solver>
 void run_steps(Solver& solver, int check_interval, const ProgressCallback& progress) {
+  long checked = solver.step_index();
   while (solver.step_index() < solver.n_steps()) {
-    solver.step();
+    solver.advance();  // one step, or two (the acoustic solver's temporal blocking)
     const long n = solver.step_index();
-    if (n % check_interval == 0 || n == solver.n_steps()) solver.check_finite();
+    if (n - checked >= check_interval || n == solver.n_steps()) solver.check_finite(), checked = n;
     if (progress) progress(n, solver.n_steps());
   }
 }
@@ -131,6 +133,10 @@ class AcousticSolver {
 
   // Advances one step (velocities to t + dt/2, pressure to t + dt) and records.
   void step();
+  // Advances two steps in one sweep over the fields (kernel::update_fused_two, temporal
+  // blocking), or one when only one is left: the same fields and recordings as step() twice,
+  // bit for bit, in about half the memory traffic.
+  void advance();
   // Steps up to n_steps, checks the pressure for NaN/Inf every nan_check_interval steps and at
   // the end (NumericalError naming step, time and cell, x and z in m), reports progress.
   void run(const ProgressCallback& progress = {});

@@ -160,6 +160,82 @@ void update_fused(const Layout& layout, float* p, float* vx, float* vz, const fl
   }
 }
 
+void update_fused_two(const Layout& layout, float* p, float* vx, float* vz, const float* cbx, const float* cbz, const float* ck, Cpml& cpml,
+                      bool free_surface, const std::function<void(int)>& after_first) {
+  // Dependencies (velocity row k reads pressure rows k - 1 .. k + 2, pressure row k velocity
+  // rows k - 2 .. k + 1; every update is in place, so a row's old value must outlive its
+  // readers). Per block [k0, k1), the interior wavefront does the first step's velocities on
+  // every row and its pressures on [k0 + 2, k1 - 2], the second step's velocities on
+  // [k0 + 3, k1 - 4] and pressures on [k0 + 5, k1 - 5]; then, each after a barrier: (B) the
+  // first step's edge pressure rows k0, k0 + 1, k1 - 1; (C) the second step's edge velocity rows
+  // (k0 .. k0 + 2 and k1 - 3 .. k1 - 1) and the pressure rows k0 + 2 .. k0 + 4, k1 - 4 .. k1 - 2;
+  // (D) the second step's edge pressure rows k0, k0 + 1, k1 - 1.
+  const int nz = layout.nz;
+  const int k_begin = free_surface ? -1 : 0;
+  constexpr int min_rows = 12;  // the interior and its edge bands apart
+#pragma omp parallel if (use_threads(layout))
+  {
+    const FlushSubnormals flush;
+#ifdef _OPENMP
+    const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
+#else
+    const int n_blocks = 1, b = 0;
+#endif
+    const bool split = nz >= min_rows * n_blocks;
+    const int k0 = split ? static_cast<int>(static_cast<long>(nz) * b / n_blocks) : (b == 0 ? 0 : nz);
+    const int k1 = split ? static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks) : nz;
+    const bool mine = k1 > k0;
+    const int top = k0 == 0 ? k_begin : k0;  // the first velocity row (the surface's vz row -1)
+    auto velocity = [&](int k) {
+      velocity_row(layout, k, p, vx, vz, cbx, cbz, cpml);
+      if (k == 0 && free_surface) mirror_velocity_free_surface(layout, vz);
+    };
+    auto first_pressure = [&](int k) {
+      pressure_row(layout, k, p, vx, vz, ck, cpml);
+      after_first(k);
+    };
+    auto in = [](int k, int lo, int hi) { return k >= lo && k <= hi; };
+    // The edge rows of a block (k0, k0 + 1, k1 - 1), each once.
+    auto edges = [&](const auto& f) {
+      const int e[3] = {k0, k0 + 1, k1 - 1};
+      for (int q = 0; q < 3; ++q)
+        if (e[q] >= k0 && e[q] < k1 && (q == 0 || e[q] != e[q - 1]) && !(q == 2 && e[2] == e[0])) f(e[q]);
+    };
+    if (mine) {
+      if (k1 - k0 >= min_rows) {
+        for (int j = top; j < k1 + 4; ++j) {
+          if (j < k1) velocity(j);
+          if (in(j - 1, k0 + 2, k1 - 2)) first_pressure(j - 1);
+          if (in(j - 3, k0 + 3, k1 - 4)) velocity(j - 3);
+          if (in(j - 4, k0 + 5, k1 - 5)) pressure_row(layout, j - 4, p, vx, vz, ck, cpml);
+        }
+      } else {  // too few rows for the bands (a small grid on one block): the steps one by one
+        for (int j = top; j < k1; ++j) velocity(j);
+        for (int j = k0 + 2; j <= k1 - 2; ++j) first_pressure(j);
+      }
+    }
+#pragma omp barrier
+    if (mine) {
+      edges(first_pressure);
+      if (k0 == 0 && free_surface) mirror_pressure_free_surface(layout, p);
+    }
+#pragma omp barrier
+    if (mine) {
+      if (k1 - k0 >= min_rows) {
+        for (int k = top; k <= k0 + 2; ++k) velocity(k);
+        for (int k = k1 - 3; k < k1; ++k) velocity(k);
+        for (int k = k0 + 2; k <= k0 + 4; ++k) pressure_row(layout, k, p, vx, vz, ck, cpml);
+        for (int k = k1 - 4; k <= k1 - 2; ++k) pressure_row(layout, k, p, vx, vz, ck, cpml);
+      } else {
+        for (int k = top; k < k1; ++k) velocity(k);
+        for (int k = k0 + 2; k <= k1 - 2; ++k) pressure_row(layout, k, p, vx, vz, ck, cpml);
+      }
+    }
+#pragma omp barrier
+    if (mine) edges([&](int k) { pressure_row(layout, k, p, vx, vz, ck, cpml); });
+  }
+}
+
 void mirror_pressure_free_surface(const Layout& layout, float* p) {
   float* __restrict g1 = p + layout.at(-1, 0);
   float* __restrict g2 = p + layout.at(-2, 0);

@@ -10,6 +10,7 @@
 // The coefficient arrays have the same layout and fold dt / dx in:
 //   cbx = dt b_x / dx,  cbz = dt b_z / dx  (b = 1/rho on the velocity nodes),  ck = dt K / dx.
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace fourd::seismic::kernel {
@@ -73,6 +74,20 @@ void update_pressure(const Layout& layout, float* p, const float* vx, const floa
 // sweeps' 48.
 void update_fused(const Layout& layout, float* p, float* vx, float* vz, const float* cbx, const float* cbz, const float* ck, Cpml& cpml,
                   bool free_surface);
+
+// Two steps in one sweep (temporal blocking, a wavefront two levels deep): the results of
+// update_fused twice, bit for bit, with `after_first(k)` called once for every row k in
+// [0, nz) right after its pressure at the first step is computed and before any of the second
+// step's updates read it (the caller adds the first step's sources there and samples its
+// receivers; the thread that computed the row calls it, so calls for different rows may run
+// concurrently), and the first step's free-surface pressure mirror done here after rows 0 and 1
+// have had theirs. Each thread's block of rows runs the wavefront (velocity row j, pressure row
+// j - 1, second-step velocity row j - 3, pressure row j - 4) over its interior; three barriers
+// then finish the rows near the blocks' edges in dependency order. The fields stream once per
+// two steps while the five rows between the fronts stay in cache: measured 1.9x the fused
+// sweep's rate on one thread at 2000^2 and 4000^2 without CPML (docs/seismic.md).
+void update_fused_two(const Layout& layout, float* p, float* vx, float* vz, const float* cbx, const float* cbz, const float* ck, Cpml& cpml,
+                      bool free_surface, const std::function<void(int)>& after_first);
 
 // Image-method free surface on the row k = -1/2 (acoustic_fd.h): p(-1) = -p(0),
 // p(-2) = -p(1) after the pressure update; vz(-2) = vz(0) (vz(k) sits at k + 1/2) after the

@@ -191,6 +191,7 @@ class ElasticSolver {
   int add_receivers(const std::vector<double>& x, const std::vector<double>& z);
 
   void step();
+  void advance() { step(); }  // run_steps' unit of work (acoustic_fd.h)
   void run(const ProgressCallback& progress = {});
   void check_finite() const;
 

@@ -293,18 +293,21 @@ TEST_CASE("the free surface reflects with reversed polarity, as an image source 
   REQUIRE(trace_error < (1 + tol::dispersion_prediction) * predicted);
 }
 
-TEST_CASE("the progress callback is called once per step with the total", "[seismic]") {
+TEST_CASE("the progress callback is called once per advance (two steps) with the step reached and the total", "[seismic]") {
   const auto model = homogeneous(10, 10, 10.0, 2000.0f);
   AcousticOptions options;
   options.t_max = 0.02;
   AcousticSolver solver(model, options);
   long calls = 0, last = 0, total = 0;
+  bool by_two = true;
   solver.run([&](long step, long n_steps) {
     ++calls;
+    by_two = by_two && (step - last == 2 || (step == n_steps && step - last == 1));
     last = step;
     total = n_steps;
   });
-  REQUIRE(calls == solver.n_steps());
+  CHECK(by_two);
+  REQUIRE(calls == (solver.n_steps() + 1) / 2);
   REQUIRE(last == solver.n_steps());
   REQUIRE(total == solver.n_steps());
 }
@@ -360,7 +363,82 @@ TEST_CASE("the fused acoustic sweep gives the two-sweep update bit for bit, on 1
       CHECK(ca.psi_dvxdx == cb.psi_dvxdx);
       CHECK(ca.psi_dvzdz == cb.psi_dvzdz);
       CHECK(ca.psi_dpdz == cb.psi_dpdz);
+      // Two steps in one sweep against two fused steps, with a first-step hook that adds a
+      // source to every row (two cells) and reads a receiver cell of it: the same fields, CPML
+      // memories and receiver values, bit for bit.
+      std::vector<float> pc = p0, vxc = vx0, vzc = vz0, pd = p0, vxd = vx0, vzd = vz0;
+      k::Cpml cc = cp0, cd = cp0;
+      if (fs) cc.n_top = cd.n_top = 0;
+      auto source = [&](std::vector<float>& pp, int row) {
+        pp[L.at(row, row % L.nx)] += 0.25f;
+        pp[L.at(row, (7 * row + 3) % L.nx)] -= 0.125f;
+      };
+      std::vector<float> seen_c(L.nz), seen_d(L.nz);
+      for (int pair = 0; pair < 2; ++pair) {
+        k::update_fused(L, pc.data(), vxc.data(), vzc.data(), cbx.data(), cbz.data(), ck.data(), cc, fs);
+        for (int row = 0; row < L.nz; ++row) source(pc, row), seen_c[row] = pc[L.at(row, (3 * row) % L.nx)];
+        if (fs) k::mirror_pressure_free_surface(L, pc.data());
+        k::update_fused(L, pc.data(), vxc.data(), vzc.data(), cbx.data(), cbz.data(), ck.data(), cc, fs);
+        if (fs) k::mirror_pressure_free_surface(L, pc.data());
+        std::vector<int> calls(L.nz, 0);
+        k::update_fused_two(L, pd.data(), vxd.data(), vzd.data(), cbx.data(), cbz.data(), ck.data(), cd, fs, [&](int row) {
+          ++calls[row];
+          source(pd, row), seen_d[row] = pd[L.at(row, (3 * row) % L.nx)];
+        });
+        if (fs) k::mirror_pressure_free_surface(L, pd.data());
+        CHECK(std::all_of(calls.begin(), calls.end(), [](int c) { return c == 1; }));
+        CHECK(seen_c == seen_d);
+      }
+      CHECK(pc == pd);
+      CHECK(vxc == vxd);
+      CHECK(vzc == vzd);
+      CHECK(cc.psi_dvxdx == cd.psi_dvxdx);
+      CHECK(cc.psi_dpdx == cd.psi_dpdx);
+      CHECK(cc.psi_dvzdz == cd.psi_dvzdz);
+      CHECK(cc.psi_dpdz == cd.psi_dpdz);
     }
   omp_set_num_threads(threads_before);
   }
+}
+
+TEST_CASE("the acoustic solver's two-step advance records what step() does, bit for bit", "[seismic]") {
+  // A layered model above the threading threshold with a free surface and without, a point
+  // source, a distributed source reaching into the side layers, receivers at the surface and at
+  // depth, an odd number of steps (the last advance one step): run() (two steps per sweep)
+  // against step() alone, 1 and 2 threads.
+  AcousticModel model;
+  model.grid = Grid2D{660, 600, 0.0, 5.0, 0.0, 5.0, VerticalAxis::depth};
+  model.vp.assign(model.grid.size(), 2000.0f);
+  model.rho.assign(model.grid.size(), 2100.0f);
+  for (int kk = 300; kk < model.grid.nz; ++kk)
+    for (int i = 0; i < model.grid.nx; ++i) model.vp[model.grid.index(kk, i)] = 2800.0f, model.rho[model.grid.index(kk, i)] = 2300.0f;
+  std::vector<float> reflector(model.grid.size(), 0.0f);
+  for (int i = 0; i < model.grid.nx; ++i) reflector[model.grid.index(300, i)] = 1e3f;
+  const int threads_before = omp_get_max_threads();
+  for (bool fs : {false, true})
+    for (int threads : {1, 2}) {
+      CAPTURE(fs, threads);
+      omp_set_num_threads(threads);
+      AcousticOptions o;
+      o.free_surface = fs;
+      o.t_max = 0.1;
+      std::vector<Recording> rec;
+      std::vector<std::vector<float>> fields;
+      for (bool paired : {false, true}) {
+        AcousticSolver s(model, o);
+        s.add_point_source(1000, 400, [](double t) { return delayed_ricker(t, 25.0); });
+        s.add_distributed_source(reflector, [](double t) { return delayed_ricker(t, 30.0); }, AcousticSolver::SourceEdges::extend_sideways);
+        s.add_receivers({500, 1500, 3000, 1234.5}, {0, 0, 1000, 777.7});
+        REQUIRE(s.n_steps() % 2 == 1);
+        if (paired)
+          s.run();
+        else
+          while (s.step_index() < s.n_steps()) s.step();
+        rec.push_back(s.recording());
+        fields.push_back(s.pressure().data);
+      }
+      CHECK(rec[0].samples == rec[1].samples);
+      CHECK(fields[0] == fields[1]);
+    }
+  omp_set_num_threads(threads_before);
 }
