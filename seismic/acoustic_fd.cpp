@@ -351,33 +351,18 @@ void AcousticSolver::advance() {
       for (int c = 0; c < 4; ++c) v += static_cast<double>(s.receivers[r].weight[c]) * s.receiver_cells[r * 4 + c];
       recording_.samples[r * n + step_] = static_cast<float>(v);
     }
-  // The second step's sources, mirror and receivers, as step() does after its sweep.
-  const double t_half = (step_ + 0.5) * dt_;
-  for (const auto& term : s.sources) {
-    const double w = term.wavelet(t_half);
-    if (w == 0.0) continue;
-    const float wf = static_cast<float>(w);
-    float* p = s.p.data();
-    for (std::size_t c = 0; c < term.cells.size(); ++c) p[term.cells[c]] += wf * term.weights[c];
-  }
-  if (free_surface) kernel::mirror_pressure_free_surface(s.layout, s.p.data());
-  ++step_;
-  if (step_ < n) {
-    const float* p = s.p.data();
-    for (std::size_t r = 0; r < s.receivers.size(); ++r) {
-      const auto& rc = s.receivers[r];
-      double v = 0;
-      for (int c = 0; c < 4; ++c) v += static_cast<double>(rc.weight[c]) * p[rc.cell[c]];
-      recording_.samples[r * n + step_] = static_cast<float>(v);
-    }
-  }
+  finish_step();  // the second step's sources, mirror and receivers
 }
 
 void AcousticSolver::step() {
   Impl& s = *impl_;
-  const bool free_surface = s.options.free_surface;
   // v(t + dt/2), its free-surface mirror and p(t + dt) in one sweep (acoustic_kernel.h).
-  kernel::update_fused(s.layout, s.p.data(), s.vx.data(), s.vz.data(), s.cbx.data(), s.cbz.data(), s.ck.data(), s.cpml, free_surface);
+  kernel::update_fused(s.layout, s.p.data(), s.vx.data(), s.vz.data(), s.cbx.data(), s.cbz.data(), s.ck.data(), s.cpml, s.options.free_surface);
+  finish_step();
+}
+
+void AcousticSolver::finish_step() {
+  Impl& s = *impl_;
   // Sources enter (1) centred at the half step: p(t + dt) += dt f(t + dt/2).
   const double t_half = (step_ + 0.5) * dt_;
   for (const auto& term : s.sources) {
@@ -388,7 +373,7 @@ void AcousticSolver::step() {
     const std::size_t n = term.cells.size();
     for (std::size_t c = 0; c < n; ++c) p[term.cells[c]] += wf * term.weights[c];
   }
-  if (free_surface) kernel::mirror_pressure_free_surface(s.layout, s.p.data());
+  if (s.options.free_surface) kernel::mirror_pressure_free_surface(s.layout, s.p.data());
   ++step_;
   if (step_ < recording_.n_samples) {
     const float* p = s.p.data();

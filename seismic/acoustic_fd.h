@@ -151,6 +151,9 @@ class AcousticSolver {
   double energy() const;
 
  private:
+  // After a step's (or a pair's second step's) sweep: its sources, the free-surface mirror,
+  // the step count and the receivers.
+  void finish_step();
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double dt_ = 0;

@@ -98,6 +98,21 @@ void pressure_row(const Layout& layout, int k, float* p, const float* vx, const 
   }
 }
 
+// This thread's rows [k0, k1) of nz (contiguous, equal shares); with blocks under min_rows
+// rows (which could not keep their edge rows apart) block 0 takes every row, the others none.
+struct Block {
+  int k0, k1;
+};
+Block thread_block(int nz, int min_rows) {
+#ifdef _OPENMP
+  const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
+#else
+  const int n_blocks = 1, b = 0;
+#endif
+  if (nz < min_rows * n_blocks) return b == 0 ? Block{0, nz} : Block{nz, nz};
+  return {static_cast<int>(static_cast<long>(nz) * b / n_blocks), static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks)};
+}
+
 }  // namespace
 
 void update_velocity(const Layout& layout, const float* p, float* vx, float* vz,
@@ -127,16 +142,7 @@ void update_fused(const Layout& layout, float* p, float* vx, float* vz, const fl
 #pragma omp parallel if (use_threads(layout))
   {
     const FlushSubnormals flush;
-#ifdef _OPENMP
-    const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
-#else
-    const int n_blocks = 1, b = 0;
-#endif
-    // This thread's rows [k0, k1) (contiguous, equal shares); blocks under 4 rows cannot keep
-    // their boundary rows apart, so then block 0 takes every row.
-    const bool split = nz >= 4 * n_blocks;
-    const int k0 = split ? static_cast<int>(static_cast<long>(nz) * b / n_blocks) : (b == 0 ? 0 : nz);
-    const int k1 = split ? static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks) : (b == 0 ? nz : nz);
+    const auto [k0, k1] = thread_block(nz, 4);  // blocks of 4 rows keep their boundary rows apart
     // Phase 1: the velocity rows and the pressure rows that need no other block's velocities
     // or old pressures, the pressure row m one row behind the velocity row m + 1 (so no
     // velocity row still to come reads it).
@@ -176,14 +182,7 @@ void update_fused_two(const Layout& layout, float* p, float* vx, float* vz, cons
 #pragma omp parallel if (use_threads(layout))
   {
     const FlushSubnormals flush;
-#ifdef _OPENMP
-    const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
-#else
-    const int n_blocks = 1, b = 0;
-#endif
-    const bool split = nz >= min_rows * n_blocks;
-    const int k0 = split ? static_cast<int>(static_cast<long>(nz) * b / n_blocks) : (b == 0 ? 0 : nz);
-    const int k1 = split ? static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks) : nz;
+    const auto [k0, k1] = thread_block(nz, min_rows);
     const bool mine = k1 > k0;
     const int top = k0 == 0 ? k_begin : k0;  // the first velocity row (the surface's vz row -1)
     auto velocity = [&](int k) {

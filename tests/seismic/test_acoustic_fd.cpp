@@ -340,6 +340,17 @@ TEST_CASE("the fused acoustic sweep gives the two-sweep update bit for bit, on 1
   for (auto* v : {&cp0.psi_dpdz, &cp0.psi_dvzdz}) v->resize(static_cast<std::size_t>(40) * L.nx);
   for (auto* v : {&cp0.psi_dpdx, &cp0.psi_dvxdx, &cp0.psi_dpdz, &cp0.psi_dvzdz})
     for (float& x : *v) x = u(gen);
+  // The fields and every CPML memory equal, bit for bit.
+  auto same_state = [](const std::vector<float>& pa, const std::vector<float>& vxa, const std::vector<float>& vza, const k::Cpml& ca,
+                       const std::vector<float>& pb, const std::vector<float>& vxb, const std::vector<float>& vzb, const k::Cpml& cb) {
+    CHECK(pa == pb);
+    CHECK(vxa == vxb);
+    CHECK(vza == vzb);
+    CHECK(ca.psi_dvxdx == cb.psi_dvxdx);
+    CHECK(ca.psi_dpdx == cb.psi_dpdx);
+    CHECK(ca.psi_dvzdz == cb.psi_dvzdz);
+    CHECK(ca.psi_dpdz == cb.psi_dpdz);
+  };
   const int threads_before = omp_get_max_threads();
   // 3 threads: uneven blocks; 90 and 10 rows: blocks of a few rows, and (10 < 4 x 3) the
   // unsplit path.
@@ -357,12 +368,7 @@ TEST_CASE("the fused acoustic sweep gives the two-sweep update bit for bit, on 1
         k::update_fused(L, pb.data(), vxb.data(), vzb.data(), cbx.data(), cbz.data(), ck.data(), cb, fs);
         if (fs) k::mirror_pressure_free_surface(L, pa.data()), k::mirror_pressure_free_surface(L, pb.data());
       }
-      CHECK(pa == pb);
-      CHECK(vxa == vxb);
-      CHECK(vza == vzb);
-      CHECK(ca.psi_dvxdx == cb.psi_dvxdx);
-      CHECK(ca.psi_dvzdz == cb.psi_dvzdz);
-      CHECK(ca.psi_dpdz == cb.psi_dpdz);
+      same_state(pa, vxa, vza, ca, pb, vxb, vzb, cb);
       // Two steps in one sweep against two fused steps, with a first-step hook that adds a
       // source to every row (two cells) and reads a receiver cell of it: the same fields, CPML
       // memories and receiver values, bit for bit.
@@ -389,13 +395,7 @@ TEST_CASE("the fused acoustic sweep gives the two-sweep update bit for bit, on 1
         CHECK(std::all_of(calls.begin(), calls.end(), [](int c) { return c == 1; }));
         CHECK(seen_c == seen_d);
       }
-      CHECK(pc == pd);
-      CHECK(vxc == vxd);
-      CHECK(vzc == vzd);
-      CHECK(cc.psi_dvxdx == cd.psi_dvxdx);
-      CHECK(cc.psi_dpdx == cd.psi_dpdx);
-      CHECK(cc.psi_dvzdz == cd.psi_dvzdz);
-      CHECK(cc.psi_dpdz == cd.psi_dpdz);
+      same_state(pc, vxc, vzc, cc, pd, vxd, vzd, cd);
     }
   omp_set_num_threads(threads_before);
   }
