@@ -17,11 +17,14 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
 #include "bench/bench.h"
 #include "seismic/elastic_fd.h"
+#include "seismic/elastic_kernel.h"
+#include "seismic/fd_coefficients.h"
 #include "seismic/wavelet.h"
 
 namespace fourd::bench {
@@ -29,6 +32,39 @@ namespace fourd::bench {
 namespace {
 
 constexpr double bytes_per_cell_update = 80.0;
+
+// The kernel alone (no CPML, no free surface) on n x n cells: the solver's two sweeps per step
+// (update_velocity, update_stress) or two steps per sweep (update_two_steps, temporal blocking,
+// 40 B per cell update); Mcell/s, the best of 3.
+double kernel_rate(int n, int order, int steps, int threads, bool two_steps) {
+  namespace ek = seismic::elastic_kernel;
+  omp_set_num_threads(threads);
+  const ek::Layout L(n, n);
+  std::vector<float> vx(L.size(), 0.0f), vz(L.size(), 0.0f), sxx(L.size(), 0.0f), szz(L.size(), 0.0f), sxz(L.size(), 0.0f);
+  const std::vector<float> bx(L.size(), 1e-3f), bz(L.size(), 1e-3f), c11(L.size(), 1e-3f), c13(L.size(), 1e-3f), c33(L.size(), 1e-3f),
+      mxz(L.size(), 1e-3f);
+  sxx[L.at(n / 2, n / 2)] = 1.0f;
+  ek::Stencil st;
+  const std::vector<double> c = seismic::staggered_coefficients(order, seismic::FdCoefficients::taylor);
+  st.n = static_cast<int>(c.size());
+  for (int m = 0; m < st.n; ++m) st.c[m] = static_cast<float>(c[m]);
+  ek::Cpml cp;
+  const ek::Fields f{vx.data(), vz.data(), sxx.data(), szz.data(), sxz.data()};
+  const ek::Coefficients co{bx.data(), bz.data(), c11.data(), c13.data(), c33.data(), mxz.data()};
+  const ek::StepHooks none;
+  auto two = [&] {
+    if (two_steps) return ek::update_two_steps(L, st, f, co, cp, false, none);
+    for (int q = 0; q < 2; ++q) ek::update_velocity(L, st, f, co, cp), ek::update_stress(L, st, f, co, cp, false);
+  };
+  two();
+  double best = 0;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; s += 2) two();
+    best = std::max(best, static_cast<double>(n) * n * steps / seconds_since(t0) / 1e6);
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -108,6 +144,25 @@ int run_elastic(const std::string& csv_path) {
         rows.push_back(fmt::format("4,{},{},{},{},{:.6f},{:.1f},{:.2f},{},{:.1f},{}", n, cells, threads, steps, seconds, rate, bandwidth[ti] / 1e9,
                                    bytes, bound, v));
     }
+  // Temporal blocking, the kernel alone (not yet in the solver: issue 11).
+  fmt::print("\nkernel alone, best of 3: two sweeps per step ({} B per cell update) against two steps per sweep ({} B)\n", bytes_per_cell_update,
+             bytes_per_cell_update / 2);
+  fmt::print("{:>6} {:>11} {:>8} {:>14} {:>9} {:>14} {:>9} {:>9}\n", "order", "grid", "threads", "2 sweeps Mc/s", "of bound", "2 steps Mc/s",
+             "of bound", "speed-up");
+  for (int n : {2000, 4000})
+    for (int order : {4, 8})
+      for (std::size_t ti = 0; ti < thread_counts.size(); ++ti) {
+        const int steps = n == 2000 ? 40 : 10;
+        const double sweeps = kernel_rate(n, order, steps, thread_counts[ti], false), blocked = kernel_rate(n, order, steps, thread_counts[ti], true);
+        const double bound = bandwidth[ti] / bytes_per_cell_update / 1e6;
+        fmt::print("{:>6} {:>11} {:>8} {:>14.0f} {:>8.0f}% {:>14.0f} {:>8.0f}% {:>8.2f}x\n", order, fmt::format("{}x{}", n, n), thread_counts[ti],
+                   sweeps, 100 * sweeps / bound, blocked, 50 * blocked / bound, blocked / sweeps);
+        const long cells = static_cast<long>(n) * n;
+        rows.push_back(fmt::format("{},{},{},{},{},,{:.1f},{:.2f},{},{:.1f},kernel_two_sweeps", order, n, cells, thread_counts[ti], steps, sweeps,
+                                   bandwidth[ti] / 1e9, bytes_per_cell_update, bound));
+        rows.push_back(fmt::format("{},{},{},{},{},,{:.1f},{:.2f},{},{:.1f},kernel_two_steps", order, n, cells, thread_counts[ti], steps, blocked,
+                                   bandwidth[ti] / 1e9, bytes_per_cell_update / 2, 2 * bound));
+      }
   omp_set_num_threads(max_threads);
   fmt::print("(a rate above the bound means part of the working set stays in cache; grids under 400k cells run on one thread)\n");
   write_csv(csv_path, "order,n,cells,threads,steps,seconds,mcells_per_s,bandwidth_gb_s,bytes_per_cell_update,bound_mcells_per_s,variant", rows);

@@ -6,6 +6,10 @@
 #include "seismic/acoustic_kernel.h"
 #include "seismic/flush_subnormals.h"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace fourd::seismic::elastic_kernel {
 
 bool use_threads(const Layout& layout) {
@@ -207,7 +211,95 @@ void stress_rows(const Layout& L, const Stencil& st, Fields f, Coefficients co, 
   }
 }
 
+// The two-step sweep of half order N (elastic_kernel.h update_two_steps). With reach R = N:
+// velocity row k reads stress rows k - R .. k + R and stress row k velocity rows k - R .. k + R.
+// Per block [k0, k1): (A) the wavefront over the first step's velocities on every row and its
+// stresses on [k0 + R, k1 - R - 1], the second step's velocities on [k0 + 2R, k1 - 2R - 1] and
+// stresses on [k0 + 3R, k1 - 3R - 1]; (B) the first step's edge stresses (R rows at each edge),
+// then the images; (C) the second step's edge velocities (2R rows at each edge) and its
+// stresses on [k0 + R, k0 + 3R - 1] and [k1 - 3R, k1 - R - 1]; (D) its edge stresses.
+template <int N>
+void two_step_rows(const Layout& L, const Stencil& st, Fields f, Coefficients co, Cpml& cp, bool free_surface, const StepHooks& h) {
+  constexpr int R = N, min_rows = 6 * R + 2;
+  const int nz = L.nz;
+#pragma omp parallel if (use_threads(L))
+  {
+    const FlushSubnormals flush;
+#ifdef _OPENMP
+    const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
+#else
+    const int n_blocks = 1, b = 0;
+#endif
+    const bool split = nz >= min_rows * n_blocks;
+    const int k0 = split ? static_cast<int>(static_cast<long>(nz) * b / n_blocks) : (b == 0 ? 0 : nz);
+    const int k1 = split ? static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks) : nz;
+    const bool mine = k1 > k0, banded = k1 - k0 >= min_rows;
+    auto velocity = [&](int level, int k) {
+      velocity_row<N>(L, k, st.c, f, co, cp);
+      if (h.after_velocity) h.after_velocity(level, k);
+    };
+    auto stress = [&](int level, int k) {
+      stress_row<N>(L, st, k, f, co, cp, free_surface);
+      if (h.after_stress) h.after_stress(level, k);
+    };
+    auto rows = [&](int level, bool of_velocity, int lo, int hi) {  // rows [lo, hi] of the block
+      for (int k = std::max(lo, k0); k <= std::min(hi, k1 - 1); ++k) of_velocity ? velocity(level, k) : stress(level, k);
+    };
+    auto rest = [&](int level, bool of_velocity, int lo, int hi) {  // the block's rows outside [lo, hi] (all if empty)
+      if (lo > hi) return rows(level, of_velocity, k0, k1 - 1);
+      rows(level, of_velocity, k0, lo - 1);
+      rows(level, of_velocity, hi + 1, k1 - 1);
+    };
+    // The rows each step's updates do in the interior sweep (A); a thin block alone does only
+    // the first step's velocities and stresses there, in two passes.
+    const int s1_lo = k0 + R, s1_hi = k1 - R - 1;
+    // Under a free surface the first step's images come from its stress rows 0-3 after (B):
+    // the second step's stresses leave those rows to (C).
+    const int s2_first = k0 == 0 && free_surface ? std::max(3 * R, 4) : k0 + 3 * R;
+    const int v2_lo = banded ? k0 + 2 * R : k1, v2_hi = k1 - 2 * R - 1, s2_lo = banded ? s2_first : k1, s2_hi = k1 - 3 * R - 1;
+    if (mine) {
+      if (banded) {
+        for (int j = k0; j < k1 + 3 * R; ++j) {
+          if (j < k1) velocity(1, j);
+          if (j - R >= s1_lo && j - R <= s1_hi) stress(1, j - R);
+          if (j - 2 * R >= v2_lo && j - 2 * R <= v2_hi) velocity(2, j - 2 * R);
+          if (j - 3 * R >= s2_lo && j - 3 * R <= s2_hi) stress(2, j - 3 * R);
+        }
+      } else {
+        rows(1, true, k0, k1 - 1);
+        rows(1, false, s1_lo, s1_hi);
+      }
+    }
+#pragma omp barrier
+    if (mine) {  // (B), then the first step's images (rows 0-3 are block 0's, all done now)
+      rest(1, false, s1_lo, s1_hi);
+      if (k0 == 0 && free_surface) image_stresses(L, f);
+    }
+#pragma omp barrier
+    if (mine) {  // (C): the stresses of [s1_lo, s1_hi] that (A) left
+      rest(2, true, v2_lo, v2_hi);
+      if (banded) {
+        rows(2, false, s1_lo, s2_lo - 1);
+        rows(2, false, s2_hi + 1, s1_hi);
+      } else {
+        rows(2, false, s1_lo, s1_hi);
+      }
+    }
+#pragma omp barrier
+    if (mine) rest(2, false, s1_lo, s1_hi);  // (D)
+  }
+}
+
 }  // namespace
+
+void update_two_steps(const Layout& L, const Stencil& st, Fields f, Coefficients co, Cpml& cp, bool free_surface, const StepHooks& hooks) {
+  switch (st.n) {
+    case 1: two_step_rows<1>(L, st, f, co, cp, free_surface, hooks); break;
+    case 2: two_step_rows<2>(L, st, f, co, cp, free_surface, hooks); break;
+    case 3: two_step_rows<3>(L, st, f, co, cp, free_surface, hooks); break;
+    default: two_step_rows<4>(L, st, f, co, cp, free_surface, hooks); break;
+  }
+}
 
 void update_velocity(const Layout& L, const Stencil& st, Fields f, Coefficients co, Cpml& cp) {
   switch (st.n) {

@@ -13,6 +13,7 @@
 //   c13 = lambda; on a free surface's row c11 holds dt (C11 - C13^2 / C33) / dx, from szz = 0),
 //   mxz = dt C55 / dx on the sxz nodes (isotropic: mu).
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace fourd::seismic::elastic_kernel {
@@ -82,6 +83,23 @@ void update_stress(const Layout& layout, const Stencil& st, Fields f, Coefficien
 // d sxz / dz was then first-order accurate, and Garvin's surface vx 0.49-0.85 % off at
 // dx 5 m (0.05-0.16 % with the cubic; docs/seismic.md).
 void image_stresses(const Layout& layout, Fields f);
+// Two steps in one sweep (temporal blocking; acoustic_kernel.h update_fused_two's scheme with
+// the reach R = st.n rows of these stencils): per thread block the first step's velocity row j
+// and stress row j - R, the second step's velocity row j - 2R and stress row j - 3R, then three
+// barriers finish the blocks' edge bands in dependency order. Equal, bit for bit, to
+//   for level 1, 2: update_velocity; after_velocity(level, k) for every row k;
+//                   update_stress; after_stress(level, k) for every row k;
+//                   level 1 with a free surface: image_stresses
+// (the second step's images are the caller's, after it), each hook called once per row and
+// level by the thread that updated the row, after its update and before any later update
+// reads it (so calls for different rows run concurrently; a hook touches its own row only).
+// Empty hooks are skipped.
+struct StepHooks {
+  std::function<void(int level, int k)> after_velocity, after_stress;
+};
+void update_two_steps(const Layout& layout, const Stencil& st, Fields f, Coefficients c, Cpml& cpml, bool free_surface,
+                      const StepHooks& hooks);
+
 // Multiplies a, b (and c, if not null) at the sponge's indices by its factors.
 void damp(const Layout& layout, const Sponge& sponge, float* a, float* b, float* c);
 

@@ -6,10 +6,14 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <omp.h>
+#include <algorithm>
 
 #include "core/error.h"
 #include "rockphys/cracks.h"
+#include "seismic/acoustic_kernel.h"
 #include "seismic/elastic_fd.h"
+#include "seismic/elastic_kernel.h"
 #include "seismic/fd_accuracy.h"
 #include "seismic/fd_coefficients.h"
 #include "seismic/green.h"
@@ -572,4 +576,95 @@ TEST_CASE("tilted cells under water and a free surface: refused within five rows
   REQUIRE_THROWS_WITH(ElasticSolver(near, long_run_options(4)), Catch::Matchers::Contains("within 5 rows of the free surface"));
   const ElasticModel deep = model(6);
   check_bounded(long_run(deep, long_run_options(4), 200, 100, 20000, 15000), 1e-3);
+}
+
+TEST_CASE("the elastic two-step sweep gives two steps of the row sweeps bit for bit, orders 2 to 8, 1-3 threads, free surface or not", "[seismic]") {
+  // Random fields, coefficients and CPML memories on layouts above the threading threshold
+  // (thick blocks, blocks near the band limit, and one too thin to split); hooks that add to
+  // each velocity and stress row (as forces, moments and the sponge do) and read it back:
+  // update_two_steps must equal update_velocity, hooks, update_stress, hooks, images, twice.
+  namespace ek = elastic_kernel;
+  const int threads_before = omp_get_max_threads();
+  for (const ek::Layout L : {ek::Layout(700, 620), ek::Layout(7000, 60), ek::Layout(40000, 12)})
+    for (int order : {2, 4, 8}) {
+      CAPTURE(L.nx, L.nz, order);
+      REQUIRE(static_cast<long>(L.nx) * L.nz >= kernel::min_cells_for_threads);
+      std::mt19937 gen(11);
+      std::uniform_real_distribution<float> u(-1.0f, 1.0f), pos(0.01f, 0.1f);
+      auto field = [&](auto& d) {
+        std::vector<float> v(L.size(), 0.0f);
+        for (int k = 0; k < L.nz; ++k)
+          for (int i = 0; i < L.nx; ++i) v[L.at(k, i)] = d(gen);
+        return v;
+      };
+      const std::vector<std::vector<float>> f0 = {field(u), field(u), field(u), field(u), field(u)};
+      const std::vector<std::vector<float>> c0 = {field(pos), field(pos), field(pos), field(pos), field(pos), field(pos)};
+      ek::Stencil st;
+      const std::vector<double> c = staggered_coefficients(order, FdCoefficients::taylor);
+      st.n = static_cast<int>(c.size());
+      for (int m = 0; m < st.n; ++m) st.c[m] = static_cast<float>(c[m]);
+      for (int n = 1; n <= st.n; ++n) {
+        const std::vector<double> r = staggered_coefficients(2 * n, FdCoefficients::taylor);
+        for (int m = 0; m < n; ++m) st.reduced[n - 1][m] = static_cast<float>(r[m]);
+      }
+      for (int threads : {1, 2, 3})
+        for (bool fs : {false, true}) {
+          CAPTURE(threads, fs);
+          omp_set_num_threads(threads);
+          ek::Cpml cp0;
+          cp0.n_left = cp0.n_right = cp0.n_bottom = 6, cp0.n_top = fs ? 0 : 6;
+          for (auto* v : {&cp0.ax_int, &cp0.bx_int, &cp0.ax_half, &cp0.bx_half}) v->resize(12);
+          for (auto* v : {&cp0.az_int, &cp0.bz_int, &cp0.az_half, &cp0.bz_half}) v->resize(cp0.n_top + cp0.n_bottom);
+          for (auto* v : {&cp0.ax_int, &cp0.bx_int, &cp0.ax_half, &cp0.bx_half, &cp0.az_int, &cp0.bz_int, &cp0.az_half, &cp0.bz_half})
+            for (float& x : *v) x = pos(gen);
+          for (auto* v : {&cp0.x_dsxx, &cp0.x_dsxz, &cp0.x_dvx, &cp0.x_dvz}) v->assign(static_cast<std::size_t>(L.nz) * 12, 0.0f);
+          for (auto* v : {&cp0.z_dsxz, &cp0.z_dszz, &cp0.z_dvz, &cp0.z_dvx}) v->assign(static_cast<std::size_t>(cp0.n_top + cp0.n_bottom) * L.nx, 0.0f);
+          for (auto* v : {&cp0.x_dsxx, &cp0.x_dsxz, &cp0.x_dvx, &cp0.x_dvz, &cp0.z_dsxz, &cp0.z_dszz, &cp0.z_dvz, &cp0.z_dvx})
+            for (float& x : *v) x = u(gen);
+          std::vector<std::vector<float>> fa = f0, fb = f0;
+          ek::Cpml ca = cp0, cb = cp0;
+          auto fields = [](std::vector<std::vector<float>>& v) { return ek::Fields{v[0].data(), v[1].data(), v[2].data(), v[3].data(), v[4].data()}; };
+          const ek::Coefficients co{c0[0].data(), c0[1].data(), c0[2].data(), c0[3].data(), c0[4].data(), c0[5].data()};
+          // A hook's mark on row k at a level: vz (velocity) or sxz (stress) at one column; and
+          // what it read there.
+          std::vector<float> read_a(4 * L.nz), read_b(4 * L.nz);
+          std::vector<int> calls(4 * L.nz, 0);
+          auto mark = [&](std::vector<std::vector<float>>& v, std::vector<float>& read, int level, bool velocity, int k) {
+            const int slot = (level - 1) * 2 + (velocity ? 0 : 1);
+            float& x = v[velocity ? 1 : 4][L.at(k, (5 * k + level) % L.nx)];
+            x += 0.01f * static_cast<float>(level);
+            read[slot * L.nz + k] = v[velocity ? 0 : 2][L.at(k, (3 * k) % L.nx)];
+          };
+          for (int level = 1; level <= 2; ++level) {
+            ek::update_velocity(L, st, fields(fa), co, ca);
+            for (int k = 0; k < L.nz; ++k) mark(fa, read_a, level, true, k);
+            ek::update_stress(L, st, fields(fa), co, ca, fs);
+            for (int k = 0; k < L.nz; ++k) mark(fa, read_a, level, false, k);
+            if (fs && level == 1) ek::image_stresses(L, fields(fa));
+          }
+          ek::StepHooks hooks;
+          hooks.after_velocity = [&](int level, int k) { ++calls[((level - 1) * 2) * L.nz + k], mark(fb, read_b, level, true, k); };
+          hooks.after_stress = [&](int level, int k) { ++calls[((level - 1) * 2 + 1) * L.nz + k], mark(fb, read_b, level, false, k); };
+          ek::update_two_steps(L, st, fields(fb), co, cb, fs, hooks);
+          // Mismatches counted (a vector comparison would print the vectors).
+          auto differ = [](const std::vector<float>& a, const std::vector<float>& b) {
+            long n = 0, first = -1;
+            for (std::size_t q = 0; q < a.size(); ++q)
+              if (a[q] != b[q] && n++ == 0) first = static_cast<long>(q);
+            return std::pair{n, first};
+          };
+          CHECK(std::all_of(calls.begin(), calls.end(), [](int n) { return n == 1; }));
+          CHECK(differ(read_a, read_b).first == 0);
+          for (int q = 0; q < 5; ++q) {
+            const auto [n, first] = differ(fa[q], fb[q]);
+            CAPTURE(q, first, first / L.stride - ek::Layout::halo);
+            CHECK(n == 0);
+          }
+          CHECK(differ(ca.x_dsxx, cb.x_dsxx).first == 0);
+          CHECK(differ(ca.x_dvz, cb.x_dvz).first == 0);
+          CHECK(differ(ca.z_dszz, cb.z_dszz).first == 0);
+          CHECK(differ(ca.z_dvx, cb.z_dvx).first == 0);
+        }
+    }
+  omp_set_num_threads(threads_before);
 }
