@@ -208,8 +208,10 @@ ShotGathers model_shot_gathers(const scene::Scene& s, const std::vector<rockphys
     for (std::size_t r = 0; r < h.size(); ++r) rx[r] = xs[j] + h[r];
     seismic::ShotRecord rec;
     try {
+      long last = 0;  // the hook sees every advance, one step or two
       rec = seismic::model_shot(w, so, {src}, rx, rz, [&](long n, long, double, const seismic::ShotFields&) {
-        const long d = ++done;
+        const long d = (done += n - last);
+        last = n;
         if (progress && (n % 64 == 0) && (!by_shot || omp_get_thread_num() == 0)) progress(d, total);
       });
     } catch (const InputError& e) {

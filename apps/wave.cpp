@@ -487,6 +487,7 @@ int run_wave(const WaveExperiment& experiment, const std::string& out_dir, std::
   const double dt = o.dt;
   int snapshot_every = 0, n_snap = 0;  // steps between snapshots (0: none), snapshots written
   if (e.snapshot_interval > 0) snapshot_every = std::max(1, static_cast<int>(std::lround(e.snapshot_interval / dt)));
+  so.hook_every = snapshot_every;  // the solvers stop at every snapshot step (two steps per sweep otherwise)
   // The output opens once the solver has accepted the model and options (at its first step): a
   // refused run leaves nothing behind.
   const std::string h5 = (fs::path(out_dir) / "traces.h5").string();

@@ -2,8 +2,10 @@
 // threads on grids of 500^2 to 4000^2 cells, beside the memory-bandwidth bound of the same
 // thread count.
 //
-// Bytes per cell update assumed for the bound (float32, each array streamed once per pass,
-// stencil neighbours served from cache):
+// The solver advances two steps per sweep (elastic_kernel::update_two_steps) in the
+// isotropic and VTI runs, one step per pass with attenuation or tilt. Bytes per cell update
+// assumed for the bound are the one-step passes' (float32, each array streamed once per pass,
+// stencil neighbours served from cache), so that the two-step sweep can reach twice the bound:
 //   velocity pass: read sxx, szz, sxz, bx, bz, vx, vz (28 B), write vx, vz (8 B)           = 36 B
 //   stress pass: read vx, vz, sxx, szz, sxz, l2m, lam, mxz (32 B), write sxx, szz, sxz (12 B) = 44 B
 //   total 80 B per cell and step (the CPML strips add a few % on the small grids).
@@ -91,10 +93,10 @@ int run_elastic(const std::string& csv_path) {
         seismic::ElasticSolver s(m, o);
         s.add_moment(m.grid.x(n / 2), m.grid.z(n / 2), 1, 1, 0, [](double t) { return seismic::delayed_ricker(t, 15.0); });
         const long cells = static_cast<long>(n + 2 * o.n_pml) * (n + 2 * o.n_pml);
-        const int steps = static_cast<int>(std::max(10L, 1000000000L / cells / (order == 8 ? 2 : 1) / (threads == 1 ? 2 : 1)));
-        for (int k = 0; k < 5; ++k) s.step();  // warm-up: page faults, clone resolution
+        const int steps = 2 * static_cast<int>(std::max(5L, 500000000L / cells / (order == 8 ? 2 : 1) / (threads == 1 ? 2 : 1)));
+        while (s.step_index() < 6) s.advance();  // warm-up: page faults, clone resolution
         const auto t0 = std::chrono::steady_clock::now();
-        for (int k = 0; k < steps; ++k) s.step();
+        while (s.step_index() < 6 + steps) s.advance();  // two steps per sweep (elastic_fd.h)
         const double seconds = seconds_since(t0);
         s.check_finite();
         const int used = cells >= 400000 ? threads : 1;  // elastic_kernel's threshold (acoustic_kernel.h)
@@ -132,9 +134,9 @@ int run_elastic(const std::string& csv_path) {
       s.add_moment(m.grid.x(n / 2), m.grid.z(n / 2), 1, 1, 0, [](double t) { return seismic::delayed_ricker(t, 15.0); });
       const long cells = static_cast<long>(n + 2 * o.n_pml) * (n + 2 * o.n_pml);
       const int steps = threads == 1 ? 60 : 100;
-      for (int k = 0; k < 5; ++k) s.step();
+      while (s.step_index() < 6) s.advance();  // single steps with attenuation or tilt
       const auto t0 = std::chrono::steady_clock::now();
-      for (int k = 0; k < steps; ++k) s.step();
+      while (s.step_index() < 6 + steps) s.advance();
       const double seconds = seconds_since(t0);
       s.check_finite();
       const double rate = static_cast<double>(cells) * steps / seconds / 1e6, bound = bandwidth[ti] / bytes / 1e6;
@@ -144,7 +146,7 @@ int run_elastic(const std::string& csv_path) {
         rows.push_back(fmt::format("4,{},{},{},{},{:.6f},{:.1f},{:.2f},{},{:.1f},{}", n, cells, threads, steps, seconds, rate, bandwidth[ti] / 1e9,
                                    bytes, bound, v));
     }
-  // Temporal blocking, the kernel alone (not yet in the solver: issue 11).
+  // Temporal blocking, the kernel alone (what the solver's advance() uses above).
   fmt::print("\nkernel alone, best of 3: two sweeps per step ({} B per cell update) against two steps per sweep ({} B)\n", bytes_per_cell_update,
              bytes_per_cell_update / 2);
   fmt::print("{:>6} {:>11} {:>8} {:>14} {:>9} {:>14} {:>9} {:>9}\n", "order", "grid", "threads", "2 sweeps Mc/s", "of bound", "2 steps Mc/s",

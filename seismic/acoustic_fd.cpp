@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "seismic/acoustic_kernel.h"
 #include "seismic/cpml.h"
+#include "seismic/flush_subnormals.h"
 
 namespace fourd::seismic {
 
@@ -105,7 +106,8 @@ struct AcousticSolver::Impl {
   };
   bool rows_stale = true, rows_inside = true;
   ByRow source_rows, receiver_rows;
-  std::vector<float> wavelet_now, receiver_cells;
+  std::vector<double> wavelet_now;
+  std::vector<float> receiver_cells;
   void build_rows();
   void after_first(int k);
 
@@ -326,7 +328,7 @@ void AcousticSolver::Impl::after_first(int k) {
   float* pp = p.data();
   for (std::size_t q = source_rows.start[k]; q < source_rows.start[k + 1]; ++q) {
     const std::size_t t = source_rows.index[q] >> 32, c = source_rows.index[q] & 0xffffffffu;
-    if (wavelet_now[t] != 0.0f) pp[sources[t].cells[c]] += wavelet_now[t] * sources[t].weights[c];
+    if (wavelet_now[t] != 0.0) pp[sources[t].cells[c]] += static_cast<float>(wavelet_now[t]) * sources[t].weights[c];
   }
   for (std::size_t q = receiver_rows.start[k]; q < receiver_rows.start[k + 1]; ++q) {
     const std::size_t r = receiver_rows.index[q] / 4, c = receiver_rows.index[q] % 4;
@@ -336,11 +338,12 @@ void AcousticSolver::Impl::after_first(int k) {
 
 void AcousticSolver::advance() {
   Impl& s = *impl_;
+  const FlushSubnormals flush;  // the sources and samples on this thread as in the kernels' threads (either path)
   if (s.rows_stale) s.build_rows();
   if (n_steps_ - step_ < 2 || !s.rows_inside) return step();
   const bool free_surface = s.options.free_surface;
   // The first step's wavelet values: p(t + dt) += dt f(t + dt/2), as step().
-  for (std::size_t t = 0; t < s.sources.size(); ++t) s.wavelet_now[t] = static_cast<float>(s.sources[t].wavelet((step_ + 0.5) * dt_));
+  for (std::size_t t = 0; t < s.sources.size(); ++t) s.wavelet_now[t] = s.sources[t].wavelet((step_ + 0.5) * dt_);
   kernel::update_fused_two(s.layout, s.p.data(), s.vx.data(), s.vz.data(), s.cbx.data(), s.cbz.data(), s.ck.data(), s.cpml, free_surface,
                            [&s](int k) { s.after_first(k); });
   ++step_;
@@ -356,6 +359,7 @@ void AcousticSolver::advance() {
 
 void AcousticSolver::step() {
   Impl& s = *impl_;
+  const FlushSubnormals flush;  // the sources and samples on this thread as in the kernels' threads (either path)
   // v(t + dt/2), its free-surface mirror and p(t + dt) in one sweep (acoustic_kernel.h).
   kernel::update_fused(s.layout, s.p.data(), s.vx.data(), s.vz.data(), s.cbx.data(), s.cbz.data(), s.ck.data(), s.cpml, s.options.free_surface);
   finish_step();

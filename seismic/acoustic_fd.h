@@ -77,12 +77,16 @@ using ProgressCallback = std::function<void(long step, long n_steps)>;
 
 // The driver loop of a solver (AcousticSolver, ElasticSolver): steps to n_steps(), checks the
 // wavefield every check_interval steps (at the first advance past it) and at the end, reports
-// progress after each advance (one step, or two for the acoustic solver).
+// progress after each advance (one step or two); with stop_every > 0 it also stops at (and
+// reports) every multiple of stop_every, by a single step where an advance would pass it.
 template <class Solver>
-void run_steps(Solver& solver, int check_interval, const ProgressCallback& progress) {
+void run_steps(Solver& solver, int check_interval, const ProgressCallback& progress, long stop_every = 0) {
   long checked = solver.step_index();
   while (solver.step_index() < solver.n_steps()) {
-    solver.advance();  // one step, or two (the acoustic solver's temporal blocking)
+    if (stop_every > 0 && (solver.step_index() + 1) % stop_every == 0)
+      solver.step();
+    else
+      solver.advance();  // one step, or two (temporal blocking)
     const long n = solver.step_index();
     if (n - checked >= check_interval || n == solver.n_steps()) solver.check_finite(), checked = n;
     if (progress) progress(n, solver.n_steps());

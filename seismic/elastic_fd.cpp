@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "seismic/cpml.h"
+#include "seismic/flush_subnormals.h"
 #include "seismic/elastic_kernel.h"
 #include "seismic/viscoelastic.h"
 
@@ -366,7 +367,114 @@ struct ElasticSolver::Impl {
     for (std::size_t c = 0; c < s.cell.size(); ++c) v += static_cast<double>(s.weight[c]) * f[s.cell[c]];
     return v;
   }
+
+  // For advance(): per layout row, what step() does to it after its velocity update (the
+  // sponge, then the forces, then the receivers' velocity cells read into slots) and after its
+  // stress update (the moments, the sponge, the receivers' sxx and szz cells), in step()'s order
+  // for every cell; rebuilt when sources or receivers are added. Items: {kind, a, b}.
+  struct RowItem {
+    int kind;  // velocity: 0 sponge, 1 force, 2 read vx, 3 read vz; stress: 0 moment centre, 1 moment shear, 2 sponge, 3 read sxx, 4 read szz
+    std::size_t a, b;  // sponge entry; force or moment, cell; read: cell index, slot
+  };
+  struct RowItems {
+    std::vector<std::size_t> start;
+    std::vector<RowItem> items;
+  };
+  bool rows_stale = true, rows_inside = true;  // rows_inside: no source or receiver cell in a halo row
+  RowItems velocity_items, stress_items;
+  std::size_t n_velocity_slots = 0, n_stress_slots = 0;
+  std::vector<float> slots[2][2];  // [level - 1][velocity, stress]
+  std::vector<double> force_w[2], moment_dm[2];
+  void build_rows();
+  void after_velocity(int level, int k);
+  void after_stress(int level, int k);
 };
+
+void ElasticSolver::Impl::build_rows() {
+  const int nz = layout.nz;
+  const auto row_of = [&](std::size_t at) { return static_cast<int>(at / static_cast<std::size_t>(layout.stride)) - ek::Layout::halo; };
+  std::vector<std::pair<int, RowItem>> v, t;
+  for (std::size_t q = 0; q < sponge.at.size(); ++q) v.push_back({row_of(sponge.at[q]), {0, q, 0}});
+  for (std::size_t f = 0; f < forces.size(); ++f)
+    for (std::size_t c = 0; c < forces[f].at.cell.size(); ++c) v.push_back({row_of(forces[f].at.cell[c]), {1, f, c}});
+  n_velocity_slots = n_stress_slots = 0;
+  for (const Receiver& r : receivers) {
+    for (std::size_t c = 0; c < r.vx.cell.size(); ++c) v.push_back({row_of(r.vx.cell[c]), {2, r.vx.cell[c], n_velocity_slots++}});
+    for (std::size_t c = 0; c < r.vz.cell.size(); ++c) v.push_back({row_of(r.vz.cell[c]), {3, r.vz.cell[c], n_velocity_slots++}});
+    for (std::size_t c = 0; c < r.vz_vx.cell.size(); ++c) v.push_back({row_of(r.vz_vx.cell[c]), {2, r.vz_vx.cell[c], n_velocity_slots++}});
+  }
+  for (std::size_t m = 0; m < moments.size(); ++m) {
+    for (std::size_t c = 0; c < moments[m].centre.cell.size(); ++c) t.push_back({row_of(moments[m].centre.cell[c]), {0, m, c}});
+    for (std::size_t c = 0; c < moments[m].shear.cell.size(); ++c) t.push_back({row_of(moments[m].shear.cell[c]), {1, m, c}});
+  }
+  for (std::size_t q = 0; q < sponge.at.size(); ++q) t.push_back({row_of(sponge.at[q]), {2, q, 0}});
+  for (const Receiver& r : receivers) {
+    for (std::size_t c = 0; c < r.centre.cell.size(); ++c) t.push_back({row_of(r.centre.cell[c]), {3, r.centre.cell[c], n_stress_slots++}});
+    for (std::size_t c = 0; c < r.centre.cell.size(); ++c) t.push_back({row_of(r.centre.cell[c]), {4, r.centre.cell[c], n_stress_slots++}});
+  }
+  // By row, stably: within a row the kinds keep the order above (step()'s per cell).
+  rows_inside = true;
+  for (const auto* e : {&v, &t})
+    for (const auto& [k, item] : *e) rows_inside = rows_inside && k >= 0 && k < nz;
+  auto by_row = [nz](std::vector<std::pair<int, RowItem>>& e, RowItems& out) {
+    std::stable_sort(e.begin(), e.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    out.start.assign(static_cast<std::size_t>(nz) + 1, 0);
+    out.items.clear();
+    for (const auto& [k, item] : e) {
+      if (k < 0 || k >= nz) continue;  // a halo cell (thin CPML): advance() then takes single steps
+      ++out.start[static_cast<std::size_t>(k) + 1];
+      out.items.push_back(item);
+    }
+    for (int k = 0; k < nz; ++k) out.start[k + 1] += out.start[k];
+  };
+  by_row(v, velocity_items), by_row(t, stress_items);
+  for (auto& l : slots) l[0].assign(n_velocity_slots, 0.0f), l[1].assign(n_stress_slots, 0.0f);
+  rows_stale = false;
+}
+
+void ElasticSolver::Impl::after_velocity(int level, int k) {
+  float* sl = slots[level - 1][0].data();
+  for (std::size_t q = velocity_items.start[k]; q < velocity_items.start[k + 1]; ++q) {
+    const RowItem& it = velocity_items.items[q];
+    if (it.kind == 0) {
+      const std::size_t at = sponge.at[it.a];
+      vx[at] *= sponge.factor[it.a], vz[at] *= sponge.factor[it.a];
+    } else if (it.kind == 1) {
+      const Force& f = forces[it.a];
+      const double w = force_w[level - 1][it.a];
+      if (w == 0.0) continue;
+      std::vector<float>& v = f.along_x ? vx : vz;
+      const std::vector<float>& b = f.along_x ? bx : bz;
+      v[f.at.cell[it.b]] += static_cast<float>(w * f.at.weight[it.b] * b[f.at.cell[it.b]] / grid.dz);
+    } else {
+      sl[it.b] = (it.kind == 2 ? vx : vz)[it.a];
+    }
+  }
+}
+
+void ElasticSolver::Impl::after_stress(int level, int k) {
+  float* sl = slots[level - 1][1].data();
+  for (std::size_t q = stress_items.start[k]; q < stress_items.start[k + 1]; ++q) {
+    const RowItem& it = stress_items.items[q];
+    if (it.kind <= 1) {
+      const Moment& m = moments[it.a];
+      const double dm = moment_dm[level - 1][it.a];
+      if (dm == 0.0) continue;
+      if (it.kind == 0) {
+        sxx[m.centre.cell[it.b]] -= static_cast<float>(dm * m.mxx * m.centre.weight[it.b]);
+        szz[m.centre.cell[it.b]] -= static_cast<float>(dm * m.mzz * m.centre.weight[it.b]);
+      } else {
+        sxz[m.shear.cell[it.b]] -= static_cast<float>(dm * m.mxz * m.shear.weight[it.b]);
+      }
+    } else if (it.kind == 2) {
+      const std::size_t at = sponge.at[it.a];
+      sxx[at] *= sponge.factor[it.a], szz[at] *= sponge.factor[it.a], sxz[at] *= sponge.factor[it.a];
+    } else {
+      // step() samples after the images, which set the surface row's szz to 0.
+      sl[it.b] = it.kind == 3 ? sxx[it.a] : (options.free_surface && k == 0 ? 0.0f : szz[it.a]);
+    }
+  }
+}
 
 ElasticSolver::ElasticSolver(const ElasticModel& given, const ElasticOptions& options) : impl_(std::make_unique<Impl>()) {
   const double dt_stable = elastic_max_stable_dt(given, options);
@@ -542,6 +650,7 @@ void ElasticSolver::add_force(double x, double z, ForceDirection direction, Wave
   Impl& s = *impl_;
   const bool along_x = direction == ForceDirection::x;
   s.forces.push_back({s.point(x, z, along_x ? 0.5 : 0.0, along_x ? 0.0 : 0.5, "force source"), along_x, std::move(force)});
+  s.rows_stale = true;
 }
 
 void ElasticSolver::add_moment(double x, double z, double mxx, double mzz, double mxz, Wavelet moment) {
@@ -549,6 +658,7 @@ void ElasticSolver::add_moment(double x, double z, double mxx, double mzz, doubl
   if (!std::isfinite(mxx) || !std::isfinite(mzz) || !std::isfinite(mxz))
     throw InputError(fmt::format("ElasticSolver: moment tensor ({}, {}, {}) must be finite", mxx, mzz, mxz));
   s.moments.push_back({s.point(x, z, 0, 0, "moment source"), s.point(x, z, 0.5, 0.5, "moment source"), mxx, mzz, mxz, std::move(moment)});
+  s.rows_stale = true;
 }
 
 int ElasticSolver::add_receivers(const std::vector<double>& x, const std::vector<double>& z) {
@@ -562,6 +672,7 @@ int ElasticSolver::add_receivers(const std::vector<double>& x, const std::vector
     if (s.options.free_surface && (z[j] - s.grid.z0) / s.grid.dz < 0.5 - 1e-9) s.surface_vz(x[j], z[j], r.vz, r.vz_vx);
     r.centre = s.point(x[j], z[j], 0, 0, "receiver");
     s.receivers.push_back(r);
+    s.rows_stale = true;
     recording_.x.push_back(x[j]);
     recording_.z.push_back(z[j]);
   }
@@ -570,8 +681,66 @@ int ElasticSolver::add_receivers(const std::vector<double>& x, const std::vector
   return first;
 }
 
+void ElasticSolver::advance() {
+  Impl& s = *impl_;
+  const FlushSubnormals flush;  // the sources and samples on this thread as in the kernels' threads (either path)
+  if (s.rows_stale) s.build_rows();
+  // Single steps with attenuation or tilt (full-grid passes between the updates), and where a
+  // source or receiver stencil reaches a halo row (an absorbing layer under 4 cells thick).
+  if (n_steps_ - step_ < 2 || s.anelastic || s.tilted || !s.rows_inside) return step();
+  const bool fs = s.options.free_surface;
+  const double area = s.grid.dx * s.grid.dz;
+  for (int l = 0; l < 2; ++l) {  // the sources' values at each step, as step() takes them
+    const double t = (step_ + l) * dt_;
+    s.force_w[l].resize(s.forces.size()), s.moment_dm[l].resize(s.moments.size());
+    for (std::size_t f = 0; f < s.forces.size(); ++f) s.force_w[l][f] = s.forces[f].f(t);
+    for (std::size_t m = 0; m < s.moments.size(); ++m) s.moment_dm[l][m] = (s.moments[m].m(t + dt_) - s.moments[m].m(t)) / area;
+  }
+  ek::StepHooks hooks;
+  hooks.after_velocity = [&s](int level, int k) { s.after_velocity(level, k); };
+  hooks.after_stress = [&s](int level, int k) { s.after_stress(level, k); };
+  ek::update_two_steps(s.layout, s.stencil, s.fields(), s.coefficients(), s.cpml, fs, hooks);
+  if (fs) ek::image_stresses(s.layout, s.fields());
+  // The recordings of both steps from the slots, summed in sample()'s order.
+  const int n = recording_.n_samples;
+  for (int level = 1; level <= 2; ++level) {
+    const float* vs = s.slots[level - 1][0].data();
+    const float* ss = s.slots[level - 1][1].data();
+    std::size_t qv = 0, qs = 0;
+    auto sum = [](const Impl::PointStencil& st, const float* slot, std::size_t& q) {
+      double v = 0;
+      for (std::size_t c = 0; c < st.cell.size(); ++c) v += static_cast<double>(st.weight[c]) * slot[q++];
+      return v;
+    };
+    for (std::size_t r = 0; r < s.receivers.size(); ++r) {
+      auto& rc = s.receivers[r];
+      const double vx = sum(rc.vx, vs, qv);
+      const double vz_own = sum(rc.vz, vs, qv);
+      const double vz = vz_own + sum(rc.vz_vx, vs, qv);
+      if (step_ < n) {
+        recording_.vx[r * n + step_] = static_cast<float>(0.5 * (vx + rc.vx_half));
+        recording_.vz[r * n + step_] = static_cast<float>(0.5 * (vz + rc.vz_half));
+      }
+      rc.vx_half = vx, rc.vz_half = vz;
+    }
+    ++step_;
+    for (std::size_t r = 0; r < s.receivers.size(); ++r) {
+      const double a = sum(s.receivers[r].centre, ss, qs);
+      const double b = sum(s.receivers[r].centre, ss, qs);
+      if (step_ < n) recording_.p[r * n + step_] = static_cast<float>(-0.5 * (a + b));
+    }
+    if (step_ == n_steps_)
+      for (std::size_t r = 0; r < s.receivers.size(); ++r) {
+        const std::size_t at = r * n + step_;
+        recording_.vx[at] = static_cast<float>(2 * s.receivers[r].vx_half - recording_.vx[at - 1]);
+        recording_.vz[at] = static_cast<float>(2 * s.receivers[r].vz_half - recording_.vz[at - 1]);
+      }
+  }
+}
+
 void ElasticSolver::step() {
   Impl& s = *impl_;
+  const FlushSubnormals flush;  // the sources and samples on this thread as in the kernels' threads (either path)
   const bool fs = s.options.free_surface;
   const double t = step_ * dt_, area = s.grid.dx * s.grid.dz;
   ek::update_velocity(s.layout, s.stencil, s.fields(), s.coefficients(), s.cpml);

@@ -191,7 +191,12 @@ class ElasticSolver {
   int add_receivers(const std::vector<double>& x, const std::vector<double>& z);
 
   void step();
-  void advance() { step(); }  // run_steps' unit of work (acoustic_fd.h)
+  // Two steps in one sweep (elastic_kernel::update_two_steps, temporal blocking) when two or
+  // more are left, the model has neither attenuation nor tilt (their full-grid passes between
+  // the updates) and no source or receiver stencil reaches a halo row (n_pml under 4), else one
+  // step: the same fields and recordings as step() twice, bit for bit.
+  // run_steps' unit of work (acoustic_fd.h).
+  void advance();
   void run(const ProgressCallback& progress = {});
   void check_finite() const;
 

@@ -373,10 +373,14 @@ void damp(const Layout& L, const Sponge& sp, float* a, float* b, float* c) {
   const long n = static_cast<long>(sp.at.size());
   const std::size_t* __restrict at = sp.at.data();
   const float* __restrict w = sp.factor.data();
-#pragma omp parallel for schedule(static) if (use_threads(L))
-  for (long j = 0; j < n; ++j) {
-    a[at[j]] *= w[j], b[at[j]] *= w[j];
-    if (c) c[at[j]] *= w[j];
+#pragma omp parallel if (use_threads(L))
+  {
+    const FlushSubnormals flush;
+#pragma omp for schedule(static)
+    for (long j = 0; j < n; ++j) {
+      a[at[j]] *= w[j], b[at[j]] *= w[j];
+      if (c) c[at[j]] *= w[j];
+    }
   }
 }
 

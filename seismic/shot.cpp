@@ -83,9 +83,11 @@ ShotRecord model_shot(const ElasticModel& model, const ShotOptions& options, con
     return sampled_wavelet(predistort_source(ricker_of(s), dt, static_cast<int>(n_steps) + 2, f_band, t_offset), dt, t_offset);
   };
   auto drive = [&](auto& solver, int check_interval, const ShotFields& fields) {
-    run_steps(solver, check_interval, [&](long n, long total) {
-      if (hook) hook(n, total, solver.time(), fields);
-    });
+    run_steps(
+        solver, check_interval, [&](long n, long total) {
+          if (hook) hook(n, total, solver.time(), fields);
+        },
+        options.hook_every);
   };
   const Grid2D& g = model.grid;
   if (options.acoustic) {

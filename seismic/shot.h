@@ -36,6 +36,10 @@ struct ShotOptions {
   // limit, rounded down to whole microseconds (SEG-Y).
   ElasticOptions solver;
   bool remove_time_dispersion = true;
+  // The solvers advance two steps per sweep where they can; the hook then sees every other
+  // step. hook_every > 0: it sees every multiple of hook_every (snapshots), the solver taking
+  // a single step to reach one.
+  long hook_every = 0;
 };
 
 // The traces of one shot, each component n_receivers x n_samples (sample n at t = n dt):
@@ -48,8 +52,9 @@ struct ShotRecord {
   std::vector<std::pair<std::string, std::vector<float>>> traces;
 };
 
-// Called after every step with the step, the total and a function that returns the current
-// wavefields (elastic: "vz" at its nodes and "p"; acoustic: "p"), for snapshots.
+// Called after every advance (one step or two; every multiple of ShotOptions::hook_every among
+// them) with the step, the total and a function that returns the current wavefields (elastic:
+// "vz" at its nodes and "p"; acoustic: "p"), for snapshots.
 using ShotFields = std::function<std::vector<std::pair<std::string, Section>>()>;
 using ShotHook = std::function<void(long step, long n_steps, double t, const ShotFields& fields)>;
 

@@ -47,7 +47,7 @@ x = ["176.7767 m", "250 m"]
 z = ["476.7767 m", "300 m"]
 [record]
 length = "0.45 s"
-snapshot_interval = "0.1 s"
+snapshot_interval = "0.0998 s"  # 499 steps: odd, so the solver stops between its two-step sweeps
 )";
 
 // The InputError message of loading an experiment ("" when it loads).
@@ -85,6 +85,10 @@ TEST_CASE("fourd wave writes traces.h5 whose traces match the analytic point-for
   CHECK(read_array(h5, "/receiver_x")[1] == Approx(250));
   CHECK(h5_has(h5, "/p"));
   CHECK(h5_has(h5, "/snapshots/vz/0"));
+  // Every 499 steps of 2250: 4 snapshots, each at its step (the solver takes a single step to
+  // reach an odd one).
+  CHECK(h5_has(h5, "/snapshots/vz/3"));
+  CHECK_FALSE(h5_has(h5, "/snapshots/vz/4"));
   CHECK(std::filesystem::exists(dir / "out" / "traces_vz.sgy"));
   CHECK(std::filesystem::exists(dir / "out" / "snapshot.png"));
   // The force along z at (0, 300 m), 1e6 N/m peak, against the analytic response (the solver's

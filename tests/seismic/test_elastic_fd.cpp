@@ -660,11 +660,58 @@ TEST_CASE("the elastic two-step sweep gives two steps of the row sweeps bit for 
             CAPTURE(q, first, first / L.stride - ek::Layout::halo);
             CHECK(n == 0);
           }
-          CHECK(differ(ca.x_dsxx, cb.x_dsxx).first == 0);
-          CHECK(differ(ca.x_dvz, cb.x_dvz).first == 0);
-          CHECK(differ(ca.z_dszz, cb.z_dszz).first == 0);
-          CHECK(differ(ca.z_dvx, cb.z_dvx).first == 0);
+          for (auto m : {&ek::Cpml::x_dsxx, &ek::Cpml::x_dsxz, &ek::Cpml::x_dvx, &ek::Cpml::x_dvz, &ek::Cpml::z_dsxz, &ek::Cpml::z_dszz,
+                         &ek::Cpml::z_dvz, &ek::Cpml::z_dvx})
+            CHECK(differ(ca.*m, cb.*m).first == 0);
         }
     }
+  omp_set_num_threads(threads_before);
+}
+
+TEST_CASE("the elastic solver's two-step advance records what step() does, bit for bit", "[seismic]") {
+  // A slow surface layer (the sponge on), a free surface or not, a force and a moment near the
+  // surface and one deep, receivers on the surface (vz from the traction-free slope), near it and
+  // deep, an odd number of steps: run() (two steps per sweep) against step() alone; orders 4
+  // and 8, 1 and 2 threads; the recordings and the energy at the end, exactly.
+  ElasticModel m = homogeneous(700, 600, 5, 4500, 2600, 2500);
+  set_rows(m, 0, 4, 1800, 360, 1900);
+  const int threads_before = omp_get_max_threads();
+  struct Config {
+    int order;
+    bool fs;
+    int n_pml;  // 2: the stencils near the top and bottom reach halo rows, advance() takes single steps
+  };
+  for (const Config cf : {Config{4, false, 20}, Config{4, true, 20}, Config{8, false, 20}, Config{8, true, 20}, Config{4, false, 2}})
+      for (int threads : {1, 2}) {
+        const int order = cf.order;
+        const bool fs = cf.fs;
+        CAPTURE(order, fs, cf.n_pml, threads);
+        omp_set_num_threads(threads);
+        ElasticOptions o;
+        o.order = order, o.free_surface = fs, o.f_dominant = 30, o.n_pml = cf.n_pml;
+        o.t_max = 41 * 0.9 * elastic_max_stable_dt(m, o);
+        std::vector<ElasticRecording> rec;
+        std::vector<double> energy;
+        for (bool paired : {false, true}) {
+          ElasticSolver s(m, o);
+          s.add_force(1000, 12, ForceDirection::z, [](double t) { return 1e6 * ricker(t - 0.02, 30); });
+          s.add_force(2000, 1500, ForceDirection::x, [](double t) { return 1e6 * ricker(t - 0.02, 30); });
+          s.add_moment(1500, 7, 1e6, 2e6, 5e5, [](double t) { return ricker(t - 0.02, 30); });
+          s.add_moment(900, 0, 1e6, 1e6, 0, [](double t) { return ricker(t - 0.02, 30); });  // on the surface, under a receiver
+          s.add_moment(40, 2900, 1e6, 1e6, 0, [](double t) { return ricker(t - 0.01, 30); });  // in the sponge
+          s.add_receivers({900, 1111.1, 1600, 2500, 60}, {0, 3.3, 10, 1400, 2800});
+          if (paired)
+            s.run();
+          else
+            while (s.step_index() < s.n_steps()) s.step();
+          rec.push_back(s.recording());
+          energy.push_back(s.energy());
+        }
+        REQUIRE(rec[0].n_samples % 2 == 0);  // n_steps odd: the last advance is one step
+        CHECK(rec[0].vx == rec[1].vx);
+        CHECK(rec[0].vz == rec[1].vz);
+        CHECK(rec[0].p == rec[1].p);
+        CHECK(energy[0] == energy[1]);
+      }
   omp_set_num_threads(threads_before);
 }
