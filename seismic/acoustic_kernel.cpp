@@ -98,21 +98,6 @@ void pressure_row(const Layout& layout, int k, float* p, const float* vx, const 
   }
 }
 
-// This thread's rows [k0, k1) of nz (contiguous, equal shares); with blocks under min_rows
-// rows (which could not keep their edge rows apart) block 0 takes every row, the others none.
-struct Block {
-  int k0, k1;
-};
-Block thread_block(int nz, int min_rows) {
-#ifdef _OPENMP
-  const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
-#else
-  const int n_blocks = 1, b = 0;
-#endif
-  if (nz < min_rows * n_blocks) return b == 0 ? Block{0, nz} : Block{nz, nz};
-  return {static_cast<int>(static_cast<long>(nz) * b / n_blocks), static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks)};
-}
-
 }  // namespace
 
 void update_velocity(const Layout& layout, const float* p, float* vx, float* vz,
@@ -233,6 +218,16 @@ void update_fused_two(const Layout& layout, float* p, float* vx, float* vz, cons
 #pragma omp barrier
     if (mine) edges([&](int k) { pressure_row(layout, k, p, vx, vz, ck, cpml); });
   }
+}
+
+Block thread_block(int nz, int min_rows) {
+#ifdef _OPENMP
+  const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
+#else
+  const int n_blocks = 1, b = 0;
+#endif
+  if (nz < min_rows * n_blocks) return b == 0 ? Block{0, nz} : Block{nz, nz};
+  return {static_cast<int>(static_cast<long>(nz) * b / n_blocks), static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks)};
 }
 
 void mirror_pressure_free_surface(const Layout& layout, float* p) {

@@ -55,6 +55,14 @@ inline bool use_threads(const Layout& layout) {
   return static_cast<long>(layout.nx) * layout.nz >= min_cells_for_threads;
 }
 
+// Inside a parallel region: this thread's rows [k0, k1) of nz (contiguous, equal shares); with
+// blocks under min_rows rows (which could not keep their edge rows apart) thread 0 takes every
+// row, the others none. The fused and two-step sweeps of both solvers split rows so.
+struct Block {
+  int k0, k1;
+};
+Block thread_block(int nz, int min_rows);
+
 // v(t + dt/2) = v(t - dt/2) - dt b grad p(t), with CPML corrections, rows k in [k_begin, nz)
 // for vz (k_begin = -1 with a free surface: vz on the surface itself) and [0, nz) for vx.
 // OpenMP over rows.

@@ -127,7 +127,8 @@ struct ElasticOptions {
   // is the rate at its outer edge, 1/s). The same factor on both halves of the scheme damps
   // without changing the impedance at normal incidence (rho -> rho (1 + i gamma / w),
   // M -> M / (1 + i gamma / w)). It removes the slowly growing modes that the constant profile
-  // alone leaves above vp_max / vs of about 10. Measured: a 20 m layer of 1800 / 360 m/s over
+  // alone leaves above vp_max / vs of about 10. Measured in trial runs (the suite's check is
+  // tests/seismic/test_elastic_fd.cpp "water over a soft..."): a 20 m layer of 1800 / 360 m/s over
   // 4500 / 2600 m/s rock under a free surface grew 10^5-fold in 12 s at f_dominant 30 Hz and
   // 10^31-fold at 15 Hz without it; with it bounded over 120 s, also for 1800 / 225 m/s
   // (ratio 20) and 1500 / 150 m/s over 5000 m/s rock (33), and half the sponge still held at

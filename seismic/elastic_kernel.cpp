@@ -6,9 +6,6 @@
 #include "seismic/acoustic_kernel.h"
 #include "seismic/flush_subnormals.h"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace fourd::seismic::elastic_kernel {
 
@@ -225,14 +222,7 @@ void two_step_rows(const Layout& L, const Stencil& st, Fields f, Coefficients co
 #pragma omp parallel if (use_threads(L))
   {
     const FlushSubnormals flush;
-#ifdef _OPENMP
-    const int n_blocks = omp_get_num_threads(), b = omp_get_thread_num();
-#else
-    const int n_blocks = 1, b = 0;
-#endif
-    const bool split = nz >= min_rows * n_blocks;
-    const int k0 = split ? static_cast<int>(static_cast<long>(nz) * b / n_blocks) : (b == 0 ? 0 : nz);
-    const int k1 = split ? static_cast<int>(static_cast<long>(nz) * (b + 1) / n_blocks) : nz;
+    const auto [k0, k1] = kernel::thread_block(nz, min_rows);
     const bool mine = k1 > k0, banded = k1 - k0 >= min_rows;
     auto velocity = [&](int level, int k) {
       velocity_row<N>(L, k, st.c, f, co, cp);

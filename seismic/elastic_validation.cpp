@@ -288,7 +288,7 @@ Result cpml() {
                              0, 1.0, Compare::at_most, "%"});
     }
     r.tables.push_back(ts);
-    r.notes.push_back("Without the sponge this layer grows a mode inside the side layer (its energy 1e31 times its early level after 12 s "
+    r.notes.push_back("Without the sponge this layer grows a mode inside the side layer (in a trial run of 200,000 steps its energy was 1e31 times its early level after 12 s "
                       "at f_dominant 15 Hz, measured; the first seconds show none of it); the sponge's price is the boundary wave above, "
                       "against the constant profile alone.");
   }

@@ -215,17 +215,12 @@ TEST_CASE("a slow surface layer reaching the side CPMLs under a free surface sta
   // cpml_constant_alpha_above): bounded while firing (twice its early peak, as the water-layer
   // case above), and decaying to below 1e-6 of its peak after the source stops [measured
   // peak / early 1.01-1.13, final / peak below 5e-9 at orders 4 and 8].
-  ElasticModel m = homogeneous(80, 70, 5, 4000, 2300, 2500);
-  for (int k = 0; k < 8; ++k)
-    for (int i = 0; i < 80; ++i) m.vs[m.grid.index(k, i)] = 1100;
-  ElasticOptions o;
-  o.free_surface = true;
-  CHECK(cpml_shear_ratio(m, o) == Approx(4000.0 / 1100.0));
-  CHECK(cpml_shear_ratio(m, o) > cpml_constant_alpha_above(o));
+  ElasticModel layered = homogeneous(80, 70, 5, 4000, 2300, 2500);
+  set_rows(layered, 0, 8, 2000, 1100, 1900);
+  CHECK(cpml_shear_ratio(layered, long_run_options(4)) == Approx(4000.0 / 1100.0));
+  CHECK(cpml_shear_ratio(layered, long_run_options(4)) > cpml_constant_alpha_above(long_run_options(4)));
   for (int order : {4, 8}) {
     CAPTURE(order);
-    ElasticModel layered = homogeneous(80, 70, 5, 4000, 2300, 2500);
-    set_rows(layered, 0, 8, 2000, 1100, 1900);
     check_bounded(long_run(layered, long_run_options(order), 200, 20, 30000, 20000), 1e-6);
   }
 }
