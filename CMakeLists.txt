@@ -82,6 +82,12 @@ foreach(tag core geomech rockphys seismic apps render)
   add_test(NAME ${tag} COMMAND fourd_tests "[${tag}]" --warn NoTests)
 endforeach()
 add_test(NAME untagged COMMAND fourd_tests "~[core]~[geomech]~[rockphys]~[seismic]~[apps]~[render]")
+# ctest -j N runs N of these at once, so each runs on one OpenMP thread: two processes of two
+# threads on two cores spin in each other's barriers (the suite took 3x longer here, and 7x on
+# the CI machine, where geomech passed ctest's default 1500 s limit). Tests of threading set
+# their thread counts themselves. The limit is stated, for machines slower than this one.
+set_tests_properties(core geomech rockphys seismic apps render untagged PROPERTIES
+  ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 3600)
 
 # libFuzzer harnesses (clang only; bench/fuzz.sh configures a separate build with the
 # sanitizer flags and runs them). Not part of the default build or CI.
