@@ -1,0 +1,684 @@
+#include "geomech/particles.h"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "core/error.h"
+
+namespace fourd::geomech::particles {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double harmonic_mean(double a, double b) { return (a > 0 && b > 0) ? 2.0 * a * b / (a + b) : 0.0; }
+
+double sign_of(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+std::uint32_t Model::add_disk(double x, double z, double radius, std::uint16_t material) {
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw InputError(fmt::format("particle {}: radius = {} m: must be > 0", x_.size(), radius));
+  if (!std::isfinite(x) || !std::isfinite(z))
+    throw InputError(fmt::format("particle {}: position ({}, {}) m is not finite", x_.size(), x, z));
+  if (material >= materials_.size())
+    throw InputError(fmt::format("particle {}: material {} does not exist ({} defined)", x_.size(), material,
+                                 materials_.size()));
+  const DiskMaterial& mat = materials_[material];
+  const double m = mat.density * pi * radius * radius;
+  for (auto* v : {&x_, &z_, &r_}) v->push_back(0);
+  x_.back() = x;
+  z_.back() = z;
+  r_.back() = radius;
+  for (auto* v : {&vx_, &vz_, &w_, &theta_, &fx_ext_, &fz_ext_, &fcx_, &fcz_}) v->push_back(0.0);
+  m_phys_.push_back(m);
+  m_.push_back(m);
+  inertia_.push_back(0.5 * m * radius * radius);  // (1.18)
+  fix_.push_back(0);
+  mat_.push_back(material);
+  built_ = false;
+  return static_cast<std::uint32_t>(x_.size() - 1);
+}
+
+std::uint16_t Model::add_material(const DiskMaterial& m) {
+  if (!(m.kn > 0)) throw InputError(fmt::format("particle material {}: kn = {} N/m: must be > 0", materials_.size(), m.kn));
+  if (!(m.ks >= 0)) throw InputError(fmt::format("particle material {}: ks = {} N/m: must be >= 0", materials_.size(), m.ks));
+  if (!(m.friction >= 0))
+    throw InputError(fmt::format("particle material {}: friction = {}: must be >= 0", materials_.size(), m.friction));
+  if (!(m.density > 0))
+    throw InputError(fmt::format("particle material {}: density = {} kg/m^3: must be > 0", materials_.size(), m.density));
+  materials_.push_back(m);
+  return static_cast<std::uint16_t>(materials_.size() - 1);
+}
+
+std::uint16_t Model::add_bond_type(const BondType& b) {
+  const std::size_t n = bond_types_.size();
+  if (b.kind == BondKind::contact && !(b.normal_strength >= 0 && b.shear_strength >= 0))
+    throw InputError(fmt::format("bond type {}: contact-bond strengths ({}, {}) N/m: must be >= 0", n,
+                                 b.normal_strength, b.shear_strength));
+  if (b.kind == BondKind::parallel) {
+    if (!(b.radius_factor > 0))
+      throw InputError(fmt::format("bond type {}: parallel-bond radius factor {}: must be > 0", n, b.radius_factor));
+    if (!(b.kn >= 0 && b.ks >= 0))
+      throw InputError(fmt::format("bond type {}: parallel-bond stiffness ({}, {}) Pa/m: must be >= 0", n, b.kn, b.ks));
+    if (!(b.tensile_strength >= 0 && b.shear_strength_pb >= 0))
+      throw InputError(fmt::format("bond type {}: parallel-bond strengths ({}, {}) Pa: must be >= 0", n,
+                                   b.tensile_strength, b.shear_strength_pb));
+  }
+  bond_types_.push_back(b);
+  return static_cast<std::uint16_t>(n);
+}
+
+std::size_t Model::add_wall(const Wall& w) {
+  if (!(w.kn > 0)) throw InputError(fmt::format("wall {}: kn = {} N/m: must be > 0", walls_.size(), w.kn));
+  if (w.side != 1 && w.side != -1) throw InputError(fmt::format("wall {}: side = {}: must be +1 or -1", walls_.size(), w.side));
+  if (w.servo_target && !(w.servo_alpha > 0 && w.servo_alpha <= 1 && w.length > 0))
+    throw InputError(fmt::format("wall {}: servo alpha {} must be in (0, 1] and length {} m > 0", walls_.size(),
+                                 w.servo_alpha, w.length));
+  walls_.push_back(w);
+  return walls_.size() - 1;
+}
+
+void Model::set_options(const Options& o) {
+  if (!(o.dt > 0) || !std::isfinite(o.dt)) throw InputError(fmt::format("particles: dt = {} s: must be > 0", o.dt));
+  if (!(o.skin >= 0)) throw InputError(fmt::format("particles: skin = {} m: must be >= 0", o.skin));
+  if (!(o.local_damping >= 0 && o.local_damping < 1))
+    throw InputError(fmt::format("particles: local damping alpha = {}: must be in [0, 1)", o.local_damping));
+  if (!(o.viscous_damping >= 0))
+    throw InputError(fmt::format("particles: viscous damping c = {} 1/s: must be >= 0", o.viscous_damping));
+  if (!(o.contact_damping >= 0 && o.contact_damping <= 1))
+    throw InputError(fmt::format("particles: contact damping ratio = {}: must be in [0, 1]", o.contact_damping));
+  const bool rebuild_needed = built_ && o.skin != opt_.skin;
+  const bool damping_changed = o.contact_damping != opt_.contact_damping;
+  opt_ = o;
+  if (rebuild_needed) rebuild();
+  else if (built_ && damping_changed) refresh_pair_parameters();
+}
+
+void Model::set_material(std::uint16_t m, const DiskMaterial& material) {
+  if (m >= materials_.size()) throw InputError(fmt::format("particle material {} does not exist", m));
+  if (!(material.kn > 0) || !(material.ks >= 0) || !(material.friction >= 0) || !(material.density > 0))
+    throw InputError(fmt::format("particle material {}: kn {} N/m > 0, ks {} N/m >= 0, friction {} >= 0, density {} "
+                                 "kg/m^3 > 0 required",
+                                 m, material.kn, material.ks, material.friction, material.density));
+  materials_[m] = material;
+  if (built_) refresh_pair_parameters();
+}
+
+void Model::check_setup() const {
+  if (x_.empty()) throw InputError("particles: the model has no disks");
+  if (!(opt_.dt > 0)) throw InputError("particles: set_options() with dt > 0 before finish_setup()");
+}
+
+void Model::finish_setup() {
+  check_setup();
+  x_built_ = x_;
+  z_built_ = z_;
+  rebuild();
+}
+
+long Model::install_bonds(std::uint16_t type, double tolerance) {
+  return install_bonds(type, tolerance, [](std::uint32_t, std::uint32_t) { return true; });
+}
+
+// The contact list: every pair closer than R_i + R_j + skin by cell lists (cell side
+// 2 R_max + skin, so candidates lie in the 3 x 3 cells around a disk), plus every bonded pair,
+// with the history (shear force, bond state and forces) of pairs already listed carried over.
+void Model::rebuild() {
+  const std::size_t n = x_.size();
+  const double r_min = *std::min_element(r_.begin(), r_.end());
+  const double r_max = *std::max_element(r_.begin(), r_.end());
+  const double skin = opt_.skin > 0 ? opt_.skin : 0.1 * r_min;
+  cell_ = 2.0 * r_max + skin;
+  const auto [xmin_it, xmax_it] = std::minmax_element(x_.begin(), x_.end());
+  const auto [zmin_it, zmax_it] = std::minmax_element(z_.begin(), z_.end());
+  const double x0 = *xmin_it, z0 = *zmin_it;
+  const long nxc = std::max<long>(1, static_cast<long>((*xmax_it - x0) / cell_) + 1);
+  const long nzc = std::max<long>(1, static_cast<long>((*zmax_it - z0) / cell_) + 1);
+  if (static_cast<double>(nxc) * static_cast<double>(nzc) > 4.0 * static_cast<double>(n) + 1e6)
+    throw NumericalError(fmt::format("particles: the model spans {} x {} cells of {:.4g} m for {} disks: a disk has "
+                                     "flown far away (at cycle {}); reduce dt or check the loads",
+                                     nxc, nzc, cell_, n, cycle_));
+  std::vector<long> cell_of(n);
+  std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(nxc * nzc) + 1, 0), order(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const long cx = std::min(nxc - 1, static_cast<long>((x_[p] - x0) / cell_));
+    const long cz = std::min(nzc - 1, static_cast<long>((z_[p] - z0) / cell_));
+    cell_of[p] = cz * nxc + cx;
+    ++cell_start[static_cast<std::size_t>(cell_of[p]) + 1];
+  }
+  std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
+  {
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t p = 0; p < n; ++p) order[fill[static_cast<std::size_t>(cell_of[p])]++] = static_cast<std::uint32_t>(p);
+  }
+
+  // New candidate pairs, per disk i its partners j > i, sorted.
+  const int n_threads = omp_get_max_threads();
+  std::vector<std::vector<std::uint64_t>> found(static_cast<std::size_t>(n_threads));
+#pragma omp parallel num_threads(n_threads)
+  {
+    std::vector<std::uint64_t>& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
+    std::vector<std::uint32_t> partners;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      partners.clear();
+      const long cx = cell_of[i] % nxc, cz = cell_of[i] / nxc;
+      for (long dz = -1; dz <= 1; ++dz) {
+        const long qz = cz + dz;
+        if (qz < 0 || qz >= nzc) continue;
+        for (long dx = -1; dx <= 1; ++dx) {
+          const long qx = cx + dx;
+          if (qx < 0 || qx >= nxc) continue;
+          const std::size_t c = static_cast<std::size_t>(qz * nxc + qx);
+          for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
+            const std::uint32_t j = order[s];
+            if (j <= i) continue;
+            const double ddx = x_[j] - x_[i], ddz = z_[j] - z_[i], reach = r_[i] + r_[j] + skin;
+            if (ddx * ddx + ddz * ddz < reach * reach) partners.push_back(j);
+          }
+        }
+      }
+      std::sort(partners.begin(), partners.end());
+      for (std::uint32_t j : partners) mine.push_back((static_cast<std::uint64_t>(i) << 32) | j);
+    }
+  }
+  // Static schedule: threads hold ascending ranges of i, so the concatenation is sorted.
+  std::vector<std::uint64_t> fresh;
+  for (auto& f : found) fresh.insert(fresh.end(), f.begin(), f.end());
+
+  // Merge with the old list (sorted the same way): carry history, keep bonded pairs.
+  const std::size_t n_old = pi_.size();
+  std::vector<std::uint32_t> ni, nj;
+  std::vector<std::uint8_t> nbond;
+  std::vector<std::uint16_t> ntype;
+  std::vector<double> nfs, nbn, nbs, nbm;
+  const std::size_t cap = fresh.size() + n_old;
+  for (auto* v : {&nfs, &nbn, &nbs, &nbm}) v->reserve(cap);
+  ni.reserve(cap);
+  nj.reserve(cap);
+  nbond.reserve(cap);
+  ntype.reserve(cap);
+  auto push = [&](std::uint64_t key, std::size_t old) {
+    ni.push_back(static_cast<std::uint32_t>(key >> 32));
+    nj.push_back(static_cast<std::uint32_t>(key & 0xffffffffu));
+    const bool has = old < n_old;
+    nfs.push_back(has ? pfs_[old] : 0.0);
+    nbond.push_back(has ? pbond_[old] : 0);
+    ntype.push_back(has ? ptype_[old] : 0);
+    nbn.push_back(has ? pbn_[old] : 0.0);
+    nbs.push_back(has ? pbs_[old] : 0.0);
+    nbm.push_back(has ? pbm_[old] : 0.0);
+  };
+  std::size_t a = 0, b = 0;
+  auto old_key = [&](std::size_t k) { return (static_cast<std::uint64_t>(pi_[k]) << 32) | pj_[k]; };
+  while (a < fresh.size() || b < n_old) {
+    if (b >= n_old || (a < fresh.size() && fresh[a] < old_key(b))) {
+      push(fresh[a++], n_old);
+    } else if (a >= fresh.size() || old_key(b) < fresh[a]) {
+      if (pbond_[b] != 0) push(old_key(b), b);  // a bonded pair stretched beyond the skin stays
+      ++b;
+    } else {
+      push(fresh[a++], b++);
+    }
+  }
+  pi_ = std::move(ni);
+  pj_ = std::move(nj);
+  pfs_ = std::move(nfs);
+  pbond_ = std::move(nbond);
+  ptype_ = std::move(ntype);
+  pbn_ = std::move(nbn);
+  pbs_ = std::move(nbs);
+  pbm_ = std::move(nbm);
+  const std::size_t np = pi_.size();
+  for (auto* v : {&pfx_, &pfz_, &pmi_, &pmj_}) v->assign(np, 0.0);
+  refresh_pair_parameters();
+  build_gather();
+  x_built_ = x_;
+  z_built_ = z_;
+  built_ = true;
+}
+
+void Model::refresh_pair_parameters() {
+  const std::size_t np = pi_.size();
+  for (auto* v : {&pkn_, &pks_, &pmu_, &pcn_, &pcs_}) v->resize(np);
+  const double beta = opt_.contact_damping;
+  for (std::size_t k = 0; k < np; ++k) {
+    const DiskMaterial& a = materials_[mat_[pi_[k]]];
+    const DiskMaterial& b = materials_[mat_[pj_[k]]];
+    pkn_[k] = harmonic_mean(a.kn, b.kn);
+    pks_[k] = harmonic_mean(a.ks, b.ks);
+    pmu_[k] = std::min(a.friction, b.friction);
+    const double mi = m_[pi_[k]], mj = m_[pj_[k]];
+    const double m_eff = mi * mj / (mi + mj);
+    pcn_[k] = 2.0 * beta * std::sqrt(m_eff * pkn_[k]);
+    pcs_[k] = 2.0 * beta * std::sqrt(m_eff * pks_[k]);
+  }
+}
+
+void Model::build_gather() {
+  const std::size_t n = x_.size(), np = pi_.size();
+  gather_start_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < np; ++k) {
+    ++gather_start_[pi_[k] + 1];
+    ++gather_start_[pj_[k] + 1];
+  }
+  std::partial_sum(gather_start_.begin(), gather_start_.end(), gather_start_.begin());
+  gather_.resize(2 * np);
+  std::vector<std::uint32_t> fill(gather_start_.begin(), gather_start_.end() - 1);
+  for (std::size_t k = 0; k < np; ++k) {
+    gather_[fill[pi_[k]]++] = static_cast<std::uint32_t>(2 * k);
+    gather_[fill[pj_[k]]++] = static_cast<std::uint32_t>(2 * k + 1);
+  }
+}
+
+void Model::stiffness_rows(std::vector<double>& kt, std::vector<double>& kr) const {
+  const std::size_t n = x_.size();
+  std::vector<double> kx(n, 0.0), kz(n, 0.0);
+  kr.assign(n, 0.0);
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    const std::uint32_t i = pi_[k], j = pj_[k];
+    const double dx = x_[j] - x_[i], dz = z_[j] - z_[i], d = std::sqrt(dx * dx + dz * dz);
+    const double nx = dx / d, nz = dz / d, tx = -nz, tz = nx;
+    double Kn = pkn_[k], Ks = pks_[k], Kb = 0;
+    if (pbond_[k] == static_cast<std::uint8_t>(BondKind::parallel)) {
+      const BondType& bt = bond_types_[ptype_[k]];
+      const double rb = bt.radius_factor * std::min(r_[i], r_[j]);
+      Kn += bt.kn * 2.0 * rb;
+      Ks += bt.ks * 2.0 * rb;
+      Kb = bt.kn * 2.0 * rb * rb * rb / 3.0;
+    }
+    const double ri = r_[i], rj = r_[j];
+    const bool fi_x = fix_[i] & fix_x, fi_z = fix_[i] & fix_z, fi_r = fix_[i] & fix_rotation;
+    const bool fj_x = fix_[j] & fix_x, fj_z = fix_[j] & fix_z, fj_r = fix_[j] & fix_rotation;
+    // Sums of |g| over the free degrees of freedom for the normal, shear and bending gradients.
+    const double Sn = (fi_x ? 0 : std::fabs(nx)) + (fi_z ? 0 : std::fabs(nz)) + (fj_x ? 0 : std::fabs(nx)) +
+                      (fj_z ? 0 : std::fabs(nz));
+    const double Ss = (fi_x ? 0 : std::fabs(tx)) + (fi_z ? 0 : std::fabs(tz)) + (fj_x ? 0 : std::fabs(tx)) +
+                      (fj_z ? 0 : std::fabs(tz)) + (fi_r ? 0 : ri) + (fj_r ? 0 : rj);
+    const double Sb = (fi_r ? 0 : 1.0) + (fj_r ? 0 : 1.0);
+    kx[i] += Kn * std::fabs(nx) * Sn + Ks * std::fabs(tx) * Ss;
+    kz[i] += Kn * std::fabs(nz) * Sn + Ks * std::fabs(tz) * Ss;
+    kx[j] += Kn * std::fabs(nx) * Sn + Ks * std::fabs(tx) * Ss;
+    kz[j] += Kn * std::fabs(nz) * Sn + Ks * std::fabs(tz) * Ss;
+    kr[i] += Ks * ri * Ss + Kb * Sb;
+    kr[j] += Ks * rj * Ss + Kb * Sb;
+  }
+  for (const Wall& wall : walls_) {
+    for (std::size_t p = 0; p < n; ++p) {
+      const double c = wall.axis == Wall::Axis::x ? x_[p] : z_[p];
+      const double dist = wall.side * (c - wall.position);
+      if (dist < r_[p] + cell_) (wall.axis == Wall::Axis::x ? kx : kz)[p] += wall.kn;
+    }
+  }
+  kt.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    kt[p] = std::max(fix_[p] & fix_x ? 0.0 : kx[p], fix_[p] & fix_z ? 0.0 : kz[p]);
+    if (fix_[p] & fix_rotation) kr[p] = 0;
+  }
+}
+
+double Model::critical_timestep() const {
+  std::vector<double> kt, kr;
+  stiffness_rows(kt, kr);
+  double lambda = 0;
+  for (std::size_t p = 0; p < x_.size(); ++p) {
+    lambda = std::max(lambda, kt[p] / m_[p]);
+    lambda = std::max(lambda, kr[p] / inertia_[p]);
+  }
+  return lambda > 0 ? 2.0 / std::sqrt(lambda) : std::numeric_limits<double>::infinity();
+}
+
+void Model::scale_masses(double dt) {
+  if (!(dt > 0)) throw InputError(fmt::format("particles: density scaling needs dt > 0, got {}", dt));
+  if (!built_) throw InputError("particles: finish_setup() before scale_masses()");
+  std::vector<double> kt, kr;
+  stiffness_rows(kt, kr);
+  for (std::size_t p = 0; p < x_.size(); ++p) {
+    if (kt[p] > 0) m_[p] = kt[p] * dt * dt;
+    if (kr[p] > 0) inertia_[p] = kr[p] * dt * dt;
+  }
+  opt_.dt = dt;
+  refresh_pair_parameters();
+}
+
+void Model::physical_masses() {
+  for (std::size_t p = 0; p < x_.size(); ++p) {
+    m_[p] = m_phys_[p];
+    inertia_[p] = 0.5 * m_phys_[p] * r_[p] * r_[p];
+  }
+  if (built_) refresh_pair_parameters();
+}
+
+long Model::n_contacts() const {
+  long n = 0;
+  for (std::size_t k = 0; k < pi_.size(); ++k) n += pair(k).touching ? 1 : 0;
+  return n;
+}
+
+long Model::n_bonds() const {
+  long n = 0;
+  for (std::uint8_t b : pbond_) n += b != 0 ? 1 : 0;
+  return n;
+}
+
+Model::PairView Model::pair(std::size_t k) const {
+  const std::uint32_t i = pi_[k], j = pj_[k];
+  const double dx = x_[j] - x_[i], dz = z_[j] - z_[i], d = std::sqrt(dx * dx + dz * dz);
+  const double un = r_[i] + r_[j] - d;
+  PairView v{};
+  v.i = i;
+  v.j = j;
+  v.nx = dx / d;
+  v.nz = dz / d;
+  v.d = d;
+  v.bond = static_cast<BondKind>(pbond_[k]);
+  v.touching = un > 0 || pbond_[k] != 0;
+  const bool spring = un > 0 || pbond_[k] == static_cast<std::uint8_t>(BondKind::contact);
+  v.fn = spring ? pkn_[k] * un : 0.0;
+  v.fs = spring ? pfs_[k] : 0.0;
+  v.fn_bond = pbn_[k];
+  v.fs_bond = pbs_[k];
+  v.m_bond = pbm_[k];
+  return v;
+}
+
+double Model::strain_energy() const {
+  double e = 0;
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    const PairView v = pair(k);
+    if (v.fn != 0) e += v.fn * v.fn / (2.0 * pkn_[k]);
+    if (v.fs != 0 && pks_[k] > 0) e += v.fs * v.fs / (2.0 * pks_[k]);
+    if (v.bond == BondKind::parallel) {
+      const BondType& bt = bond_types_[ptype_[k]];
+      const double rb = bt.radius_factor * std::min(r_[v.i], r_[v.j]);
+      const double A = 2.0 * rb, I = 2.0 * rb * rb * rb / 3.0;
+      if (bt.kn > 0) e += v.fn_bond * v.fn_bond / (2.0 * bt.kn * A) + v.m_bond * v.m_bond / (2.0 * bt.kn * I);
+      if (bt.ks > 0) e += v.fs_bond * v.fs_bond / (2.0 * bt.ks * A);
+    }
+  }
+  for (const Wall& wall : walls_) {
+    for (std::size_t p = 0; p < x_.size(); ++p) {
+      const double c = wall.axis == Wall::Axis::x ? x_[p] : z_[p];
+      const double ov = r_[p] - wall.side * (c - wall.position);
+      if (ov > 0) e += 0.5 * wall.kn * ov * ov;
+    }
+  }
+  return e;
+}
+
+void Model::cycle(long n) {
+  if (!built_) throw InputError("particles: finish_setup() before cycle()");
+  if (n <= 0) return;
+  const std::size_t n_broken = broken_.size();
+  if (opt_.track_energy) cycle_impl<true>(n);
+  else cycle_impl<false>(n);
+  std::sort(broken_.begin() + static_cast<long>(n_broken), broken_.end(), [](const BrokenBond& a, const BrokenBond& b) {
+    return a.cycle != b.cycle ? a.cycle < b.cycle : (a.i != b.i ? a.i < b.i : a.j < b.j);
+  });
+}
+
+template <bool Track>
+void Model::cycle_impl(long n_cycles) {
+  const double dt = opt_.dt;
+  const double alpha = opt_.local_damping, c_visc = opt_.viscous_damping;
+  const double gx = opt_.gravity_x, gz = opt_.gravity_z;
+  const double skin = opt_.skin > 0 ? opt_.skin : 0.1 * *std::min_element(r_.begin(), r_.end());
+  const double half_skin2 = 0.25 * skin * skin;
+  constexpr std::uint8_t contact_bond = static_cast<std::uint8_t>(BondKind::contact);
+  constexpr std::uint8_t parallel_bond = static_cast<std::uint8_t>(BondKind::parallel);
+  const std::size_t n_walls = walls_.size();
+  if (n_walls > 8) throw InputError(fmt::format("particles: {} walls; at most 8", n_walls));
+
+  // Shared between the threads of the region; reset by one thread per cycle.
+  double e_strain = 0, e_kin = 0, d_fric = 0, d_local = 0, d_visc = 0, d_visc_contacts = 0, e_break = 0, w_ext = 0;
+  double max_move2 = 0;
+  double wall_force[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  long wall_contacts[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  long bad_disk = -1;
+
+#pragma omp parallel
+  for (long c = 0; c < n_cycles; ++c) {
+    const std::size_t np = pi_.size(), n = x_.size();
+    const std::uint32_t* PI = pi_.data();
+    const std::uint32_t* PJ = pj_.data();
+    const double *X = x_.data(), *Z = z_.data(), *R = r_.data(), *VX = vx_.data(), *VZ = vz_.data(), *W = w_.data();
+    double *FS = pfs_.data(), *BN = pbn_.data(), *BS = pbs_.data(), *BM = pbm_.data();
+    double *FX = pfx_.data(), *FZ = pfz_.data(), *MI = pmi_.data(), *MJ = pmj_.data();
+    std::uint8_t* BOND = pbond_.data();
+
+#pragma omp for schedule(static) reduction(+ : e_strain, d_fric, d_visc_contacts, e_break)
+    for (std::size_t k = 0; k < np; ++k) {
+      const std::uint32_t i = PI[k], j = PJ[k];
+      const double dx = X[j] - X[i], dz = Z[j] - Z[i];
+      const double d = std::sqrt(dx * dx + dz * dz);
+      const double un = R[i] + R[j] - d;
+      const std::uint8_t bond = BOND[k];
+      if (un <= 0 && bond == 0) {
+        FS[k] = 0;
+        FX[k] = FZ[k] = MI[k] = MJ[k] = 0;
+        continue;
+      }
+      const double inv = 1.0 / d, nx = dx * inv, nz = dz * inv, tx = -nz, tz = nx;
+      const double ri = R[i] - 0.5 * un, rj = R[j] - 0.5 * un;  // centres to the contact point
+      const double dvx = VX[j] - VX[i], dvz = VZ[j] - VZ[i];
+      const double vn = dvx * nx + dvz * nz;
+      const double vs = dvx * tx + dvz * tz - W[i] * ri - W[j] * rj;
+      const double kn = pkn_[k], ks = pks_[k];
+      double fn = 0, fs = 0;
+      const bool spring = un > 0 || bond == contact_bond;
+      if (spring) {
+        fn = kn * un;
+        const double fs_old = FS[k];
+        fs = fs_old - ks * vs * dt;
+        if (bond == contact_bond) {
+          const BondType& bt = bond_types_[ptype_[k]];
+          const bool tension = -fn >= bt.normal_strength, shear = !tension && std::fabs(fs) >= bt.shear_strength;
+          if (tension || shear) {
+            BOND[k] = 0;
+            const double e0 = fn * fn / (2.0 * kn) + (ks > 0 ? fs * fs / (2.0 * ks) : 0.0);
+            if (un <= 0) {
+              fn = fs = 0;
+            } else if (std::fabs(fs) > pmu_[k] * fn) {
+              fs = pmu_[k] * fn * sign_of(fs);
+            }
+            if (Track) e_break += e0 - (fn * fn / (2.0 * kn) + (ks > 0 ? fs * fs / (2.0 * ks) : 0.0));
+#pragma omp critical(fourd_particles_broken)
+            broken_.push_back({X[i] + ri * nx, Z[i] + ri * nz, std::atan2(nz, nx), tension ? 1 : 2, cycle_ + c + 1,
+                               2.0 * std::min(R[i], R[j]), i, j});
+          }
+        } else {
+          const double cap = pmu_[k] * fn;
+          if (std::fabs(fs) > cap) {
+            const double fs_new = cap * sign_of(fs);
+            if (Track && ks > 0)
+              d_fric += -vs * dt * 0.5 * (fs_old + fs_new) - (fs_new * fs_new - fs_old * fs_old) / (2.0 * ks);
+            fs = fs_new;
+          }
+        }
+      }
+      FS[k] = fs;
+      double bn = 0, bs = 0, bm = 0;
+      if (BOND[k] == parallel_bond) {
+        const BondType& bt = bond_types_[ptype_[k]];
+        const double rb = bt.radius_factor * std::min(R[i], R[j]);
+        const double A = 2.0 * rb, I = 2.0 * rb * rb * rb / 3.0;
+        bn = BN[k] - bt.kn * A * vn * dt;
+        bs = BS[k] - bt.ks * A * vs * dt;
+        bm = BM[k] - bt.kn * I * (W[j] - W[i]) * dt;
+        const double sigma = -bn / A + std::fabs(bm) * rb / I, tau = std::fabs(bs) / A;
+        const bool tension = sigma >= bt.tensile_strength, shear = !tension && tau >= bt.shear_strength_pb;
+        if (tension || shear) {
+          if (Track)
+            e_break += (bt.kn > 0 ? bn * bn / (2.0 * bt.kn * A) + bm * bm / (2.0 * bt.kn * I) : 0.0) +
+                       (bt.ks > 0 ? bs * bs / (2.0 * bt.ks * A) : 0.0);
+          BOND[k] = 0;
+          bn = bs = bm = 0;
+#pragma omp critical(fourd_particles_broken)
+          broken_.push_back({X[i] + ri * nx, Z[i] + ri * nz, std::atan2(nz, nx), tension ? 1 : 2, cycle_ + c + 1, 2.0 * rb,
+                             i, j});
+        } else if (Track) {
+          e_strain += (bt.kn > 0 ? bn * bn / (2.0 * bt.kn * A) + bm * bm / (2.0 * bt.kn * I) : 0.0) +
+                      (bt.ks > 0 ? bs * bs / (2.0 * bt.ks * A) : 0.0);
+        }
+        BN[k] = bn;
+        BS[k] = bs;
+        BM[k] = bm;
+      }
+      if (Track) e_strain += (fn != 0 ? fn * fn / (2.0 * kn) : 0.0) + (fs != 0 && ks > 0 ? fs * fs / (2.0 * ks) : 0.0);
+      double f_normal = fn + bn, f_shear = fs + bs;
+      if (pcn_[k] > 0 || pcs_[k] > 0) {
+        const double dn = pcn_[k] * vn, ds = pcs_[k] * vs;
+        f_normal -= dn;
+        f_shear -= ds;
+        if (Track) d_visc_contacts += (dn * vn + ds * vs) * dt;
+      }
+      FX[k] = f_normal * nx + f_shear * tx;
+      FZ[k] = f_normal * nz + f_shear * tz;
+      MI[k] = -ri * f_shear - bm;
+      MJ[k] = -rj * f_shear + bm;
+    }
+
+#pragma omp for schedule(static) reduction(+ : e_strain, e_kin, d_local, d_visc, w_ext) reduction(max : max_move2) \
+    reduction(+ : wall_force[:8], wall_contacts[:8])
+    for (std::size_t p = 0; p < n; ++p) {
+      double fx = 0, fz = 0, mo = 0;
+      for (std::uint32_t s = gather_start_[p]; s < gather_start_[p + 1]; ++s) {
+        const std::uint32_t e = gather_[s], k = e >> 1;
+        if (e & 1u) {
+          fx += FX[k];
+          fz += FZ[k];
+          mo += MJ[k];
+        } else {
+          fx -= FX[k];
+          fz -= FZ[k];
+          mo += MI[k];
+        }
+      }
+      fcx_[p] = fx;
+      fcz_[p] = fz;
+      // Loads: gravity on the physical mass and the external force; walls (springs).
+      const double lx = m_phys_[p] * gx + fx_ext_[p], lz = m_phys_[p] * gz + fz_ext_[p];
+      double wx = 0, wz = 0;
+      for (std::size_t q = 0; q < n_walls; ++q) {
+        const Wall& wall = walls_[q];
+        const double coord = wall.axis == Wall::Axis::x ? x_[p] : z_[p];
+        const double ov = r_[p] - wall.side * (coord - wall.position);
+        if (ov > 0) {
+          const double f = wall.kn * ov;
+          (wall.axis == Wall::Axis::x ? wx : wz) += wall.side * f;
+          wall_force[q] += f;
+          wall_contacts[q] += 1;
+          if (Track) e_strain += 0.5 * f * ov;
+        }
+      }
+      const double m = m_[p], I = inertia_[p];
+      const double vx0 = vx_[p], vz0 = vz_[p], w0 = w_[p];
+      const std::uint8_t fixed = fix_[p];
+      const double ftx = fx + wx + lx, ftz = fz + wz + lz;
+      double vx1 = vx0, vz1 = vz0, w1 = w0;
+      double localx = 0, localz = 0, localr = 0;  // (1.26)
+      if (!(fixed & fix_x)) {
+        localx = -alpha * std::fabs(ftx) * sign_of(vx0);
+        vx1 = vx0 + ((ftx + localx) / m - c_visc * vx0) * dt;
+      }
+      if (!(fixed & fix_z)) {
+        localz = -alpha * std::fabs(ftz) * sign_of(vz0);
+        vz1 = vz0 + ((ftz + localz) / m - c_visc * vz0) * dt;
+      }
+      if (!(fixed & fix_rotation)) {
+        localr = -alpha * std::fabs(mo) * sign_of(w0);
+        w1 = w0 + ((mo + localr) / I - c_visc * w0) * dt;
+      }
+      if (!std::isfinite(vx1) || !std::isfinite(vz1) || !std::isfinite(w1)) {
+#pragma omp atomic write
+        bad_disk = static_cast<long>(p);
+      }
+      vx_[p] = vx1;
+      vz_[p] = vz1;
+      w_[p] = w1;
+      x_[p] += vx1 * dt;
+      z_[p] += vz1 * dt;
+      theta_[p] += w1 * dt;
+      const double ex = x_[p] - x_built_[p], ez = z_[p] - z_built_[p];
+      max_move2 = std::max(max_move2, ex * ex + ez * ez);
+      if (Track) {
+        // Whole-step velocities (the average of the two half steps) for the kinetic energy and
+        // the power of the forces: m (v1 - v0) / dt = F exactly, so K changes by F . v_avg dt.
+        const double ax = 0.5 * (vx0 + vx1), az = 0.5 * (vz0 + vz1), ar = 0.5 * (w0 + w1);
+        e_kin += 0.5 * m * (ax * ax + az * az) + 0.5 * I * ar * ar;
+        d_local += -(localx * ax + localz * az + localr * ar) * dt;
+        if (c_visc > 0)
+          d_visc += c_visc * ((fixed & fix_x ? 0.0 : m * vx0 * ax) + (fixed & fix_z ? 0.0 : m * vz0 * az) +
+                              (fixed & fix_rotation ? 0.0 : I * w0 * ar)) * dt;
+        // Work of the loads; a held degree of freedom moving at its set velocity takes the work
+        // of its support: minus the power of the springs on it.
+        w_ext += ((fixed & fix_x) ? -(fx + wx) * ax : lx * ax) + ((fixed & fix_z) ? -(fz + wz) * az : lz * az) +
+                 ((fixed & fix_rotation) ? -mo * ar : 0.0);
+      }
+    }
+
+#pragma omp single
+    {
+      if (bad_disk >= 0) {
+        // Leave the loop: every thread reads the flag after the single's barrier.
+      } else {
+        for (std::size_t q = 0; q < n_walls; ++q) {
+          Wall& wall = walls_[q];
+          wall.force = wall_force[q];
+          wall.n_contacts = wall_contacts[q];
+          if (wall.servo_target) {
+            const double sigma = wall.force / wall.length;
+            const double gain = wall.servo_alpha * wall.length / (wall.kn * std::max<long>(1, wall.n_contacts) * dt);
+            wall.velocity = -wall.side * gain * (sigma - *wall.servo_target);
+          }
+          // A moving wall does work f v dt on the disks (positive when it moves into them).
+          if (Track) w_ext += wall.force * wall.side * wall.velocity;  // a power, as the loads'
+          wall.position += wall.velocity * dt;
+          wall_force[q] = 0;
+          wall_contacts[q] = 0;
+        }
+        if (Track) {
+          energy_.strain = e_strain;
+          energy_.kinetic = e_kin;
+          energy_.friction += d_fric;
+          energy_.breakage += e_break;
+          // The powers of the loads and of the damping at whole steps, integrated by the
+          // trapezoidal rule (a plain sum would be ahead by half a step: an O(dt) error).
+          const std::array<double, 3> power{d_local / dt, d_visc / dt, w_ext};
+          if (power_started_) {
+            energy_.local_damping += 0.5 * (power_[0] + power[0]) * dt;
+            energy_.viscous_damping += 0.5 * (power_[1] + power[1]) * dt + d_visc_contacts;
+            energy_.external_work += 0.5 * (power_[2] + power[2]) * dt;
+          }
+          power_ = power;
+          power_started_ = true;
+          e_strain = e_kin = d_fric = d_local = d_visc = d_visc_contacts = e_break = w_ext = 0;
+        }
+        ++cycle_;
+        time_ += dt;
+        if (max_move2 > half_skin2) rebuild();
+        max_move2 = 0;
+      }
+    }
+    if (bad_disk >= 0) break;
+  }
+  if (bad_disk >= 0) {
+    const std::size_t p = static_cast<std::size_t>(bad_disk);
+    throw NumericalError(fmt::format(
+        "particles: disk {} at ({:.6g}, {:.6g}) m has a non-finite velocity at cycle {} (dt = {:.4g} s; the largest stable "
+        "step of the current contacts is {:.4g} s): reduce dt, or use density scaling for statics",
+        p, x_[p], z_[p], cycle_ + 1, dt, critical_timestep()));
+  }
+}
+
+template void Model::cycle_impl<true>(long);
+template void Model::cycle_impl<false>(long);
+
+}  // namespace fourd::geomech::particles
