@@ -104,4 +104,5 @@ file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*
 if(bench_srcs)
   add_executable(fourd_bench bench/main.cpp ${bench_srcs})
   target_link_libraries(fourd_bench PRIVATE fourd_apps)
+  target_compile_definitions(fourd_bench PRIVATE FOURD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

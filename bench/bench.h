@@ -43,4 +43,9 @@ int run_failure(const std::string& out_dir);
 // error on synthetic pairs (bench_timeshift.cpp). Writes csv_path. Returns 0 on success.
 int run_timeshift(const std::string& csv_path);
 
+// Bonded-particle DEM cycle on the Table 2.1 model (31,250 disks), 2000 cycles at 1 and 2
+// threads (OMP_NUM_THREADS alone when set), beside YADE and ESyS-Particle where installed
+// (bench_dem.cpp). Writes csv_path. Returns 0 on success.
+int run_dem(const std::string& csv_path);
+
 }  // namespace fourd::bench

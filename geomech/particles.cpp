@@ -438,7 +438,7 @@ void Model::cycle_impl(long n_cycles) {
 
   // Shared between the threads of the region; reset by one thread per cycle.
   double e_strain = 0, e_kin = 0, d_fric = 0, d_local = 0, d_visc = 0, d_visc_contacts = 0, e_break = 0, w_ext = 0;
-  double max_move2 = 0;
+  double max_move2 = 0, net_sum = 0, contact_sum = 0;
   double wall_force[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   long wall_contacts[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   long bad_disk = -1;
@@ -453,7 +453,7 @@ void Model::cycle_impl(long n_cycles) {
     double *FX = pfx_.data(), *FZ = pfz_.data(), *MI = pmi_.data(), *MJ = pmj_.data();
     std::uint8_t* BOND = pbond_.data();
 
-#pragma omp for schedule(static) reduction(+ : e_strain, d_fric, d_visc_contacts, e_break)
+#pragma omp for schedule(static) reduction(+ : e_strain, d_fric, d_visc_contacts, e_break, contact_sum)
     for (std::size_t k = 0; k < np; ++k) {
       const std::uint32_t i = PI[k], j = PJ[k];
       const double dx = X[j] - X[i], dz = Z[j] - Z[i];
@@ -539,13 +539,15 @@ void Model::cycle_impl(long n_cycles) {
         f_shear -= ds;
         if (Track) d_visc_contacts += (dn * vn + ds * vs) * dt;
       }
+      contact_sum += std::fabs(f_normal) + std::fabs(f_shear);
       FX[k] = f_normal * nx + f_shear * tx;
       FZ[k] = f_normal * nz + f_shear * tz;
       MI[k] = -ri * f_shear - bm;
       MJ[k] = -rj * f_shear + bm;
     }
 
-#pragma omp for schedule(static) reduction(+ : e_strain, e_kin, d_local, d_visc, w_ext) reduction(max : max_move2) \
+#pragma omp for schedule(static) reduction(+ : e_strain, e_kin, d_local, d_visc, w_ext, net_sum, contact_sum) \
+    reduction(max : max_move2) \
     reduction(+ : wall_force[:8], wall_contacts[:8])
     for (std::size_t p = 0; p < n; ++p) {
       double fx = 0, fz = 0, mo = 0;
@@ -584,6 +586,9 @@ void Model::cycle_impl(long n_cycles) {
       const double ftx = fx + wx + lx, ftz = fz + wz + lz;
       double vx1 = vx0, vz1 = vz0, w1 = w0;
       double localx = 0, localz = 0, localr = 0;  // (1.26)
+      if (!(fixed & fix_x)) net_sum += std::fabs(ftx);
+      if (!(fixed & fix_z)) net_sum += std::fabs(ftz);
+      contact_sum += std::fabs(wx) + std::fabs(wz);
       if (!(fixed & fix_x)) {
         localx = -alpha * std::fabs(ftx) * sign_of(vx0);
         vx1 = vx0 + ((ftx + localx) / m - c_visc * vx0) * dt;
@@ -663,6 +668,8 @@ void Model::cycle_impl(long n_cycles) {
         }
         ++cycle_;
         time_ += dt;
+        unbalanced_ = contact_sum > 0 ? net_sum / contact_sum : (net_sum > 0 ? 1.0 : 0.0);
+        net_sum = contact_sum = 0;
         if (max_move2 > half_skin2) rebuild();
         max_move2 = 0;
       }

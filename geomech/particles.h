@@ -190,6 +190,13 @@ class Model {
 
   // Disk state (SoA), read and written by callers between cycles (e.g. to prescribe a
   // velocity with fix flags, or an external force).
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& z() const { return z_; }
+  const std::vector<double>& vx() const { return vx_; }
+  const std::vector<double>& vz() const { return vz_; }
+  const std::vector<double>& w() const { return w_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const std::vector<std::uint8_t>& fixity() const { return fix_; }
   std::vector<double>& x() { return x_; }
   std::vector<double>& z() { return z_; }
   std::vector<double>& vx() { return vx_; }
@@ -205,6 +212,11 @@ class Model {
   const std::vector<std::uint16_t>& material_of() const { return mat_; }
   std::vector<Wall>& walls() { return walls_; }
   const std::vector<DiskMaterial>& materials() const { return materials_; }
+  // Unbalanced-force ratio of the last cycle: the sum over free degrees of freedom of |net
+  // force| (contacts, walls, gravity, loads) over the sum of the contacts' and walls' force
+  // magnitudes (|F_n| + |F_s| per contact): PFC's mean unbalanced over mean contact force,
+  // up to the ratio of counts; 0 at equilibrium.
+  double unbalanced_ratio() const { return unbalanced_; }
   // Sum of the contact forces on each disk at the last cycle (unbalanced force without
   // external loads and damping), N/m.
   const std::vector<double>& contact_fx() const { return fcx_; }
@@ -264,6 +276,7 @@ class Model {
 
   long cycle_ = 0;
   double time_ = 0;
+  double unbalanced_ = 0;
   Energy energy_;
   std::array<double, 3> power_{};  // local damping, viscous damping, loads at the last cycle, W/m
   bool power_started_ = false;

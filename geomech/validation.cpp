@@ -1265,6 +1265,15 @@ std::vector<validation::Case> validation_cases() {
        box_size},
       {"mdem.uniaxial", "laterally confined layer: compaction c_m alpha dP h (exact on any mesh)", uniaxial},
       {"mdem.layered", "soft overburden over a stiff reservoir: explicit vs FEM; compaction vs the uniaxial estimate", layered},
+      {"particles.damping_fig_1_4", "thesis Fig 1.4: a disk pushed onto a fixed one by 1e6 N/m (kn 1e9 N/m) settles at "
+                                    "u = 1e-3 m with local damping 0.4 and 0.7, 0.7 first, and oscillates undamped",
+       particles_damping_fig_1_4},
+      {"particles.biaxial_hexagonal", "thesis Table 3.2: unconfined biaxial test on a bonded hexagonal packing (kn 8.8e10, ks "
+                                      "4.4e10 N/m): E, nu against (3.22)-(3.23), stress (3.11) against the wall's",
+       particles_biaxial_hexagonal},
+      {"particles.biaxial_square", "thesis Table 3.5: the same on the square packing with centre disks (Fig 3.10b): E, nu "
+                                   "against (3.30)-(3.31)",
+       particles_biaxial_square},
   };
 }
 

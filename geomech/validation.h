@@ -19,6 +19,11 @@ namespace fourd::geomech {
 
 std::vector<validation::Case> validation_cases();
 
+// The particle DEM's cases (geomech/particles_validation.cpp).
+validation::Result particles_damping_fig_1_4();
+validation::Result particles_biaxial_hexagonal();
+validation::Result particles_biaxial_square();
+
 // The thesis §4.3 setting (Fig 4.8) the cases use: a 2000 m x 200 m reservoir at 2500 m,
 // E = 10 GPa, nu = 0.25, depleted by 2 MPa, in a 12 km x 5 km section; 500 m / 50 m elements,
 // growth 1.3; a 49 x 20 reporting grid (the middle column at x = 6 km).

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "geomech/packing.h"
 #include "geomech/particles.h"
+#include "geomech/particles_measure.h"
 
 using namespace fourd;
 using namespace fourd::geomech::particles;
@@ -426,4 +427,73 @@ TEST_CASE("bad particle input names the value and the range", "[geomech]") {
   f.fx_external()[0] = std::nan("");
   REQUIRE_THROWS_WITH(f.cycle(5), Catch::Contains("disk 0") && Catch::Contains("at cycle 11") &&
                                       Catch::Contains("largest stable step"));
+}
+
+TEST_CASE("measurement circles: an affine strain of the hexagonal lattice gives (3.11)'s stress up to the circle's porosity, and the strain back",
+          "[geomech]") {
+  Model m;
+  const double kn = 8.8e10, ks = 4.4e10, r = 1.0;
+  const auto mat = m.add_material({kn, ks, 0.5, 2630.0});
+  BondType cb;
+  cb.kind = BondKind::contact;
+  cb.normal_strength = cb.shear_strength = 1e300;
+  const auto bond = m.add_bond_type(cb);
+  for (const Disk& d : hexagonal_packing(40, 40, r)) m.add_disk(d.x, d.z, d.r, mat);
+  Options o;
+  o.dt = 1e-6;
+  m.set_options(o);
+  m.finish_setup();
+  m.install_bonds(bond);
+  const std::vector<double> x0 = m.x(), z0 = m.z();
+  // A small affine displacement u = G X (compression along z, shear), disks held, rotations
+  // equal to the macroscopic one so that the shear springs carry the symmetric part only.
+  const double gxx = 1e-5, gxz = 1e-5, gzx = 3e-5, gzz = -6e-5;
+  for (std::size_t p = 0; p < m.n_disks(); ++p) {
+    m.x()[p] = x0[p] + gxx * x0[p] + gxz * z0[p];
+    m.z()[p] = z0[p] + gzx * x0[p] + gzz * z0[p];
+    m.fixity()[p] = fix_x | fix_z | fix_rotation;
+  }
+  // One cycle computes the forces of the shifted state: normal springs from the overlaps; the
+  // shear springs from nothing (they are incremental), so compare the normal part only:
+  // sigma_ij = (1/V) sum d^2 kn (I.eps.I) I_i I_j with ks = 0 in (3.14).
+  m.cycle(1);
+  const Circle c{40.0, 35.0, 12.0};
+  const CircleStress s = measure_stress(m, c);
+  const double exx = gxx, ezz = gzz, exz = 0.5 * (gxz + gzx);
+  // (3.14) for the hexagonal lattice's three contact directions, ks -> 0 (the springs of an
+  // instantly imposed strain): C_ijkl = (1/V) kn d^2 sum I_i I_j I_k I_l, V = 2 sqrt(3) r^2.
+  double ref[2][2] = {{0, 0}, {0, 0}};
+  const double pi = 3.14159265358979323846;
+  for (double a : {0.0, pi / 3, 2 * pi / 3}) {
+    const double I[2] = {std::cos(a), std::sin(a)};
+    const double stretch = I[0] * I[0] * exx + 2 * I[0] * I[1] * exz + I[1] * I[1] * ezz;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) ref[i][j] -= kn * 4 * r * r * stretch * I[i] * I[j] / (2 * std::sqrt(3.0) * r * r);
+  }
+  // The estimator scales the disks' sum by (1 - n_circle) / (disk area): exact when the circle's
+  // porosity is the lattice's, off by their ratio otherwise; the remaining error is the finite
+  // strain's (~1e-4).
+  const double n_hex = 1 - pi / (2 * std::sqrt(3.0));
+  const double factor = (1 - s.porosity) / (1 - n_hex);
+  const double scale = std::fabs(ref[1][1]);
+  CHECK(s.szz == Approx(factor * ref[1][1]).margin(2e-4 * scale));
+  CHECK(s.sxx == Approx(factor * ref[0][0]).margin(2e-4 * scale));
+  CHECK(s.sxz == Approx(factor * ref[0][1]).margin(2e-4 * scale));
+  CHECK(std::fabs(factor - 1) < 0.02);
+  CHECK(s.coordination == Approx(6.0));
+  const CircleStrain e = measure_strain(m, x0, z0, c);
+  CHECK(e.exx == Approx(exx).epsilon(1e-9));
+  CHECK(e.ezz == Approx(ezz).epsilon(1e-9));
+  CHECK(e.exz == Approx(exz).epsilon(1e-9));
+  CHECK(e.rotation == Approx(0.5 * (gzx - gxz)).epsilon(1e-9));
+}
+
+TEST_CASE("the disk-circle overlap is the lens area: none, whole, half at the rim of a large circle", "[geomech]") {
+  const double pi = 3.14159265358979323846;
+  CHECK(disk_circle_overlap(1, 5, 3) == 0.0);
+  CHECK(disk_circle_overlap(1, 1, 3) == Approx(pi));
+  CHECK(disk_circle_overlap(5, 1, 2) == Approx(4 * pi));               // the circle inside the disk
+  CHECK(disk_circle_overlap(1e-3, 1e3, 1e3) == Approx(0.5 * pi * 1e-6).epsilon(1e-5));  // rim of a huge circle
+  // Two equal unit circles at distance 1: 2 pi / 3 - sqrt(3) / 2.
+  CHECK(disk_circle_overlap(1, 1, 1) == Approx(2 * pi / 3 - std::sqrt(3.0) / 2).epsilon(1e-12));
 }

@@ -1,0 +1,173 @@
+#include "geomech/particles_measure.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace fourd::geomech::particles {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+bool inside(const Circle& c, double x, double z) {
+  const double dx = x - c.x, dz = z - c.z;
+  return dx * dx + dz * dz < c.radius * c.radius;
+}
+}  // namespace
+
+namespace {
+// x - sin x without cancellation at small x.
+double x_minus_sin(double x) {
+  if (std::fabs(x) < 0.1) {
+    const double x2 = x * x;
+    return x * x2 * (1.0 / 6 - x2 * (1.0 / 120 - x2 / 5040));
+  }
+  return x - std::sin(x);
+}
+// Area of the part of a circle of radius R beyond a chord at signed distance h from its centre,
+// given R - h (passed factorised by the caller, so that a thin segment keeps its digits):
+// R^2 (2a - sin 2a) / 2 with a = atan2(sqrt(R^2 - h^2), h).
+double segment(double R, double h, double R_minus_h) {
+  const double s = std::sqrt(std::max(0.0, R_minus_h * (R + h)));
+  const double a = std::atan2(s, h);
+  return 0.5 * R * R * x_minus_sin(2 * a);
+}
+}  // namespace
+
+// The lens is the circle's segment beyond the common chord plus the disk's segment beyond it;
+// the chord lies at h1 = (d^2 + rho^2 - r^2) / (2 d) from the circle's centre and h2 = d - h1 from
+// the disk's, with rho - h1 = (r - d + rho)(r + d - rho) / (2 d) and r - h2 = (rho - d + r)(rho + d - r) / (2 d).
+double disk_circle_overlap(double r, double d, double rho) {
+  if (d >= rho + r) return 0.0;
+  if (d <= rho - r) return pi * r * r;
+  if (d <= r - rho) return pi * rho * rho;
+  const double h1 = (d * d + rho * rho - r * r) / (2 * d), h2 = d - h1;
+  const double rho_minus_h1 = (r - d + rho) * (r + d - rho) / (2 * d);
+  const double r_minus_h2 = (rho - d + r) * (rho + d - r) / (2 * d);
+  return segment(rho, h1, rho_minus_h1) + segment(r, h2, r_minus_h2);
+}
+
+CircleStress measure_stress(const Model& m, const Circle& c) {
+  if (!(c.radius > 0)) throw InputError(fmt::format("measurement circle: radius = {} m: must be > 0", c.radius));
+  const std::size_t n = m.n_disks();
+  const auto &x = m.x(), &z = m.z(), &r = m.radius();
+  std::vector<char> in(n, 0);
+  double disk_area = 0, solid = 0;
+  long n_in = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    solid += disk_circle_overlap(r[p], std::hypot(x[p] - c.x, z[p] - c.z), c.radius);
+    if (inside(c, x[p], z[p])) {
+      in[p] = 1;
+      ++n_in;
+      disk_area += pi * r[p] * r[p];
+    }
+  }
+  if (n_in == 0)
+    throw InputError(fmt::format("measurement circle at ({}, {}) m, radius {} m holds no disk centre", c.x, c.z, c.radius));
+  // sum_p sum_c r_pc (x) F_pc (tension-positive sign before the minus below)
+  double s[2][2] = {{0, 0}, {0, 0}};
+  long contacts = 0;
+  for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+    const Model::PairView v = m.pair(k);
+    if (!v.touching || !(in[v.i] || in[v.j])) continue;
+    const auto f = m.pair_force(k);  // on j
+    const double un = r[v.i] + r[v.j] - v.d;
+    if (in[v.i]) {  // r from i to the contact point, force on i = -f
+      const double ri = r[v.i] - 0.5 * un;
+      const double rx = ri * v.nx, rz = ri * v.nz;
+      s[0][0] -= rx * f[0];
+      s[0][1] -= rx * f[1];
+      s[1][0] -= rz * f[0];
+      s[1][1] -= rz * f[1];
+      ++contacts;
+    }
+    if (in[v.j]) {  // r from j to the contact point = -(R_j') n, force on j = f
+      const double rj = r[v.j] - 0.5 * un;
+      const double rx = -rj * v.nx, rz = -rj * v.nz;
+      s[0][0] += rx * f[0];
+      s[0][1] += rx * f[1];
+      s[1][0] += rz * f[0];
+      s[1][1] += rz * f[1];
+      ++contacts;
+    }
+  }
+  for (const Wall& w : m.walls()) {
+    for (std::size_t p = 0; p < n; ++p) {
+      if (!in[p]) continue;
+      const double coord = w.axis == Wall::Axis::x ? x[p] : z[p];
+      const double ov = r[p] - w.side * (coord - w.position);
+      if (ov <= 0) continue;
+      const double f = w.kn * ov * w.side;              // on the disk, along the wall's axis
+      const double arm = -w.side * (r[p] - 0.5 * ov);  // centre to the contact point along the axis
+      if (w.axis == Wall::Axis::x) s[0][0] += arm * f;
+      else s[1][1] += arm * f;
+      ++contacts;
+    }
+  }
+  const double area = pi * c.radius * c.radius;
+  const double porosity = 1.0 - solid / area;
+  const double scale = -(1.0 - porosity) / disk_area;  // compression positive
+  CircleStress out;
+  out.sxx = scale * s[0][0];
+  out.szz = scale * s[1][1];
+  out.sxz = scale * 0.5 * (s[0][1] + s[1][0]);
+  out.porosity = porosity;
+  out.coordination = static_cast<double>(contacts) / static_cast<double>(n_in);
+  out.n_disks = n_in;
+  return out;
+}
+
+CircleStrain measure_strain(const Model& m, const std::vector<double>& x_ref, const std::vector<double>& z_ref,
+                            const Circle& c) {
+  const std::size_t n = m.n_disks();
+  if (x_ref.size() != n || z_ref.size() != n)
+    throw InputError(fmt::format("measure_strain: {} and {} reference positions for {} disks", x_ref.size(), z_ref.size(), n));
+  // Least squares in the reference configuration: u = u0 + G (X - X_mean).
+  double sx = 0, sz = 0, ux = 0, uz = 0;
+  long k = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!inside(c, x_ref[p], z_ref[p])) continue;
+    sx += x_ref[p];
+    sz += z_ref[p];
+    ux += m.x()[p] - x_ref[p];
+    uz += m.z()[p] - z_ref[p];
+    ++k;
+  }
+  if (k < 3) throw InputError(fmt::format("measure_strain: {} disks in the circle; need at least 3", k));
+  sx /= k;
+  sz /= k;
+  ux /= k;
+  uz /= k;
+  double axx = 0, axz = 0, azz = 0, bxx = 0, bxz = 0, bzx = 0, bzz = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!inside(c, x_ref[p], z_ref[p])) continue;
+    const double X = x_ref[p] - sx, Z = z_ref[p] - sz;
+    const double U = m.x()[p] - x_ref[p] - ux, W = m.z()[p] - z_ref[p] - uz;
+    axx += X * X;
+    axz += X * Z;
+    azz += Z * Z;
+    bxx += U * X;
+    bxz += U * Z;
+    bzx += W * X;
+    bzz += W * Z;
+  }
+  const double det = axx * azz - axz * axz;
+  if (!(det > 1e-12 * (axx * azz)))
+    throw InputError("measure_strain: the disks in the circle lie on a line; enlarge the circle");
+  // G = B A^-1, A = [[axx, axz], [axz, azz]], B = [[bxx, bxz], [bzx, bzz]]
+  const double ixx = azz / det, ixz = -axz / det, izz = axx / det;
+  const double gxx = bxx * ixx + bxz * ixz, gxz = bxx * ixz + bxz * izz;
+  const double gzx = bzx * ixx + bzz * ixz, gzz = bzx * ixz + bzz * izz;
+  CircleStrain out;
+  out.exx = gxx;
+  out.ezz = gzz;
+  out.exz = 0.5 * (gxz + gzx);
+  out.rotation = 0.5 * (gzx - gxz);
+  out.n_disks = k;
+  return out;
+}
+
+}  // namespace fourd::geomech::particles
