@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "core/flush_subnormals.h"
 
 namespace fourd::geomech::particles {
 
@@ -324,13 +325,62 @@ void Model::stiffness_rows(std::vector<double>& kt, std::vector<double>& kr) con
   }
 }
 
+// Gershgorin on the symmetrically scaled M^-1/2 K M^-1/2 (similar to M^-1 K): row a sums
+// |K_ab| / sqrt(m_a m_b). Unlike the rows of M^-1 K it compares like with like (a rotation's
+// inertia m R^2 / 2 against a translation's mass), so the bound does not degrade with the disk
+// size. Per contact, K = Kn g_n g_n^T + Ks g_s g_s^T + Kb g_b g_b^T over the six degrees of
+// freedom (u_i, theta_i, u_j, theta_j); with g scaled by 1 / sqrt(mass), row a gets
+// Kn |g_n,a| sum |g_n| + Ks |g_s,a| sum |g_s| + Kb |g_b,a| sum |g_b| over the free ones.
 double Model::critical_timestep() const {
-  std::vector<double> kt, kr;
-  stiffness_rows(kt, kr);
+  const std::size_t n = x_.size();
+  std::vector<double> rx(n, 0.0), rz(n, 0.0), rr(n, 0.0);
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    const std::uint32_t i = pi_[k], j = pj_[k];
+    const double dx = x_[j] - x_[i], dz = z_[j] - z_[i], d = std::sqrt(dx * dx + dz * dz);
+    const double nx = dx / d, nz = dz / d, tx = -nz, tz = nx;
+    double Kn = pkn_[k], Ks = pks_[k], Kb = 0;
+    if (pbond_[k] == static_cast<std::uint8_t>(BondKind::parallel)) {
+      const BondType& bt = bond_types_[ptype_[k]];
+      const double rb = bt.radius_factor * std::min(r_[i], r_[j]);
+      Kn += bt.kn * 2.0 * rb;
+      Ks += bt.ks * 2.0 * rb;
+      Kb = bt.kn * 2.0 * rb * rb * rb / 3.0;
+    }
+    // dofs: 0 u_ix, 1 u_iz, 2 theta_i, 3 u_jx, 4 u_jz, 5 theta_j
+    const double si = 1.0 / std::sqrt(m_[i]), sj = 1.0 / std::sqrt(m_[j]);
+    const double ri_ = 1.0 / std::sqrt(inertia_[i]), rj_ = 1.0 / std::sqrt(inertia_[j]);
+    const bool free_[6] = {!(fix_[i] & fix_x), !(fix_[i] & fix_z), !(fix_[i] & fix_rotation),
+                           !(fix_[j] & fix_x), !(fix_[j] & fix_z), !(fix_[j] & fix_rotation)};
+    const double gn[6] = {-nx * si, -nz * si, 0.0, nx * sj, nz * sj, 0.0};
+    const double gs[6] = {-tx * si, -tz * si, -r_[i] * ri_, tx * sj, tz * sj, -r_[j] * rj_};
+    const double gb[6] = {0.0, 0.0, -ri_, 0.0, 0.0, rj_};
+    double Sn = 0, Ss = 0, Sb = 0;
+    for (int a = 0; a < 6; ++a)
+      if (free_[a]) {
+        Sn += std::fabs(gn[a]);
+        Ss += std::fabs(gs[a]);
+        Sb += std::fabs(gb[a]);
+      }
+    double row[6];
+    for (int a = 0; a < 6; ++a)
+      row[a] = free_[a] ? Kn * std::fabs(gn[a]) * Sn + Ks * std::fabs(gs[a]) * Ss + Kb * std::fabs(gb[a]) * Sb : 0.0;
+    rx[i] += row[0];
+    rz[i] += row[1];
+    rr[i] += row[2];
+    rx[j] += row[3];
+    rz[j] += row[4];
+    rr[j] += row[5];
+  }
+  for (const Wall& wall : walls_)
+    for (std::size_t p = 0; p < n; ++p) {
+      const double c = wall.axis == Wall::Axis::x ? x_[p] : z_[p];
+      if (wall.side * (c - wall.position) < r_[p] + cell_) (wall.axis == Wall::Axis::x ? rx : rz)[p] += wall.kn / m_[p];
+    }
   double lambda = 0;
-  for (std::size_t p = 0; p < x_.size(); ++p) {
-    lambda = std::max(lambda, kt[p] / m_[p]);
-    lambda = std::max(lambda, kr[p] / inertia_[p]);
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!(fix_[p] & fix_x)) lambda = std::max(lambda, rx[p]);
+    if (!(fix_[p] & fix_z)) lambda = std::max(lambda, rz[p]);
+    if (!(fix_[p] & fix_rotation)) lambda = std::max(lambda, rr[p]);
   }
   return lambda > 0 ? 2.0 / std::sqrt(lambda) : std::numeric_limits<double>::infinity();
 }
@@ -444,6 +494,8 @@ void Model::cycle_impl(long n_cycles) {
   long bad_disk = -1;
 
 #pragma omp parallel
+  {
+  const FlushSubnormals flush_subnormals;  // precursors ahead of a wave decay to subnormals
   for (long c = 0; c < n_cycles; ++c) {
     const std::size_t np = pi_.size(), n = x_.size();
     const std::uint32_t* PI = pi_.data();
@@ -675,6 +727,7 @@ void Model::cycle_impl(long n_cycles) {
       }
     }
     if (bad_disk >= 0) break;
+  }
   }
   if (bad_disk >= 0) {
     const std::size_t p = static_cast<std::size_t>(bad_disk);

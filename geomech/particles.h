@@ -41,9 +41,9 @@
 //     - global viscous damping (1.25), F_d = -c v per unit mass: a = F/m - c v.
 // Critical time step ((1.28)-(1.29), computed): the central-difference scheme is stable while
 // dt < 2 / sqrt(lambda_max(M^-1 K)); the Gershgorin bound of each degree of freedom's row of
-// M^-1 K (translations and rotations, all the springs of the contacts within the skin, bonds
-// included) gives critical_timestep() = 2 / sqrt(max row sum) <= the true limit, equal to it for
-// a disk on one spring. Density scaling (1.30) for statics: scale_masses(dt) sets every mass
+// M^-1/2 K M^-1/2 (translations and rotations, all the springs of the contacts within the skin,
+// bonds and walls included) gives critical_timestep() = 2 / sqrt(max row sum) <= the true
+// limit, equal to it for a disk on one spring. Density scaling (1.30) for statics: scale_masses(dt) sets every mass
 // and inertia to dt^2 times its row's stiffness sum (m = k for dt = 1, (1.30)), so that each
 // row of M^-1 K sums to 1/dt^2: omega_max dt <= 1, stable with a factor 2 of margin. Scaled masses change
 // the dynamics, not the static answer; gravity and external forces keep the physical masses.

@@ -245,3 +245,207 @@ validation::Result particles_biaxial_square() {
 }
 
 }  // namespace fourd::geomech
+
+namespace fourd::geomech {
+
+namespace {
+
+// Ricker wavelet, unit peak: (1 - 2 a (t - t0)^2) exp(-a (t - t0)^2), a = (pi f0)^2.
+double ricker(double t, double f0, double t0) {
+  const double a = 3.14159265358979323846 * 3.14159265358979323846 * f0 * f0, s = (t - t0) * (t - t0);
+  return (1 - 2 * a * s) * std::exp(-a * s);
+}
+
+// Delay of b against a (same sampling dt) by the cross-correlation's peak, refined by a
+// parabola through the peak and its neighbours, s.
+double xcorr_delay(const std::vector<double>& a, const std::vector<double>& b, double dt) {
+  const long n = static_cast<long>(a.size());
+  long best = 0;
+  double best_v = -1e300;
+  std::vector<double> cc(static_cast<std::size_t>(n), 0.0);
+  for (long lag = 0; lag < n; ++lag) {
+    double s = 0;
+    for (long i = 0; i + lag < n; ++i) s += a[static_cast<std::size_t>(i)] * b[static_cast<std::size_t>(i + lag)];
+    cc[static_cast<std::size_t>(lag)] = s;
+    if (s > best_v) {
+      best_v = s;
+      best = lag;
+    }
+  }
+  double frac = 0;
+  if (best > 0 && best + 1 < n) {
+    const double y0 = cc[static_cast<std::size_t>(best - 1)], y1 = cc[static_cast<std::size_t>(best)],
+                 y2 = cc[static_cast<std::size_t>(best + 1)];
+    frac = 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2);
+  }
+  return (static_cast<double>(best) + frac) * dt;
+}
+
+struct WaveSpeeds {
+  double vp = 0, vs = 0;
+  long disks = 0, cycles = 0;
+};
+
+// Phase delay of b against a at frequency f (Hz), near the cross-correlation delay tau0: the
+// traces are Hann-windowed over +-1.5 / f0 around their peaks; tau = tau0 + the residual phase of
+// B / A e^{i w tau0} over w (unambiguous while |residual| < pi).
+double phase_delay(const std::vector<double>& a, const std::vector<double>& b, double dt, double f, double f0, double tau0) {
+  const double pi = 3.14159265358979323846, w = 2 * pi * f;
+  auto windowed = [&](const std::vector<double>& v) {
+    std::size_t peak = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (std::fabs(v[i]) > std::fabs(v[peak])) peak = i;
+    const double half = 1.5 / f0, tp = static_cast<double>(peak) * dt;
+    std::vector<double> out(v.size(), 0.0);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double u = (static_cast<double>(i) * dt - tp) / half;
+      if (std::fabs(u) < 1) out[i] = v[i] * 0.5 * (1 + std::cos(pi * u));
+    }
+    return out;
+  };
+  const std::vector<double> aw = windowed(a), bw = windowed(b);
+  double ar = 0, ai = 0, br = 0, bi = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double t = static_cast<double>(i) * dt;
+    ar += aw[i] * std::cos(w * t);
+    ai -= aw[i] * std::sin(w * t);
+    br += bw[i] * std::cos(w * t);
+    bi -= bw[i] * std::sin(w * t);
+  }
+  // B / A = exp(-i w tau): residual phase of (B / A) exp(i w tau0).
+  const double qr = br * ar + bi * ai, qi = bi * ar - br * ai;  // B conj(A)
+  const double cr = std::cos(w * tau0), ci = std::sin(w * tau0);
+  const double residual = std::atan2(qi * cr + qr * ci, qr * cr - qi * ci);
+  return tau0 - residual / w;
+}
+
+// The dynamic test of thesis §3.3.1.1.1 / §3.3.2.1 with plane waves: a bonded strip (unbreakable
+// contact bonds, no damping, physical masses, half the critical step) 110 disk diameters long
+// and 240 high; a line of Ricker forces (f0) on its first column, along x for P and along z for
+// S; records (vx, resp. vz) averaged over the disks of one column within 10 diameters of the
+// strip's middle, at 20 and 80 diameters from the source. A plane wave keeps its shape (no
+// spreading), and the edge diffractions from the line's ends reach the receivers later than
+// the windows. The speed is the receivers' distance over the phase delay at f0, where the
+// windowed pulses carry their energy (at f0 / 4 a window of 3 / f0 holds under a cycle, and the
+// phase there is the window's); the lattice's dispersion at f0 is about (k d)^2 / 24: 0.12 % for
+// P and 0.27 % for S in the hexagonal packing at 200 kHz (wavelengths 37 and 24 diameters).
+WaveSpeeds wave_speeds(const std::vector<particles::Disk>& disks, double d, double kn, double ks, double rho_s, double f0) {
+  using namespace particles;
+  WaveSpeeds out;
+  double xmin = 1e300, zmin = 1e300, zmax = -1e300;
+  for (const Disk& q : disks) {
+    xmin = std::min(xmin, q.x);
+    zmin = std::min(zmin, q.z);
+    zmax = std::max(zmax, q.z);
+  }
+  const double zc = 0.5 * (zmin + zmax);
+  for (int mode = 0; mode < 2; ++mode) {  // 0: P (forces along x), 1: S (along z)
+    Model m;
+    const auto mat = m.add_material({kn, ks, 0.5, rho_s});
+    BondType cb;
+    cb.kind = BondKind::contact;
+    cb.normal_strength = cb.shear_strength = 1e300;
+    const auto bond = m.add_bond_type(cb);
+    for (const Disk& q : disks) m.add_disk(q.x, q.z, q.r, mat);
+    Options o;
+    o.dt = 1;
+    m.set_options(o);
+    m.finish_setup();
+    m.install_bonds(bond);
+    o.dt = 0.5 * m.critical_timestep();
+    m.set_options(o);
+    std::vector<std::size_t> source, rec1, rec2;
+    double x1 = 0, x2 = 0;
+    for (std::size_t p = 0; p < disks.size(); ++p) {
+      const Disk& q = disks[p];
+      if (q.centre) continue;
+      if (q.x < xmin + 0.76 * d) source.push_back(p);
+      if (std::fabs(q.z - zc) > 10 * d) continue;
+      if (std::fabs(q.x - (xmin + 20 * d)) < 0.26 * d) {
+        rec1.push_back(p);
+        x1 += q.x;
+      }
+      if (std::fabs(q.x - (xmin + 80 * d)) < 0.26 * d) {
+        rec2.push_back(p);
+        x2 += q.x;
+      }
+    }
+    x1 /= static_cast<double>(rec1.size());
+    x2 /= static_cast<double>(rec2.size());
+    const double t0 = 1.2 / f0;
+    const double v_slow = 0.3 * std::sqrt(kn / rho_s);  // generous: both waves pass the far receiver before
+    const double t_end = t0 + 1.5 / f0 + (x2 - xmin) / v_slow;
+    std::vector<double> a, b;
+    long c = 0;
+    auto mean_v = [&](const std::vector<std::size_t>& set) {
+      double s = 0;
+      for (std::size_t p : set) s += mode == 0 ? m.vx()[p] : m.vz()[p];
+      return s / static_cast<double>(set.size());
+    };
+    // Record until the far receiver's first arrival has passed: 1.5 / f0 after its largest
+    // |v| so far, once that exceeds a fifth of the near one's (the reflection from the strip's
+    // far end, 30 diameters beyond, comes 60 diameters of travel later).
+    double peak_a = 0, peak_b = 0, t_peak_b = 0;
+    for (double t = 0; t < t_end; t += o.dt, ++c) {
+      const double f = ricker(t, f0, t0);
+      for (std::size_t p : source) (mode == 0 ? m.fx_external() : m.fz_external())[p] = f;
+      m.cycle(1);
+      a.push_back(mean_v(rec1));
+      b.push_back(mean_v(rec2));
+      peak_a = std::max(peak_a, std::fabs(a.back()));
+      if (std::fabs(b.back()) > peak_b) {
+        peak_b = std::fabs(b.back());
+        t_peak_b = t;
+      }
+      if (peak_b > 0.2 * peak_a && t > t_peak_b + 1.5 / f0) break;
+    }
+    const double tau0 = xcorr_delay(a, b, o.dt);
+    const double tau = phase_delay(a, b, o.dt, f0, f0, tau0);
+    (mode == 0 ? out.vp : out.vs) = (x2 - x1) / tau;
+    out.cycles += c;
+    out.disks = static_cast<long>(m.n_disks());
+  }
+  return out;
+}
+
+}  // namespace
+
+// Table 3.1: hexagonal packing, kn = 8.8e10, ks = 4.4e10 N/m, rho_s = 2630 kg/m^3: Vp = 7477 m/s,
+// Vs = 4895 m/s by (3.20)-(3.21); the thesis's PFC2D arrivals gave 7418 and 4887 m/s.
+validation::Result particles_waves_hexagonal() {
+  using validation::Compare;
+  const double kn = 8.8e10, ks = 4.4e10, rho_s = 2630, r = 0.5e-3, f0 = 200e3;
+  const auto disks = particles::hexagonal_packing(110, 278, r);
+  const WaveSpeeds w = wave_speeds(disks, 2 * r, kn, ks, rho_s, f0);
+  const double c = 3.0 / (2.0 * 3.14159265358979323846 * rho_s);  // (3.20)-(3.21)
+  const double vp = std::sqrt(c * (3 * kn + ks)), vs = std::sqrt(c * (kn + ks));
+  validation::Result res;
+  // Tolerance: the lattice's dispersion at f0, (k d)^2 / 24 <= 0.3 % (S), and the phase
+  // measurement's own error (~0.1 %: the cross-correlation delay and the phase delay differ by
+  // that at f0 for P): 0.5 %.
+  res.figures.push_back({"Vp, plane-wave phase velocity at f0, against (3.20)", w.vp, vp, 5e-3, Compare::relative, "m/s"});
+  res.figures.push_back({"Vs, plane-wave phase velocity at f0, against (3.21)", w.vs, vs, 5e-3, Compare::relative, "m/s"});
+  res.notes.push_back(fmt::format("{} disks, {} cycles; thesis Table 3.1: analytical 7477, 4895 m/s; PFC2D 7418, 4887 m/s",
+                                  w.disks, w.cycles));
+  return res;
+}
+
+// Table 3.4: the square packing with centre disks: Vp = 7977 m/s, Vs = 5222 m/s by (3.28) and
+// (3.29) corrected (rockphys/dem_micromacro.h); PFC2D 7871 and 5148 m/s.
+validation::Result particles_waves_square() {
+  using validation::Compare;
+  const double kn = 8.8e10, ks = 4.4e10, rho_s = 2630, r = 0.5e-3, f0 = 200e3;
+  const auto disks = particles::square_centred_packing(111, 241, r);
+  const WaveSpeeds w = wave_speeds(disks, 2 * r, kn, ks, rho_s, f0);
+  const double c = 1.0 / (3.14159265358979323846 * (2 - std::sqrt(2.0)) * rho_s);
+  const double vp = std::sqrt(c * (3 * kn + ks)), vs = std::sqrt(c * (kn + ks));
+  validation::Result res;
+  res.figures.push_back({"Vp, plane-wave phase velocity at f0, against (3.28)", w.vp, vp, 5e-3, Compare::relative, "m/s"});
+  res.figures.push_back({"Vs, plane-wave phase velocity at f0, against (3.29) corrected", w.vs, vs, 5e-3, Compare::relative,
+                         "m/s"});
+  res.notes.push_back(fmt::format("{} disks, {} cycles; thesis Table 3.4: analytical 7977, 5222 m/s; PFC2D 7871, 5148 m/s",
+                                  w.disks, w.cycles));
+  return res;
+}
+
+}  // namespace fourd::geomech

@@ -1274,6 +1274,11 @@ std::vector<validation::Case> validation_cases() {
       {"particles.biaxial_square", "thesis Table 3.5: the same on the square packing with centre disks (Fig 3.10b): E, nu "
                                    "against (3.30)-(3.31)",
        particles_biaxial_square},
+      {"particles.waves_hexagonal", "thesis Table 3.1: P and S plane waves (200 kHz Ricker line sources) through a bonded "
+                                    "hexagonal packing: phase velocities against (3.20)-(3.21)",
+       particles_waves_hexagonal},
+      {"particles.waves_square", "thesis Table 3.4: the same in the square packing with centre disks against (3.28)-(3.29)",
+       particles_waves_square},
   };
 }
 

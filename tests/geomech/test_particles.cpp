@@ -497,3 +497,46 @@ TEST_CASE("the disk-circle overlap is the lens area: none, whole, half at the ri
   // Two equal unit circles at distance 1: 2 pi / 3 - sqrt(3) / 2.
   CHECK(disk_circle_overlap(1, 1, 1) == Approx(2 * pi / 3 - std::sqrt(3.0) / 2).epsilon(1e-12));
 }
+
+TEST_CASE("the critical time step of a bonded lattice scales with the disk size, and a random vibration at 0.99 of it stays bounded",
+          "[geomech]") {
+  auto lattice = [](double r) {
+    Model m;
+    const auto mat = m.add_material({8.8e10, 4.4e10, 0.5, 2630.0});
+    BondType cb;
+    cb.kind = BondKind::contact;
+    cb.normal_strength = cb.shear_strength = 1e300;
+    const auto bond = m.add_bond_type(cb);
+    for (const Disk& d : hexagonal_packing(10, 10, r)) m.add_disk(d.x, d.z, d.r, mat);
+    Options o;
+    o.dt = 1;
+    o.track_energy = true;
+    m.set_options(o);
+    m.finish_setup();
+    m.install_bonds(bond);
+    return m;
+  };
+  Model big = lattice(1.0), small = lattice(1e-3);
+  // m ~ r^2 at fixed kn: every frequency scales as 1 / r (a bound mixing a rotation's r^2 with a
+  // translation's 1 would not).
+  CHECK(small.critical_timestep() / big.critical_timestep() == Approx(1e-3).epsilon(1e-9));
+  Options o = small.options();
+  o.dt = 0.99 * small.critical_timestep();
+  small.set_options(o);
+  unsigned seed = 12345;
+  auto uniform = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<double>(seed >> 8) / static_cast<double>(1u << 24) - 0.5;
+  };
+  for (std::size_t p = 0; p < small.n_disks(); ++p) {
+    small.vx()[p] = 1e-3 * uniform();
+    small.vz()[p] = 1e-3 * uniform();
+    small.w()[p] = 1.0 * uniform();
+  }
+  small.cycle(10);
+  const double e0 = small.energy().kinetic + small.energy().strain;
+  small.cycle(5000);
+  const double e1 = small.energy().kinetic + small.energy().strain;
+  CHECK(e1 < 1.5 * e0);  // undamped and stable: the energy neither grows nor leaks away
+  CHECK(e1 > 0.5 * e0);
+}
