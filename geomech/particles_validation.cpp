@@ -449,3 +449,71 @@ validation::Result particles_waves_square() {
 }
 
 }  // namespace fourd::geomech
+
+namespace fourd::geomech {
+
+// Gravity settling of the Table 2.1 model itself (thesis §2.4.1: 31,250 disks of radius 20 m in
+// a hexagonal packing, 250 x 125 rows = 10 km x 4.3 km, kn = 24 GN/m, ks = 12 GN/m, friction
+// 0.5; density 2650 kg/m^3, not given there) under gravity between rigid walls (zero lateral
+// strain) on a rigid floor, statics by density scaling and local damping 0.7.
+// Discrete prediction for a hexagonal column under zero lateral strain: every disk of a row is
+// alike, nothing moves sideways or turns, and a disk rests on the two below it through contacts
+// at 30 deg from the vertical, whose vertical stiffness is
+// kn cos^2 30 + ks sin^2 30 each; row j from the top (0-based) carries (j + 1) m g per disk, so
+// the gap to row j + 1 closes by (j + 1) m g / ((3 kn + ks) / 2), and the bottom row presses the
+// floor by 125 m g / kn. The middle disk of the top row settles by their sum.
+validation::Result particles_gravity_table_2_1() {
+  using namespace particles;
+  using validation::Compare;
+  const double r = 20, kn = 24e9, ks = 12e9, rho = 2650, g = 9.81;
+  const std::size_t ncol = 250, nrow = 125;
+  Model m;
+  const auto mat = m.add_material({kn, ks, 0.5, rho});
+  const auto disks = hexagonal_packing(ncol, nrow, r);
+  for (const Disk& d : disks) m.add_disk(d.x, d.z, d.r, mat);
+  const double depth = 2 * r + r * std::sqrt(3.0) * (nrow - 1), width = 2 * r * ncol + r;
+  Wall left, right, floor;
+  left.axis = right.axis = Wall::Axis::x;
+  floor.axis = Wall::Axis::z;
+  left.position = 0;
+  left.side = 1;
+  right.position = width;
+  right.side = -1;
+  floor.position = depth;
+  floor.side = -1;
+  left.kn = right.kn = floor.kn = kn;
+  m.add_wall(left);
+  m.add_wall(right);
+  m.add_wall(floor);
+  Options o;
+  o.dt = 1;
+  o.gravity_z = g;
+  o.local_damping = 0.7;
+  m.set_options(o);
+  m.finish_setup();
+  m.scale_masses(1.0);
+  long cycles = 0;
+  while (cycles < 200'000) {
+    m.cycle(1000);
+    cycles += 1000;
+    if (m.unbalanced_ratio() < 1e-7) break;
+  }
+  const double mg = rho * 3.14159265358979323846 * r * r * g;
+  double predicted = static_cast<double>(nrow) * mg / kn;
+  for (std::size_t j = 0; j + 1 < nrow; ++j) predicted += static_cast<double>(j + 1) * mg / ((3 * kn + ks) / 2);
+  const std::size_t middle = ncol / 2, near_wall = 1;
+  const double settled = m.z()[middle] - disks[middle].z, settled_edge = m.z()[near_wall] - disks[near_wall].z;
+  // Tolerance 0.5 %: the prediction is linear (the deepest contacts strain by 2.5e-3 and turn
+  // by as much: ~0.1 % of the settlement), and the walls soften the column near them (each row
+  // touches one wall: the rows alternate by a radius), an effect that falls with the distance:
+  // the middle of a column 48 disks wide settled 1.7 % more than predicted, 12 wide 4.7 %.
+  validation::Result res;
+  res.figures.push_back({"settlement of the top row's middle disk against the hexagonal column", settled, predicted, 5e-3,
+                         Compare::relative, "m"});
+  res.notes.push_back(fmt::format("{} disks, {} cycles (density scaling), unbalanced-force ratio {:.2g}; next to the left wall "
+                                  "the top row settled {:.4g} m ({:+.2f} %)",
+                                  m.n_disks(), cycles, m.unbalanced_ratio(), settled_edge, 100 * (settled_edge / predicted - 1)));
+  return res;
+}
+
+}  // namespace fourd::geomech

@@ -1279,6 +1279,9 @@ std::vector<validation::Case> validation_cases() {
        particles_waves_hexagonal},
       {"particles.waves_square", "thesis Table 3.4: the same in the square packing with centre disks against (3.28)-(3.29)",
        particles_waves_square},
+      {"particles.gravity_table_2_1", "thesis §2.4.1: the Table 2.1 model (31,250 disks, R 20 m) settled by gravity between rigid "
+                                      "walls against the discrete hexagonal column's prediction",
+       particles_gravity_table_2_1},
   };
 }
 

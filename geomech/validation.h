@@ -25,6 +25,7 @@ validation::Result particles_biaxial_hexagonal();
 validation::Result particles_biaxial_square();
 validation::Result particles_waves_hexagonal();
 validation::Result particles_waves_square();
+validation::Result particles_gravity_table_2_1();
 
 // The thesis §4.3 setting (Fig 4.8) the cases use: a 2000 m x 200 m reservoir at 2500 m,
 // E = 10 GPa, nu = 0.25, depleted by 2 MPa, in a 12 km x 5 km section; 500 m / 50 m elements,
