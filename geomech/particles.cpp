@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <string>
 
 #include "core/error.h"
 #include "core/flush_subnormals.h"
@@ -199,9 +200,10 @@ void Model::rebuild() {
   std::vector<std::uint32_t> ni, nj;
   std::vector<std::uint8_t> nbond;
   std::vector<std::uint16_t> ntype;
-  std::vector<double> nfs, nbn, nbs, nbm;
+  std::vector<double> nfs, nbn, nbs, nbm, nfx, nfz, nmi, nmj;
   const std::size_t cap = fresh.size() + n_old;
-  for (auto* v : {&nfs, &nbn, &nbs, &nbm}) v->reserve(cap);
+  for (auto* v : {&nfs, &nbn, &nbs, &nbm, &nfx, &nfz, &nmi, &nmj}) v->reserve(cap);
+  const bool have_results = pfx_.size() == n_old;
   ni.reserve(cap);
   nj.reserve(cap);
   nbond.reserve(cap);
@@ -216,6 +218,13 @@ void Model::rebuild() {
     nbn.push_back(has ? pbn_[old] : 0.0);
     nbs.push_back(has ? pbs_[old] : 0.0);
     nbm.push_back(has ? pbm_[old] : 0.0);
+    // The last cycle's results too (pair_force(), measure_stress() read them); a new pair had
+    // no force: it was beyond the skin.
+    const bool res = has && have_results;
+    nfx.push_back(res ? pfx_[old] : 0.0);
+    nfz.push_back(res ? pfz_[old] : 0.0);
+    nmi.push_back(res ? pmi_[old] : 0.0);
+    nmj.push_back(res ? pmj_[old] : 0.0);
   };
   std::size_t a = 0, b = 0;
   auto old_key = [&](std::size_t k) { return (static_cast<std::uint64_t>(pi_[k]) << 32) | pj_[k]; };
@@ -237,9 +246,12 @@ void Model::rebuild() {
   pbn_ = std::move(nbn);
   pbs_ = std::move(nbs);
   pbm_ = std::move(nbm);
-  const std::size_t np = pi_.size();
-  for (auto* v : {&pfx_, &pfz_, &pmi_, &pmj_}) v->assign(np, 0.0);
+  pfx_ = std::move(nfx);
+  pfz_ = std::move(nfz);
+  pmi_ = std::move(nmi);
+  pmj_ = std::move(nmj);
   refresh_pair_parameters();
+  if (scaled_dt_ > 0) scale_masses(scaled_dt_);  // new contacts, new scaled masses (as PFC)
   build_gather();
   x_built_ = x_;
   z_built_ = z_;
@@ -256,8 +268,10 @@ void Model::refresh_pair_parameters() {
     pkn_[k] = harmonic_mean(a.kn, b.kn);
     pks_[k] = harmonic_mean(a.ks, b.ks);
     pmu_[k] = std::min(a.friction, b.friction);
+    // A disk held in both translations is an infinite mass for the damper.
+    const bool held_i = (fix_[pi_[k]] & (fix_x | fix_z)) == (fix_x | fix_z), held_j = (fix_[pj_[k]] & (fix_x | fix_z)) == (fix_x | fix_z);
     const double mi = m_[pi_[k]], mj = m_[pj_[k]];
-    const double m_eff = mi * mj / (mi + mj);
+    const double m_eff = held_i ? mj : held_j ? mi : mi * mj / (mi + mj);
     pcn_[k] = 2.0 * beta * std::sqrt(m_eff * pkn_[k]);
     pcs_[k] = 2.0 * beta * std::sqrt(m_eff * pks_[k]);
   }
@@ -387,7 +401,7 @@ double Model::critical_timestep() const {
 
 void Model::scale_masses(double dt) {
   if (!(dt > 0)) throw InputError(fmt::format("particles: density scaling needs dt > 0, got {}", dt));
-  if (!built_) throw InputError("particles: finish_setup() before scale_masses()");
+  if (pi_.empty() && !built_) throw InputError("particles: finish_setup() before scale_masses()");
   std::vector<double> kt, kr;
   stiffness_rows(kt, kr);
   for (std::size_t p = 0; p < x_.size(); ++p) {
@@ -395,10 +409,12 @@ void Model::scale_masses(double dt) {
     if (kr[p] > 0) inertia_[p] = kr[p] * dt * dt;
   }
   opt_.dt = dt;
+  scaled_dt_ = dt;
   refresh_pair_parameters();
 }
 
 void Model::physical_masses() {
+  scaled_dt_ = 0;
   for (std::size_t p = 0; p < x_.size(); ++p) {
     m_[p] = m_phys_[p];
     inertia_[p] = 0.5 * m_phys_[p] * r_[p] * r_[p];
@@ -488,10 +504,11 @@ void Model::cycle_impl(long n_cycles) {
 
   // Shared between the threads of the region; reset by one thread per cycle.
   double e_strain = 0, e_kin = 0, d_fric = 0, d_local = 0, d_visc = 0, d_visc_contacts = 0, e_break = 0, w_ext = 0;
-  double max_move2 = 0, net_sum = 0, contact_sum = 0;
-  double wall_force[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  long wall_contacts[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  double max_move2 = 0;
   long bad_disk = -1;
+  std::string failure;
+  pair_blocks_.resize((pi_.size() + kBlock - 1) / kBlock);
+  disk_blocks_.resize((x_.size() + kBlock - 1) / kBlock * (2 + 2 * n_walls));
 
 #pragma omp parallel
   {
@@ -505,8 +522,15 @@ void Model::cycle_impl(long n_cycles) {
     double *FX = pfx_.data(), *FZ = pfz_.data(), *MI = pmi_.data(), *MJ = pmj_.data();
     std::uint8_t* BOND = pbond_.data();
 
-#pragma omp for schedule(static) reduction(+ : e_strain, d_fric, d_visc_contacts, e_break, contact_sum)
-    for (std::size_t k = 0; k < np; ++k) {
+    // Sums that steer the run (the unbalanced-force ratio, the walls' forces for the servo) are
+    // taken per fixed block and added in block order by one thread: the same bits on any thread
+    // count. The energies (reported only) are plain reductions.
+    const std::size_t n_pair_blocks = (np + kBlock - 1) / kBlock, n_disk_blocks = (n + kBlock - 1) / kBlock;
+#pragma omp for schedule(static) reduction(+ : e_strain, d_fric, d_visc_contacts, e_break)
+    for (std::size_t blk = 0; blk < n_pair_blocks; ++blk) {
+    double block_contact_sum = 0;
+    const std::size_t k_end = std::min(np, (blk + 1) * kBlock);
+    for (std::size_t k = blk * kBlock; k < k_end; ++k) {
       const std::uint32_t i = PI[k], j = PJ[k];
       const double dx = X[j] - X[i], dz = Z[j] - Z[i];
       const double d = std::sqrt(dx * dx + dz * dz);
@@ -542,7 +566,7 @@ void Model::cycle_impl(long n_cycles) {
             }
             if (Track) e_break += e0 - (fn * fn / (2.0 * kn) + (ks > 0 ? fs * fs / (2.0 * ks) : 0.0));
 #pragma omp critical(fourd_particles_broken)
-            broken_.push_back({X[i] + ri * nx, Z[i] + ri * nz, std::atan2(nz, nx), tension ? 1 : 2, cycle_ + c + 1,
+            broken_.push_back({X[i] + ri * nx, Z[i] + ri * nz, std::atan2(nz, nx), tension ? 1 : 2, cycle_ + 1,
                                2.0 * std::min(R[i], R[j]), i, j});
           }
         } else {
@@ -573,7 +597,7 @@ void Model::cycle_impl(long n_cycles) {
           BOND[k] = 0;
           bn = bs = bm = 0;
 #pragma omp critical(fourd_particles_broken)
-          broken_.push_back({X[i] + ri * nx, Z[i] + ri * nz, std::atan2(nz, nx), tension ? 1 : 2, cycle_ + c + 1, 2.0 * rb,
+          broken_.push_back({X[i] + ri * nx, Z[i] + ri * nz, std::atan2(nz, nx), tension ? 1 : 2, cycle_ + 1, 2.0 * rb,
                              i, j});
         } else if (Track) {
           e_strain += (bt.kn > 0 ? bn * bn / (2.0 * bt.kn * A) + bm * bm / (2.0 * bt.kn * I) : 0.0) +
@@ -591,17 +615,22 @@ void Model::cycle_impl(long n_cycles) {
         f_shear -= ds;
         if (Track) d_visc_contacts += (dn * vn + ds * vs) * dt;
       }
-      contact_sum += std::fabs(f_normal) + std::fabs(f_shear);
+      block_contact_sum += std::fabs(f_normal) + std::fabs(f_shear);
       FX[k] = f_normal * nx + f_shear * tx;
       FZ[k] = f_normal * nz + f_shear * tz;
       MI[k] = -ri * f_shear - bm;
       MJ[k] = -rj * f_shear + bm;
     }
+    pair_blocks_[blk] = block_contact_sum;
+    }
 
-#pragma omp for schedule(static) reduction(+ : e_strain, e_kin, d_local, d_visc, w_ext, net_sum, contact_sum) \
-    reduction(max : max_move2) \
-    reduction(+ : wall_force[:8], wall_contacts[:8])
-    for (std::size_t p = 0; p < n; ++p) {
+#pragma omp for schedule(static) reduction(+ : e_strain, e_kin, d_local, d_visc, w_ext) reduction(max : max_move2)
+    for (std::size_t blk = 0; blk < n_disk_blocks; ++blk) {
+    // per block: unbalanced sum, wall-force sum, then per wall its force and contacts
+    double* sums = &disk_blocks_[blk * (2 + 2 * n_walls)];
+    for (std::size_t q = 0; q < 2 + 2 * n_walls; ++q) sums[q] = 0;
+    const std::size_t p_end = std::min(n, (blk + 1) * kBlock);
+    for (std::size_t p = blk * kBlock; p < p_end; ++p) {
       double fx = 0, fz = 0, mo = 0;
       for (std::uint32_t s = gather_start_[p]; s < gather_start_[p + 1]; ++s) {
         const std::uint32_t e = gather_[s], k = e >> 1;
@@ -627,8 +656,8 @@ void Model::cycle_impl(long n_cycles) {
         if (ov > 0) {
           const double f = wall.kn * ov;
           (wall.axis == Wall::Axis::x ? wx : wz) += wall.side * f;
-          wall_force[q] += f;
-          wall_contacts[q] += 1;
+          sums[2 + 2 * q] += f;
+          sums[3 + 2 * q] += 1;
           if (Track) e_strain += 0.5 * f * ov;
         }
       }
@@ -638,9 +667,9 @@ void Model::cycle_impl(long n_cycles) {
       const double ftx = fx + wx + lx, ftz = fz + wz + lz;
       double vx1 = vx0, vz1 = vz0, w1 = w0;
       double localx = 0, localz = 0, localr = 0;  // (1.26)
-      if (!(fixed & fix_x)) net_sum += std::fabs(ftx);
-      if (!(fixed & fix_z)) net_sum += std::fabs(ftz);
-      contact_sum += std::fabs(wx) + std::fabs(wz);
+      if (!(fixed & fix_x)) sums[0] += std::fabs(ftx);
+      if (!(fixed & fix_z)) sums[0] += std::fabs(ftz);
+      sums[1] += std::fabs(wx) + std::fabs(wz);
       if (!(fixed & fix_x)) {
         localx = -alpha * std::fabs(ftx) * sign_of(vx0);
         vx1 = vx0 + ((ftx + localx) / m - c_visc * vx0) * dt;
@@ -680,26 +709,38 @@ void Model::cycle_impl(long n_cycles) {
                  ((fixed & fix_rotation) ? -mo * ar : 0.0);
       }
     }
+    }
 
 #pragma omp single
     {
       if (bad_disk >= 0) {
         // Leave the loop: every thread reads the flag after the single's barrier.
       } else {
+        double net_sum = 0, contact_sum = 0;
+        for (std::size_t blk = 0; blk < n_pair_blocks; ++blk) contact_sum += pair_blocks_[blk];
+        for (std::size_t q = 0; q < n_walls; ++q) walls_[q].force = walls_[q].n_contacts = 0;
+        for (std::size_t blk = 0; blk < n_disk_blocks; ++blk) {
+          const double* sums = &disk_blocks_[blk * (2 + 2 * n_walls)];
+          net_sum += sums[0];
+          contact_sum += sums[1];
+          for (std::size_t q = 0; q < n_walls; ++q) {
+            walls_[q].force += sums[2 + 2 * q];
+            walls_[q].n_contacts += static_cast<long>(sums[3 + 2 * q]);
+          }
+        }
+        unbalanced_ = contact_sum > 0 ? net_sum / contact_sum : (net_sum > 0 ? 1.0 : 0.0);
         for (std::size_t q = 0; q < n_walls; ++q) {
           Wall& wall = walls_[q];
-          wall.force = wall_force[q];
-          wall.n_contacts = wall_contacts[q];
+          const double v_before = wall.velocity;
           if (wall.servo_target) {
             const double sigma = wall.force / wall.length;
             const double gain = wall.servo_alpha * wall.length / (wall.kn * std::max<long>(1, wall.n_contacts) * dt);
             wall.velocity = -wall.side * gain * (sigma - *wall.servo_target);
           }
-          // A moving wall does work f v dt on the disks (positive when it moves into them).
-          if (Track) w_ext += wall.force * wall.side * wall.velocity;  // a power, as the loads'
+          // A moving wall does work f v dt on the disks (positive when it moves into them), at
+          // the whole step's velocity (the mean of the half steps' around it).
+          if (Track) w_ext += wall.force * wall.side * 0.5 * (v_before + wall.velocity);  // a power, as the loads'
           wall.position += wall.velocity * dt;
-          wall_force[q] = 0;
-          wall_contacts[q] = 0;
         }
         if (Track) {
           energy_.strain = e_strain;
@@ -709,9 +750,10 @@ void Model::cycle_impl(long n_cycles) {
           // The powers of the loads and of the damping at whole steps, integrated by the
           // trapezoidal rule (a plain sum would be ahead by half a step: an O(dt) error).
           const std::array<double, 3> power{d_local / dt, d_visc / dt, w_ext};
+          energy_.viscous_damping += d_visc_contacts;
           if (power_started_) {
             energy_.local_damping += 0.5 * (power_[0] + power[0]) * dt;
-            energy_.viscous_damping += 0.5 * (power_[1] + power[1]) * dt + d_visc_contacts;
+            energy_.viscous_damping += 0.5 * (power_[1] + power[1]) * dt;
             energy_.external_work += 0.5 * (power_[2] + power[2]) * dt;
           }
           power_ = power;
@@ -720,15 +762,23 @@ void Model::cycle_impl(long n_cycles) {
         }
         ++cycle_;
         time_ += dt;
-        unbalanced_ = contact_sum > 0 ? net_sum / contact_sum : (net_sum > 0 ? 1.0 : 0.0);
-        net_sum = contact_sum = 0;
-        if (max_move2 > half_skin2) rebuild();
+        if (max_move2 > half_skin2) {
+          // An exception must not leave the parallel region: keep it for after.
+          try {
+            rebuild();
+            pair_blocks_.resize((pi_.size() + kBlock - 1) / kBlock);
+          } catch (const std::exception& e) {
+            failure = e.what();
+            bad_disk = static_cast<long>(x_.size());
+          }
+        }
         max_move2 = 0;
       }
     }
     if (bad_disk >= 0) break;
   }
   }
+  if (!failure.empty()) throw NumericalError(failure);
   if (bad_disk >= 0) {
     const std::size_t p = static_cast<std::size_t>(bad_disk);
     throw NumericalError(fmt::format(

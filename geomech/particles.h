@@ -73,8 +73,9 @@ struct DiskMaterial {
 
 enum class BondKind : std::uint8_t { none = 0, contact = 1, parallel = 2 };
 
-// A bond between two disks (§1.2.5). Contact bond: normal_strength, shear_strength (N/m) as
-// force limits. Parallel bond: radius_factor lambda (> 0), kn, ks (Pa/m), tensile and shear
+// A bond between two disks (§1.2.5). It breaks when a force or stress reaches its strength
+// (a strength of 0 breaks it in the first cycle). Contact bond: normal_strength, shear_strength
+// (N/m) as force limits. Parallel bond: radius_factor lambda (> 0), kn, ks (Pa/m), tensile and shear
 // strength (Pa).
 struct BondType {
   BondKind kind = BondKind::none;
@@ -108,7 +109,7 @@ struct Wall {
 enum : std::uint8_t { fix_x = 1, fix_z = 2, fix_rotation = 4 };
 
 struct Energy {
-  double strain = 0;              // contacts' and bonds' springs, J/m
+  double strain = 0;              // contacts', bonds' and walls' springs, J/m
   double kinetic = 0;             // at the last whole step, J/m
   double friction = 0;            // dissipated by slip (accumulated)
   double local_damping = 0;       // dissipated by (1.26) (accumulated)
@@ -169,10 +170,15 @@ class Model {
   // when a disk's velocity becomes non-finite.
   void cycle(long n);
 
-  // The critical time step of the current contact list (see the header comment), s.
+  // The critical time step of the current contact list (see the header comment), s: the
+  // undamped limit (damping from the half-step velocity lowers it: omega dt < 2 (sqrt(1 +
+  // beta^2) - beta) for contact dampers of critical ratio beta).
   double critical_timestep() const;
   // Density scaling (1.30) for statics: masses and inertias so that dt is stable with a factor
-  // 2 of margin in frequency; gravity keeps the physical masses. Sets options().dt = dt.
+  // 2 of margin in frequency (undamped: contact dampers above a critical ratio of 0.75 need
+  // omega dt < 2 (sqrt(1 + beta^2) - beta) < 1); gravity keeps the physical masses. Sets
+  // options().dt = dt; the masses are scaled again at every rebuild of the contact list, as the
+  // contacts change.
   void scale_masses(double dt);
   // Physical masses (density pi R^2, inertia m R^2 / 2 (1.18)) again.
   void physical_masses();
@@ -277,6 +283,9 @@ class Model {
   long cycle_ = 0;
   double time_ = 0;
   double unbalanced_ = 0;
+  double scaled_dt_ = 0;  // > 0: masses scaled for this step (rescaled at every list rebuild)
+  static constexpr std::size_t kBlock = 512;  // pairs or disks per block of the ordered sums
+  std::vector<double> pair_blocks_, disk_blocks_;
   Energy energy_;
   std::array<double, 3> power_{};  // local damping, viscous damping, loads at the last cycle, W/m
   bool power_started_ = false;

@@ -9,9 +9,11 @@
 // "measurement circles"; the sum over disks counts each inner contact twice with half the
 // branch each, which is (3.11)). A_p = pi R_p^2; n is the circle's porosity, so (1 - n) / sum A_p
 // is the circle's area per disk. Wall contacts count as contacts at the wall's contact point.
-// For the hexagonal packing this is (3.11) with V = 2 sqrt(3) R^2 per disk exactly.
+// For the hexagonal packing this is (3.11) with V = 2 sqrt(3) R^2 per disk when the circle's
+// porosity is the lattice's; a circle cuts the lattice unevenly, by up to ~1 % at 300 disks.
 // Porosity: 1 - (area of the disks inside the circle, partial disks by their lens) / (pi rho^2).
-// Coordination number: contacts (touching or bonded) per disk, over the disks in the circle.
+// Coordination number: contacts (touching or bonded, walls' included) per disk, over the disks
+// in the circle.
 // Strain (extension positive, CONVENTIONS.md): the least-squares displacement gradient G of
 // u = u0 + G (x - x_mean) over the disks in the circle, from their displacements since the
 // reference positions; strain = (G + G^T) / 2, rotation (G_zx - G_xz) / 2 (rad, positive

@@ -176,17 +176,20 @@ BiaxialOutcome biaxial(const std::vector<particles::Disk>& disks, double width, 
   return out;
 }
 
-void biaxial_figures(validation::Result& res, const BiaxialOutcome& b, double E_ref, double nu_ref, const char* eqs) {
+void biaxial_figures(validation::Result& res, const BiaxialOutcome& b, double E_ref, double nu_ref, const char* eqs,
+                     double tolerance) {
   using validation::Compare;
   // Tolerance: the lattice's interior deforms affinely (every disk is a centre of symmetry), so
   // the analytic relations hold there exactly; what is left is the geometric nonlinearity of the
-  // finite strain (~1e-4 at 10 MPa), the relaxation residual, and the circles' sampling: 1e-3
-  // or three standard errors of the mean over the circles, whichever is larger.
-  const double tol_E = std::max(1e-3, 3 * b.E_error / b.E), tol_nu = std::max(1e-3, 3 * b.nu_error / b.nu);
-  res.figures.push_back({fmt::format("E (plane stress) in the interior against {}", eqs), b.E / 1e9, E_ref / 1e9, tol_E,
+  // finite strain (~1e-4 at 10 MPa), the relaxation residual, and the circles' sampling: one
+  // circle cuts a lattice unevenly near its rim, by up to +-0.3 % for the two disk sizes of the
+  // square packing (+-0.05 % for the hexagonal one), of which a mean of five keeps about half:
+  // 1e-3 for one disk size, 3e-3 for two (tolerance, below).
+  res.figures.push_back({fmt::format("E (plane stress) in the interior against {}", eqs), b.E / 1e9, E_ref / 1e9, tolerance,
                          Compare::relative, "GPa"});
-  res.figures.push_back({fmt::format("nu (plane stress) in the interior against {}", eqs), b.nu, nu_ref, tol_nu,
+  res.figures.push_back({fmt::format("nu (plane stress) in the interior against {}", eqs), b.nu, nu_ref, tolerance,
                          Compare::relative, "1"});
+  res.figures.push_back({"unbalanced-force ratio at the end (settled)", b.unbalanced, 0.0, 1e-7, Compare::at_most, "1"});
   res.notes.push_back(fmt::format("over five circles: E standard error {:.2g} %, nu {:.2g} %", 100 * b.E_error / b.E,
                                   100 * b.nu_error / b.nu));
   res.notes.push_back(fmt::format("{} cycles, unbalanced-force ratio {:.2g}, {} disks in the circle; there sigma_zz = {:.4g} MPa "
@@ -214,7 +217,7 @@ validation::Result particles_biaxial_hexagonal() {
   // dem_hexagonal() gives the same.
   const double E_ref = 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3 * kn + ks), nu_ref = (kn - ks) / (3 * kn + ks);
   validation::Result res;
-  biaxial_figures(res, b, E_ref, nu_ref, "(3.22)-(3.23)");
+  biaxial_figures(res, b, E_ref, nu_ref, "(3.22)-(3.23)", 1e-3);
   // The whole sample is softer than its interior by a boundary layer along the free edges and
   // the walls a few disks wide: its share falls as 1 / size. Measured order of the sample's
   // E and nu errors from 60 x 35 to 120 x 70 disks: 1 within 0.3.
@@ -239,7 +242,7 @@ validation::Result particles_biaxial_square() {
   const BiaxialOutcome b = biaxial(disks, width, height, kn, ks, 10e6);
   const double E_ref = 4.0 * kn * (kn + ks) / (3 * kn + ks), nu_ref = (kn - ks) / (3 * kn + ks);  // (3.30)-(3.31)
   validation::Result res;
-  biaxial_figures(res, b, E_ref, nu_ref, "(3.30)-(3.31)");
+  biaxial_figures(res, b, E_ref, nu_ref, "(3.30)-(3.31)", 3e-3);
   res.notes.push_back("thesis Table 3.5: analytical 150.8 GPa, 0.1428; PFC2D biaxial 150.3 GPa, 0.1425");
   return res;
 }
@@ -510,6 +513,7 @@ validation::Result particles_gravity_table_2_1() {
   validation::Result res;
   res.figures.push_back({"settlement of the top row's middle disk against the hexagonal column", settled, predicted, 5e-3,
                          Compare::relative, "m"});
+  res.figures.push_back({"unbalanced-force ratio at the end (settled)", m.unbalanced_ratio(), 0.0, 1e-7, Compare::at_most, "1"});
   res.notes.push_back(fmt::format("{} disks, {} cycles (density scaling), unbalanced-force ratio {:.2g}; next to the left wall "
                                   "the top row settled {:.4g} m ({:+.2f} %)",
                                   m.n_disks(), cycles, m.unbalanced_ratio(), settled_edge, 100 * (settled_edge / predicted - 1)));

@@ -178,6 +178,9 @@ TEST_CASE("the energy balance with breaking bonds converges at first order: a bo
   m.set_options(o);
   m.cycle(2000);
   CHECK(m.broken_bonds().size() > 100);
+  long late = 0;  // every break is stamped with a cycle that has been run
+  for (const BrokenBond& b : m.broken_bonds()) late += b.cycle > m.cycles_done() || b.cycle < 1 ? 1 : 0;
+  CHECK(late == 0);
   CHECK(m.energy().breakage > 0);
   CHECK(m.energy().friction > 0);
 }
@@ -353,6 +356,15 @@ TEST_CASE("the particle cycle gives the same bits on 1 and 2 threads, and the ne
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     Model m = bonded_block(12, 3e5, 0.3, 0.5);
+    // A servo wall on top: its force, summed over the disks, steers the run.
+    Wall top;
+    top.axis = Wall::Axis::z;
+    top.position = 0;
+    top.side = 1;
+    top.kn = 24e9;
+    top.length = 12 * 40.0;
+    top.servo_target = 2e5;
+    m.add_wall(top);
     Options o = m.options();
     o.skin = skin;
     o.dt = 0.3 * m.critical_timestep();
