@@ -17,55 +17,14 @@
 #include <vector>
 
 #include "bench/bench.h"
-#include "geomech/packing.h"
 #include "geomech/particles.h"
+#include "geomech/validation.h"
 
 namespace fourd::bench {
 
 namespace {
 
 using namespace fourd::geomech::particles;
-
-// Table 2.1's disks; the density is not given there: 2650 kg/m^3 (quartz). Parallel bonds with
-// the contact's modulus (Potyondy & Cundall 2004, Table 1: E_c = E_bar): kn_bar A = kn / 2 for
-// equal disks and a radius factor 1, i.e. kn_bar = kn / (4 R) Pa/m.
-Model table_2_1_model() {
-  const double r = 20.0, kn = 24e9, ks = 12e9;
-  Model m;
-  const auto mat = m.add_material({kn, ks, 0.5, 2650.0});
-  BondType pb;
-  pb.kind = BondKind::parallel;
-  pb.kn = kn / (4.0 * r);
-  pb.ks = ks / (4.0 * r);
-  pb.tensile_strength = pb.shear_strength_pb = 5e6;
-  const auto bond = m.add_bond_type(pb);
-  const std::size_t nx = 250, nz = 125;
-  for (const Disk& d : hexagonal_packing(nx, nz, r)) m.add_disk(d.x, d.z, d.r, mat);
-  const double width = 2.0 * r * static_cast<double>(nx) + r, depth = 2.0 * r + r * std::sqrt(3.0) * (nz - 1);
-  Wall left, right, bottom;
-  left.axis = right.axis = Wall::Axis::x;
-  bottom.axis = Wall::Axis::z;
-  left.position = 0;
-  left.side = 1;
-  right.position = width;
-  right.side = -1;
-  bottom.position = depth;
-  bottom.side = -1;
-  left.kn = right.kn = bottom.kn = kn;
-  m.add_wall(left);
-  m.add_wall(right);
-  m.add_wall(bottom);
-  Options o;
-  o.dt = 1;
-  o.gravity_z = 9.81;
-  o.local_damping = 0.7;
-  m.set_options(o);
-  m.finish_setup();
-  m.install_bonds(bond);
-  o.dt = 0.5 * m.critical_timestep();
-  m.set_options(o);
-  return m;
-}
 
 struct Row {
   int threads;
@@ -78,7 +37,7 @@ struct Row {
 
 Row run_ours(int threads, long cycles) {
   omp_set_num_threads(threads);
-  Model m = table_2_1_model();
+  Model m = geomech::table_2_1_particles(true);
   m.cycle(20);  // warm-up: first touch of the arrays
   const long contacts = m.n_contacts();
   const auto t0 = std::chrono::steady_clock::now();

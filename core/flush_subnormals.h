@@ -12,8 +12,8 @@ namespace fourd {
 // the numerical precursors that decay exponentially ahead of a wavefront (FD stencils, disk
 // lattices) leave large parts of a model holding subnormal values, which x86 processes ~100x
 // slower (measured: the acoustic cell rate fell from ~1500 to ~30 Mcell/s; a wave through a
-// 66,720-disk lattice ran >100x slower). Values below 1e-308 (double) or 1e-38 (float) of
-// anything physical in a run carry no information.
+// 66,720-disk lattice had not finished after 15 min, against 6.4 min with the flush). Values
+// below 1e-308 (double) or 1e-38 (float) of anything physical in a run carry no information.
 class FlushSubnormals {
  public:
 #ifdef FOURD_HAVE_MXCSR

@@ -293,61 +293,19 @@ void Model::build_gather() {
   }
 }
 
-void Model::stiffness_rows(std::vector<double>& kt, std::vector<double>& kr) const {
+// Gershgorin row sums of K over the free degrees of freedom, per disk and dof (x, z, rotation).
+// Per contact K = Kn g_n g_n^T + Ks g_s g_s^T + Kb g_b g_b^T over the six degrees of freedom
+// (u_i, theta_i, u_j, theta_j), Kn, Ks with the parallel bond's kn_b A, ks_b A and Kb = kn_b I;
+// row a gets Kn |g_n,a| sum |g_n| + Ks |g_s,a| sum |g_s| + Kb |g_b,a| sum |g_b| over the free
+// ones (an upper bound of sum_b |K_ab|). mass_scaled: the rows of M^-1/2 K M^-1/2 instead (g
+// scaled by 1 / sqrt(mass)), which compare a rotation's inertia with a translation's mass like
+// with like, so that their bound does not degrade with the disk size. Walls add kn (/ m).
+void Model::gershgorin_rows(bool mass_scaled, std::vector<double>& rx, std::vector<double>& rz,
+                            std::vector<double>& rr) const {
   const std::size_t n = x_.size();
-  std::vector<double> kx(n, 0.0), kz(n, 0.0);
-  kr.assign(n, 0.0);
-  for (std::size_t k = 0; k < pi_.size(); ++k) {
-    const std::uint32_t i = pi_[k], j = pj_[k];
-    const double dx = x_[j] - x_[i], dz = z_[j] - z_[i], d = std::sqrt(dx * dx + dz * dz);
-    const double nx = dx / d, nz = dz / d, tx = -nz, tz = nx;
-    double Kn = pkn_[k], Ks = pks_[k], Kb = 0;
-    if (pbond_[k] == static_cast<std::uint8_t>(BondKind::parallel)) {
-      const BondType& bt = bond_types_[ptype_[k]];
-      const double rb = bt.radius_factor * std::min(r_[i], r_[j]);
-      Kn += bt.kn * 2.0 * rb;
-      Ks += bt.ks * 2.0 * rb;
-      Kb = bt.kn * 2.0 * rb * rb * rb / 3.0;
-    }
-    const double ri = r_[i], rj = r_[j];
-    const bool fi_x = fix_[i] & fix_x, fi_z = fix_[i] & fix_z, fi_r = fix_[i] & fix_rotation;
-    const bool fj_x = fix_[j] & fix_x, fj_z = fix_[j] & fix_z, fj_r = fix_[j] & fix_rotation;
-    // Sums of |g| over the free degrees of freedom for the normal, shear and bending gradients.
-    const double Sn = (fi_x ? 0 : std::fabs(nx)) + (fi_z ? 0 : std::fabs(nz)) + (fj_x ? 0 : std::fabs(nx)) +
-                      (fj_z ? 0 : std::fabs(nz));
-    const double Ss = (fi_x ? 0 : std::fabs(tx)) + (fi_z ? 0 : std::fabs(tz)) + (fj_x ? 0 : std::fabs(tx)) +
-                      (fj_z ? 0 : std::fabs(tz)) + (fi_r ? 0 : ri) + (fj_r ? 0 : rj);
-    const double Sb = (fi_r ? 0 : 1.0) + (fj_r ? 0 : 1.0);
-    kx[i] += Kn * std::fabs(nx) * Sn + Ks * std::fabs(tx) * Ss;
-    kz[i] += Kn * std::fabs(nz) * Sn + Ks * std::fabs(tz) * Ss;
-    kx[j] += Kn * std::fabs(nx) * Sn + Ks * std::fabs(tx) * Ss;
-    kz[j] += Kn * std::fabs(nz) * Sn + Ks * std::fabs(tz) * Ss;
-    kr[i] += Ks * ri * Ss + Kb * Sb;
-    kr[j] += Ks * rj * Ss + Kb * Sb;
-  }
-  for (const Wall& wall : walls_) {
-    for (std::size_t p = 0; p < n; ++p) {
-      const double c = wall.axis == Wall::Axis::x ? x_[p] : z_[p];
-      const double dist = wall.side * (c - wall.position);
-      if (dist < r_[p] + cell_) (wall.axis == Wall::Axis::x ? kx : kz)[p] += wall.kn;
-    }
-  }
-  kt.resize(n);
-  for (std::size_t p = 0; p < n; ++p) {
-    kt[p] = std::max(fix_[p] & fix_x ? 0.0 : kx[p], fix_[p] & fix_z ? 0.0 : kz[p]);
-    if (fix_[p] & fix_rotation) kr[p] = 0;
-  }
-}
-
-// Gershgorin on the symmetrically scaled M^-1/2 K M^-1/2 (similar to M^-1 K): row a sums
-// |K_ab| / sqrt(m_a m_b). Unlike the rows of M^-1 K it compares like with like (a rotation's
-// inertia m R^2 / 2 against a translation's mass), so the bound does not degrade with the disk
-// size. Per contact, K = Kn g_n g_n^T + Ks g_s g_s^T + Kb g_b g_b^T over the six degrees of
-// freedom (u_i, theta_i, u_j, theta_j); with g scaled by 1 / sqrt(mass), row a gets
-// Kn |g_n,a| sum |g_n| + Ks |g_s,a| sum |g_s| + Kb |g_b,a| sum |g_b| over the free ones.
-double Model::critical_timestep() const {
-  const std::size_t n = x_.size();
-  std::vector<double> rx(n, 0.0), rz(n, 0.0), rr(n, 0.0);
+  rx.assign(n, 0.0);
+  rz.assign(n, 0.0);
+  rr.assign(n, 0.0);
   for (std::size_t k = 0; k < pi_.size(); ++k) {
     const std::uint32_t i = pi_[k], j = pj_[k];
     const double dx = x_[j] - x_[i], dz = z_[j] - z_[i], d = std::sqrt(dx * dx + dz * dz);
@@ -361,13 +319,13 @@ double Model::critical_timestep() const {
       Kb = bt.kn * 2.0 * rb * rb * rb / 3.0;
     }
     // dofs: 0 u_ix, 1 u_iz, 2 theta_i, 3 u_jx, 4 u_jz, 5 theta_j
-    const double si = 1.0 / std::sqrt(m_[i]), sj = 1.0 / std::sqrt(m_[j]);
-    const double ri_ = 1.0 / std::sqrt(inertia_[i]), rj_ = 1.0 / std::sqrt(inertia_[j]);
+    const double si = mass_scaled ? 1.0 / std::sqrt(m_[i]) : 1.0, sj = mass_scaled ? 1.0 / std::sqrt(m_[j]) : 1.0;
+    const double qi = mass_scaled ? 1.0 / std::sqrt(inertia_[i]) : 1.0, qj = mass_scaled ? 1.0 / std::sqrt(inertia_[j]) : 1.0;
     const bool free_[6] = {!(fix_[i] & fix_x), !(fix_[i] & fix_z), !(fix_[i] & fix_rotation),
                            !(fix_[j] & fix_x), !(fix_[j] & fix_z), !(fix_[j] & fix_rotation)};
     const double gn[6] = {-nx * si, -nz * si, 0.0, nx * sj, nz * sj, 0.0};
-    const double gs[6] = {-tx * si, -tz * si, -r_[i] * ri_, tx * sj, tz * sj, -r_[j] * rj_};
-    const double gb[6] = {0.0, 0.0, -ri_, 0.0, 0.0, rj_};
+    const double gs[6] = {-tx * si, -tz * si, -r_[i] * qi, tx * sj, tz * sj, -r_[j] * qj};
+    const double gb[6] = {0.0, 0.0, -qi, 0.0, 0.0, qj};
     double Sn = 0, Ss = 0, Sb = 0;
     for (int a = 0; a < 6; ++a)
       if (free_[a]) {
@@ -388,24 +346,33 @@ double Model::critical_timestep() const {
   for (const Wall& wall : walls_)
     for (std::size_t p = 0; p < n; ++p) {
       const double c = wall.axis == Wall::Axis::x ? x_[p] : z_[p];
-      if (wall.side * (c - wall.position) < r_[p] + cell_) (wall.axis == Wall::Axis::x ? rx : rz)[p] += wall.kn / m_[p];
+      if (wall.side * (c - wall.position) < r_[p] + cell_)
+        (wall.axis == Wall::Axis::x ? rx : rz)[p] += mass_scaled ? wall.kn / m_[p] : wall.kn;
     }
-  double lambda = 0;
   for (std::size_t p = 0; p < n; ++p) {
-    if (!(fix_[p] & fix_x)) lambda = std::max(lambda, rx[p]);
-    if (!(fix_[p] & fix_z)) lambda = std::max(lambda, rz[p]);
-    if (!(fix_[p] & fix_rotation)) lambda = std::max(lambda, rr[p]);
+    if (fix_[p] & fix_x) rx[p] = 0;
+    if (fix_[p] & fix_z) rz[p] = 0;
+    if (fix_[p] & fix_rotation) rr[p] = 0;
   }
+}
+
+double Model::critical_timestep() const {
+  const std::size_t n = x_.size();
+  std::vector<double> rx, rz, rr;
+  gershgorin_rows(true, rx, rz, rr);
+  double lambda = 0;  // held degrees of freedom have zero rows
+  for (std::size_t p = 0; p < n; ++p) lambda = std::max({lambda, rx[p], rz[p], rr[p]});
   return lambda > 0 ? 2.0 / std::sqrt(lambda) : std::numeric_limits<double>::infinity();
 }
 
 void Model::scale_masses(double dt) {
   if (!(dt > 0)) throw InputError(fmt::format("particles: density scaling needs dt > 0, got {}", dt));
   if (pi_.empty() && !built_) throw InputError("particles: finish_setup() before scale_masses()");
-  std::vector<double> kt, kr;
-  stiffness_rows(kt, kr);
+  std::vector<double> kx, kz, kr;
+  gershgorin_rows(false, kx, kz, kr);
   for (std::size_t p = 0; p < x_.size(); ++p) {
-    if (kt[p] > 0) m_[p] = kt[p] * dt * dt;
+    const double kt = std::max(kx[p], kz[p]);  // one mass for both translations
+    if (kt > 0) m_[p] = kt * dt * dt;
     if (kr[p] > 0) inertia_[p] = kr[p] * dt * dt;
   }
   opt_.dt = dt;
@@ -500,7 +467,6 @@ void Model::cycle_impl(long n_cycles) {
   constexpr std::uint8_t contact_bond = static_cast<std::uint8_t>(BondKind::contact);
   constexpr std::uint8_t parallel_bond = static_cast<std::uint8_t>(BondKind::parallel);
   const std::size_t n_walls = walls_.size();
-  if (n_walls > 8) throw InputError(fmt::format("particles: {} walls; at most 8", n_walls));
 
   // Shared between the threads of the region; reset by one thread per cycle.
   double e_strain = 0, e_kin = 0, d_fric = 0, d_local = 0, d_visc = 0, d_visc_contacts = 0, e_break = 0, w_ext = 0;

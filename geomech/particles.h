@@ -241,7 +241,8 @@ class Model {
   // Total force of pair k on disk j (on i it is the negative), N/m: springs, bond and damping.
   std::array<double, 2> pair_force(std::size_t k) const { return {pfx_[k], pfz_[k]}; }
   // Replaces material m (e.g. a fault's friction lowered to trigger slip, thesis §2.6) and
-  // refreshes the contacts' stiffness and friction. Bonds and forces are kept.
+  // refreshes the contacts' stiffness and friction. Bonds and forces are kept; the masses are
+  // not recomputed from a new density.
   void set_material(std::uint16_t m, const DiskMaterial& material);
 
  private:
@@ -251,9 +252,10 @@ class Model {
   void build_gather();
   void check_setup() const;
   void refresh_pair_parameters();
-  // Gershgorin row sums of the stiffness per disk: translation (larger of x, z) and rotation,
-  // over the free degrees of freedom (see critical_timestep()).
-  void stiffness_rows(std::vector<double>& k_translation, std::vector<double>& k_rotation) const;
+  // Gershgorin row sums of K (or of M^-1/2 K M^-1/2) per disk for x, z and rotation over the
+  // free degrees of freedom; 0 for a held one (particles.cpp).
+  void gershgorin_rows(bool mass_scaled, std::vector<double>& rx, std::vector<double>& rz,
+                       std::vector<double>& rr) const;
 
   Options opt_;
   std::vector<DiskMaterial> materials_;

@@ -12,12 +12,7 @@
 
 namespace fourd::geomech {
 
-namespace {
-
-// Thesis §1.2.3, Fig 1.4: disks of radius 1 m touching on the x axis, B fixed, kn = 1e9 N/m,
-// ks = 0, F_x = 1e6 N/m on A; density 1000 kg/m^3 (not given: it sets only the time scale),
-// dt = half the critical step. Returns u_x(A) per cycle.
-std::vector<double> fig_1_4_history(double alpha, long cycles) {
+particles::Model fig_1_4_particles(double alpha, double dt_fraction) {
   using namespace particles;
   Model m;
   const auto mat = m.add_material({1e9, 0.0, 0.5, 1000.0});
@@ -30,8 +25,16 @@ std::vector<double> fig_1_4_history(double alpha, long cycles) {
   m.finish_setup();
   m.fixity()[1] = fix_x | fix_z | fix_rotation;
   m.fx_external()[0] = 1e6;
-  o.dt = 0.5 * m.critical_timestep();
+  o.dt = dt_fraction * m.critical_timestep();
   m.set_options(o);
+  return m;
+}
+
+namespace {
+
+// u_x(A) per cycle of the Fig 1.4 model.
+std::vector<double> fig_1_4_history(double alpha, long cycles) {
+  particles::Model m = fig_1_4_particles(alpha, 0.5);
   std::vector<double> u;
   u.reserve(static_cast<std::size_t>(cycles));
   for (long c = 0; c < cycles; ++c) {
@@ -465,15 +468,13 @@ namespace fourd::geomech {
 // kn cos^2 30 + ks sin^2 30 each; row j from the top (0-based) carries (j + 1) m g per disk, so
 // the gap to row j + 1 closes by (j + 1) m g / ((3 kn + ks) / 2), and the bottom row presses the
 // floor by 125 m g / kn. The middle disk of the top row settles by their sum.
-validation::Result particles_gravity_table_2_1() {
+particles::Model table_2_1_particles(bool parallel_bonds) {
   using namespace particles;
-  using validation::Compare;
-  const double r = 20, kn = 24e9, ks = 12e9, rho = 2650, g = 9.81;
+  const double r = 20, kn = 24e9, ks = 12e9;
   const std::size_t ncol = 250, nrow = 125;
   Model m;
-  const auto mat = m.add_material({kn, ks, 0.5, rho});
-  const auto disks = hexagonal_packing(ncol, nrow, r);
-  for (const Disk& d : disks) m.add_disk(d.x, d.z, d.r, mat);
+  const auto mat = m.add_material({kn, ks, 0.5, 2650.0});
+  for (const Disk& d : hexagonal_packing(ncol, nrow, r)) m.add_disk(d.x, d.z, d.r, mat);
   const double depth = 2 * r + r * std::sqrt(3.0) * (nrow - 1), width = 2 * r * ncol + r;
   Wall left, right, floor;
   left.axis = right.axis = Wall::Axis::x;
@@ -490,10 +491,30 @@ validation::Result particles_gravity_table_2_1() {
   m.add_wall(floor);
   Options o;
   o.dt = 1;
-  o.gravity_z = g;
+  o.gravity_z = 9.81;
   o.local_damping = 0.7;
   m.set_options(o);
   m.finish_setup();
+  if (parallel_bonds) {
+    BondType pb;
+    pb.kind = BondKind::parallel;
+    pb.kn = kn / (4.0 * r);
+    pb.ks = ks / (4.0 * r);
+    pb.tensile_strength = pb.shear_strength_pb = 5e6;
+    m.install_bonds(m.add_bond_type(pb));
+  }
+  o.dt = 0.5 * m.critical_timestep();
+  m.set_options(o);
+  return m;
+}
+
+validation::Result particles_gravity_table_2_1() {
+  using namespace particles;
+  using validation::Compare;
+  const double r = 20, kn = 24e9, ks = 12e9, rho = 2650, g = 9.81;
+  const std::size_t ncol = 250, nrow = 125;
+  Model m = table_2_1_particles(false);
+  const auto disks = hexagonal_packing(ncol, nrow, r);  // the initial positions
   m.scale_masses(1.0);
   long cycles = 0;
   while (cycles < 200'000) {
@@ -509,7 +530,8 @@ validation::Result particles_gravity_table_2_1() {
   // Tolerance 0.5 %: the prediction is linear (the deepest contacts strain by 2.5e-3 and turn
   // by as much: ~0.1 % of the settlement), and the walls soften the column near them (each row
   // touches one wall: the rows alternate by a radius), an effect that falls with the distance:
-  // the middle of a column 48 disks wide settled 1.7 % more than predicted, 12 wide 4.7 %.
+  // the middle of a column 48 disks wide settled 1.7 % more than predicted, 12 wide 4.7 % (trial
+  // runs with the rows' end disks held in x; docs/validation.md).
   validation::Result res;
   res.figures.push_back({"settlement of the top row's middle disk against the hexagonal column", settled, predicted, 5e-3,
                          Compare::relative, "m"});

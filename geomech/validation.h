@@ -14,17 +14,30 @@
 
 #include "core/validation.h"
 #include "geomech/engine.h"
+#include "geomech/particles.h"
 
 namespace fourd::geomech {
 
 std::vector<validation::Case> validation_cases();
 
 // The particle DEM's cases (geomech/particles_validation.cpp).
+// Thesis §1.2.3, Fig 1.4: disks A and B of radius 1 m touching on the x axis, B held,
+// kn = 1e9 N/m, ks = 0, F_x = 1e6 N/m on A toward B (u_x = F / kn = 1e-3 m at rest), local
+// damping alpha, density 1000 kg/m^3 (not given: it sets only the time scale), dt = dt_fraction
+// of the critical step. A is disk 0.
+particles::Model fig_1_4_particles(double alpha, double dt_fraction);
 validation::Result particles_damping_fig_1_4();
 validation::Result particles_biaxial_hexagonal();
 validation::Result particles_biaxial_square();
 validation::Result particles_waves_hexagonal();
 validation::Result particles_waves_square();
+// The thesis's Table 2.1 particle model (§2.4.1): 31,250 disks of radius 20 m in a hexagonal
+// packing (250 x 125 rows, 10 km x 4.3 km), kn = 24 GN/m, ks = 12 GN/m, friction 0.5, density
+// 2650 kg/m^3 (not in Table 2.1), rigid walls on the sides and the floor, gravity, local damping
+// 0.7, dt half the critical step with the physical masses; with parallel_bonds, bonds of 5 MPa
+// tensile and shear strength with the contact's modulus (kn_b = kn / (4 R): Potyondy & Cundall
+// 2004's E_c = E_b) at every contact. Used by fourd_bench dem and particles.gravity_table_2_1.
+particles::Model table_2_1_particles(bool parallel_bonds);
 validation::Result particles_gravity_table_2_1();
 
 // The thesis §4.3 setting (Fig 4.8) the cases use: a 2000 m x 200 m reservoir at 2500 m,

@@ -9,29 +9,30 @@
 #include "geomech/packing.h"
 #include "geomech/particles.h"
 #include "geomech/particles_measure.h"
+#include "geomech/validation.h"
 
 using namespace fourd;
 using namespace fourd::geomech::particles;
 
 namespace {
 
-// Thesis §1.2.3, Fig 1.4: two disks of radius 1 m touching on the x axis, B fixed, kn = 1e9,
-// ks = 0, F_x = 1e6 N/m on A toward B: u_x = F / kn = 1e-3 m at rest. The density is not given
-// (it sets only the time scale): 1000 kg/m^3.
-Model fig_1_4(double alpha, double dt_fraction) {
+// Thesis §1.2.3, Fig 1.4 (geomech/validation.h): the fixed disk B and the loaded disk A.
+Model fig_1_4(double alpha, double dt_fraction) { return fourd::geomech::fig_1_4_particles(alpha, dt_fraction); }
+
+// Two touching disks of radius 1 m on the x axis (kn 1e9, ks 5e8 N/m, 1000 kg/m^3) joined by a
+// bond of the given type, both held (their velocities are set by the test), dt = 1e-4 s.
+Model two_held_bonded_disks(const BondType& type) {
   Model m;
-  const auto mat = m.add_material({1e9, 0.0, 0.5, 1000.0});
+  const auto mat = m.add_material({1e9, 5e8, 0.5, 1000.0});
+  const auto bond = m.add_bond_type(type);
   m.add_disk(0, 0, 1, mat);
   m.add_disk(2, 0, 1, mat);
   Options o;
-  o.dt = 1;
-  o.local_damping = alpha;
+  o.dt = 1e-4;
   m.set_options(o);
   m.finish_setup();
-  m.fixity()[1] = fix_x | fix_z | fix_rotation;
-  m.fx_external()[0] = 1e6;
-  o.dt = dt_fraction * m.critical_timestep();
-  m.set_options(o);
+  REQUIRE(m.install_bonds(bond) == 1);
+  for (std::size_t p = 0; p < 2; ++p) m.fixity()[p] = fix_x | fix_z | fix_rotation;
   return m;
 }
 
@@ -65,13 +66,12 @@ Model bonded_block(std::size_t n, double strength, double alpha, double friction
   return m;
 }
 
-double balance_residual(double strength, double alpha, double dt_fraction, double duration, double* work = nullptr) {
+double balance_residual(double strength, double alpha, double dt_fraction, double duration) {
   Model m = bonded_block(16, strength, alpha, 0.5);
   Options o = m.options();
   o.dt = dt_fraction * m.critical_timestep();
   m.set_options(o);
   m.cycle(static_cast<long>(std::llround(duration / o.dt)));
-  if (work) *work = m.energy().external_work;
   return std::fabs(m.energy().balance()) / m.energy().external_work;
 }
 
@@ -159,19 +159,18 @@ TEST_CASE("the energy balance of a bonded block settling under gravity holds to 
   const double r2 = balance_residual(1e12, 0.3, 0.2, 0.2);
   const double r3 = balance_residual(1e12, 0.3, 0.1, 0.2);
   INFO("residuals " << r1 << " " << r2 << " " << r3);
-  CHECK(r1 < 1e-4);
   CHECK(std::log2(r1 / r2) > 1.8);
   CHECK(std::log2(r2 / r3) > 1.8);
+  CHECK(r3 < 1e-5);  // and small: at 0.1 of the critical step, 1e-5 of the work
 }
 
 TEST_CASE("the energy balance with breaking bonds converges at first order: a bond breaks within a step of its strength",
           "[geomech]") {
-  double work = 0;
-  const double r1 = balance_residual(3e5, 0.3, 0.4, 0.2, &work);
+  const double r1 = balance_residual(3e5, 0.3, 0.4, 0.2);
   const double r2 = balance_residual(3e5, 0.3, 0.2, 0.2);
   INFO("residuals " << r1 << " " << r2);
-  CHECK(r1 < 3e-3);
   CHECK(std::log2(r1 / r2) > 0.8);
+  CHECK(r2 < 2e-3);  // at 0.2 of the critical step, 2e-3 of the work
   Model m = bonded_block(16, 3e5, 0.3, 0.5);
   Options o = m.options();
   o.dt = 0.3 * m.critical_timestep();
@@ -187,21 +186,12 @@ TEST_CASE("the energy balance with breaking bonds converges at first order: a bo
 
 TEST_CASE("a contact bond pulled apart breaks in tension at its normal strength, sheared it breaks in shear", "[geomech]") {
   for (int mode : {1, 2}) {
-    Model m;
-    const auto mat = m.add_material({1e9, 5e8, 0.5, 1000.0});
     BondType cb;
     cb.kind = BondKind::contact;
     cb.normal_strength = 2e6;
     cb.shear_strength = 1e6;
-    const auto bond = m.add_bond_type(cb);
-    m.add_disk(0, 0, 1, mat);
-    m.add_disk(2, 0, 1, mat);
-    Options o;
-    o.dt = 1e-4;
-    m.set_options(o);
-    m.finish_setup();
-    REQUIRE(m.install_bonds(bond) == 1);
-    for (std::size_t p = 0; p < 2; ++p) m.fixity()[p] = fix_x | fix_z | fix_rotation;
+    Model m = two_held_bonded_disks(cb);
+    const Options o = m.options();
     const double v = 1e-3;  // m/s: 1e-7 m per step against break displacements ~1e-3 m
     if (mode == 1) m.vx()[1] = v;
     else m.vz()[1] = v;
@@ -230,23 +220,14 @@ TEST_CASE("a contact bond pulled apart breaks in tension at its normal strength,
 }
 
 TEST_CASE("a parallel bond breaks when -Fn/A + |M| R/I reaches its tensile strength, at the stretch sigma_c / kn_bar", "[geomech]") {
-  Model m;
-  const auto mat = m.add_material({1e9, 5e8, 0.5, 1000.0});
   BondType pb;
   pb.kind = BondKind::parallel;
   pb.kn = 1e9;
   pb.ks = 5e8;
   pb.tensile_strength = 1e6;
   pb.shear_strength_pb = 1e7;
-  const auto bond = m.add_bond_type(pb);
-  m.add_disk(0, 0, 1, mat);
-  m.add_disk(2, 0, 1, mat);
-  Options o;
-  o.dt = 1e-4;
-  m.set_options(o);
-  m.finish_setup();
-  m.install_bonds(bond);
-  for (std::size_t p = 0; p < 2; ++p) m.fixity()[p] = fix_x | fix_z | fix_rotation;
+  Model m = two_held_bonded_disks(pb);
+  const Options o = m.options();
   m.vx()[1] = 1e-3;
   double stretch_at_break = 0;
   for (int c = 0; c < 40000 && m.n_bonds() == 1; ++c) {
@@ -259,15 +240,7 @@ TEST_CASE("a parallel bond breaks when -Fn/A + |M| R/I reaches its tensile stren
   // sigma = kn_bar * stretch (A cancels); breaks on the first step past 1e-3 m.
   CHECK(stretch_at_break == Approx(1e-3).margin(2e-7));
   // Bending alone: rotating one disk at w gives M = kn_bar I w t, sigma = M R / I = kn_bar R w t.
-  Model b;
-  const auto mat_b = b.add_material({1e9, 5e8, 0.5, 1000.0});
-  const auto bond_b = b.add_bond_type(pb);
-  b.add_disk(0, 0, 1, mat_b);
-  b.add_disk(2, 0, 1, mat_b);
-  b.set_options(o);
-  b.finish_setup();
-  b.install_bonds(bond_b);
-  for (std::size_t p = 0; p < 2; ++p) b.fixity()[p] = fix_x | fix_z | fix_rotation;
+  Model b = two_held_bonded_disks(pb);
   b.w()[1] = 1e-3;
   long cycles = 0;
   while (b.n_bonds() == 1 && cycles < 40000) {
