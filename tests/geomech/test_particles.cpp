@@ -36,6 +36,25 @@ Model two_held_bonded_disks(const BondType& type) {
   return m;
 }
 
+// An n x n hexagonal lattice of disks of radius r (Table 3.1's kn = 8.8e10, ks = 4.4e10 N/m,
+// 2630 kg/m^3) joined by unbreakable contact bonds; dt = 1 until the test sets it.
+Model bonded_lattice(std::size_t n, double r, bool track_energy = false) {
+  Model m;
+  const auto mat = m.add_material({8.8e10, 4.4e10, 0.5, 2630.0});
+  BondType cb;
+  cb.kind = BondKind::contact;
+  cb.normal_strength = cb.shear_strength = 1e300;
+  const auto bond = m.add_bond_type(cb);
+  for (const Disk& d : hexagonal_packing(n, n, r)) m.add_disk(d.x, d.z, d.r, mat);
+  Options o;
+  o.dt = 1;
+  o.track_energy = track_energy;
+  m.set_options(o);
+  m.finish_setup();
+  m.install_bonds(bond);
+  return m;
+}
+
 // A block of bonded disks of radius 20 m (hexagonal, n x n, Table 2.1's kn, ks) resting under
 // gravity on a bottom wall; parallel bonds with half the contact stiffness per area
 // (Potyondy & Cundall 2004's equal contact and bond moduli) and the given strength.
@@ -416,19 +435,8 @@ TEST_CASE("bad particle input names the value and the range", "[geomech]") {
 
 TEST_CASE("measurement circles: an affine strain of the hexagonal lattice gives (3.11)'s stress up to the circle's porosity, and the strain back",
           "[geomech]") {
-  Model m;
-  const double kn = 8.8e10, ks = 4.4e10, r = 1.0;
-  const auto mat = m.add_material({kn, ks, 0.5, 2630.0});
-  BondType cb;
-  cb.kind = BondKind::contact;
-  cb.normal_strength = cb.shear_strength = 1e300;
-  const auto bond = m.add_bond_type(cb);
-  for (const Disk& d : hexagonal_packing(40, 40, r)) m.add_disk(d.x, d.z, d.r, mat);
-  Options o;
-  o.dt = 1e-6;
-  m.set_options(o);
-  m.finish_setup();
-  m.install_bonds(bond);
+  const double kn = 8.8e10, r = 1.0;  // bonded_lattice's kn
+  Model m = bonded_lattice(40, r);
   const std::vector<double> x0 = m.x(), z0 = m.z();
   // A small affine displacement u = G X (compression along z, shear), disks held, rotations
   // equal to the macroscopic one so that the shear springs carry the symmetric part only.
@@ -485,23 +493,7 @@ TEST_CASE("the disk-circle overlap is the lens area: none, whole, half at the ri
 
 TEST_CASE("the critical time step of a bonded lattice scales with the disk size, and a random vibration at 0.99 of it stays bounded",
           "[geomech]") {
-  auto lattice = [](double r) {
-    Model m;
-    const auto mat = m.add_material({8.8e10, 4.4e10, 0.5, 2630.0});
-    BondType cb;
-    cb.kind = BondKind::contact;
-    cb.normal_strength = cb.shear_strength = 1e300;
-    const auto bond = m.add_bond_type(cb);
-    for (const Disk& d : hexagonal_packing(10, 10, r)) m.add_disk(d.x, d.z, d.r, mat);
-    Options o;
-    o.dt = 1;
-    o.track_energy = true;
-    m.set_options(o);
-    m.finish_setup();
-    m.install_bonds(bond);
-    return m;
-  };
-  Model big = lattice(1.0), small = lattice(1e-3);
+  Model big = bonded_lattice(10, 1.0, true), small = bonded_lattice(10, 1e-3, true);
   // m ~ r^2 at fixed kn: every frequency scales as 1 / r (a bound mixing a rotation's r^2 with a
   // translation's 1 would not).
   CHECK(small.critical_timestep() / big.critical_timestep() == Approx(1e-3).epsilon(1e-9));
