@@ -103,6 +103,107 @@ void Model::set_options(const Options& o) {
   else if (built_ && damping_changed) refresh_pair_parameters();
 }
 
+void Model::set_periodic(const Periodic& p) {
+  if (p.shear != 0 && !(p.width > 0 && p.height > 0 && std::fabs(p.shear) <= 0.5 * p.width))
+    throw InputError(fmt::format("particles: periodic shear = {} m needs a cell periodic in x and z with |shear| <= width / "
+                                 "2 (width {} m, height {} m)",
+                                 p.shear, p.width, p.height));
+  if (!(p.width >= 0) || !(p.height >= 0) || !std::isfinite(p.width) || !std::isfinite(p.height) ||
+      !std::isfinite(p.x0) || !std::isfinite(p.z0) || !std::isfinite(p.shear))
+    throw InputError(fmt::format("particles: periodic cell width = {} m, height = {} m: must be finite and >= 0 (0: not "
+                                 "periodic)",
+                                 p.width, p.height));
+  periodic_ = p;
+  if (built_) rebuild();
+}
+
+void Model::strain_affinely(double exx, double ezz, double gamma) {
+  if (!(std::fabs(exx) < 0.01 && std::fabs(ezz) < 0.01 && std::fabs(gamma) < 0.01))
+    throw InputError(fmt::format("particles: affine strain step ({}, {}, {}): each must be below 0.01", exx, ezz, gamma));
+  if (!built_) throw InputError("particles: finish_setup() before strain_affinely()");
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    const double lx = branch_x(k), lz = branch_z(k), d = std::sqrt(lx * lx + lz * lz);
+    const double nx = lx / d, nz = lz / d;
+    const double dux = exx * lx + gamma * lz, duz = ezz * lz;
+    const double dn = dux * nx + duz * nz, ds = -dux * nz + duz * nx;
+    pfs_[k] -= pks_[k] * ds;  // as (1.3) with v_s dt = ds
+    if (pbond_[k] == static_cast<std::uint8_t>(BondKind::parallel)) {
+      const BondType& bt = bond_types_[ptype_[k]];
+      const double A = 2.0 * bt.radius_factor * std::min(r_[pi_[k]], r_[pj_[k]]);
+      pbn_[k] -= bt.kn * A * dn;
+      pbs_[k] -= bt.ks * A * ds;
+    }
+  }
+  const double x0 = periodic_.x0, z0 = periodic_.z0;
+  for (std::size_t p = 0; p < x_.size(); ++p) {
+    x_[p] += exx * (x_[p] - x0) + gamma * (z_[p] - z0);
+    z_[p] += ezz * (z_[p] - z0);
+  }
+  Periodic p = periodic_;
+  p.width *= 1 + exx;
+  p.shear = p.shear * (1 + exx) + gamma * p.height;
+  p.height *= 1 + ezz;
+  if (p.height > 0 && p.width > 0 && std::fabs(p.shear) > 0.5 * p.width) p.shear -= p.width * std::nearbyint(p.shear / p.width);
+  periodic_ = p;
+  rebuild();
+}
+
+Model Model::replicate(long n_x, long n_z) const {
+  if (!(periodic_.width > 0 && periodic_.height > 0) || periodic_.shear != 0 || !built_)
+    throw InputError("particles: replicate() needs a set-up cell periodic in x and z, unsheared");
+  if (n_x < 1 || n_z < 1) throw InputError(fmt::format("particles: replicate {} x {}: both must be >= 1", n_x, n_z));
+  Model out;
+  out.materials_ = materials_;
+  out.bond_types_ = bond_types_;
+  out.opt_ = opt_;
+  const std::size_t n = x_.size();
+  for (long bz = 0; bz < n_z; ++bz)
+    for (long bx = 0; bx < n_x; ++bx)
+      for (std::size_t p = 0; p < n; ++p) {
+        const std::uint32_t q = out.add_disk(x_[p] + static_cast<double>(bx) * periodic_.width,
+                                             z_[p] + static_cast<double>(bz) * periodic_.height, r_[p], mat_[p]);
+        out.vx_[q] = vx_[p];
+        out.vz_[q] = vz_[p];
+        out.w_[q] = w_[p];
+        out.theta_[q] = theta_[p];
+        out.fix_[q] = fix_[p];
+        out.m_[q] = m_[p];
+        out.inertia_[q] = inertia_[p];
+      }
+  out.scaled_dt_ = scaled_dt_;
+  Periodic pr = periodic_;
+  pr.width *= static_cast<double>(n_x);
+  pr.height *= static_cast<double>(n_z);
+  out.periodic_ = pr;
+  out.finish_setup();
+  // Each replica pair (I, J) is the cell's pair of (I mod N, J mod N); swapped, the normal and
+  // the tangent both turn over: shear forces keep their sign, the bond moment changes it.
+  auto find = [&](std::uint32_t a, std::uint32_t b) -> std::size_t {
+    const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | b;
+    std::size_t lo = 0, hi = pi_.size();
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      const std::uint64_t k = (static_cast<std::uint64_t>(pi_[mid]) << 32) | pj_[mid];
+      if (k < key) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo < pi_.size() && pi_[lo] == a && pj_[lo] == b ? lo : pi_.size();
+  };
+  for (std::size_t k = 0; k < out.pi_.size(); ++k) {
+    const std::uint32_t a = out.pi_[k] % n, b = out.pj_[k] % n;
+    const bool swapped = a > b;
+    const std::size_t c = swapped ? find(b, a) : find(a, b);
+    if (c == pi_.size()) continue;
+    out.pfs_[k] = pfs_[c];
+    out.pbond_[k] = pbond_[c];
+    out.ptype_[k] = ptype_[c];
+    out.pbn_[k] = pbn_[c];
+    out.pbs_[k] = pbs_[c];
+    out.pbm_[k] = swapped ? -pbm_[c] : pbm_[c];
+  }
+  return out;
+}
+
 void Model::set_material(std::uint16_t m, const DiskMaterial& material) {
   if (m >= materials_.size()) throw InputError(fmt::format("particle material {} does not exist", m));
   if (!(material.kn > 0) || !(material.ks >= 0) || !(material.friction >= 0) || !(material.density > 0))
@@ -138,21 +239,60 @@ void Model::rebuild() {
   const double r_max = *std::max_element(r_.begin(), r_.end());
   const double skin = opt_.skin > 0 ? opt_.skin : 0.1 * r_min;
   cell_ = 2.0 * r_max + skin;
-  const auto [xmin_it, xmax_it] = std::minmax_element(x_.begin(), x_.end());
-  const auto [zmin_it, zmax_it] = std::minmax_element(z_.begin(), z_.end());
-  const double x0 = *xmin_it, z0 = *zmin_it;
-  const long nxc = std::max<long>(1, static_cast<long>((*xmax_it - x0) / cell_) + 1);
-  const long nzc = std::max<long>(1, static_cast<long>((*zmax_it - z0) / cell_) + 1);
+  // Per axis: origin, number of cells, cell side, period (0: not periodic).
+  struct Axis {
+    double origin, side, period;
+    long cells;
+  };
+  // A sheared cell is binned in the sheared coordinate xi = x - gamma (z - z0), periodic in xi;
+  // two disks within a reach D differ by at most D (1 + |gamma|) in xi.
+  const double gamma = periodic_.height > 0 ? periodic_.shear / periodic_.height : 0.0;
+  auto make_axis = [&](const std::vector<double>& c, double p0, double period, double stretch, const char* name) {
+    if (period > 0) {
+      if (period < 2.0 * cell_ * stretch)
+        throw InputError(fmt::format("particles: periodic {} = {} m is shorter than twice the largest reach 2 (2 R_max + "
+                                     "skin) = {} m: use a larger cell or smaller disks",
+                                     name, period, 2.0 * cell_ * stretch));
+      const long cells = std::max<long>(1, static_cast<long>(period / (cell_ * stretch)));
+      return Axis{p0, period / static_cast<double>(cells), period, cells};
+    }
+    const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
+    return Axis{*lo, cell_, 0.0, std::max<long>(1, static_cast<long>((*hi - *lo) / cell_) + 1)};
+  };
+  std::vector<double> xi;
+  if (gamma != 0) {
+    xi.resize(n);
+    for (std::size_t p = 0; p < n; ++p) xi[p] = x_[p] - gamma * (z_[p] - periodic_.z0);
+  }
+  const std::vector<double>& xb = gamma != 0 ? xi : x_;
+  const Axis ax = make_axis(xb, periodic_.x0, periodic_.width, 1.0 + std::fabs(gamma), "width");
+  const Axis az = make_axis(z_, periodic_.z0, periodic_.height, 1.0, "height");
+  const long nxc = ax.cells, nzc = az.cells;
   if (static_cast<double>(nxc) * static_cast<double>(nzc) > 4.0 * static_cast<double>(n) + 1e6)
     throw NumericalError(fmt::format("particles: the model spans {} x {} cells of {:.4g} m for {} disks: a disk has "
                                      "flown far away (at cycle {}); reduce dt or check the loads",
                                      nxc, nzc, cell_, n, cycle_));
+  auto cell_index = [](const Axis& a, double c) {
+    const long q = static_cast<long>(std::floor((c - a.origin) / a.side));
+    if (a.period > 0) return ((q % a.cells) + a.cells) % a.cells;
+    return std::min(a.cells - 1, std::max(0L, q));
+  };
+  // The nearest image's shift (ox, oz) of a branch (dx, dz): n periods in z (carrying n shears
+  // in x), then m in x.
+  auto image_shift = [&](double dx, double dz) {
+    double ox = 0, oz = 0;
+    if (az.period > 0) {
+      const double nz_ = -std::nearbyint(dz / az.period);
+      oz = nz_ * az.period;
+      ox = nz_ * periodic_.shear;
+    }
+    if (ax.period > 0) ox += -ax.period * std::nearbyint((dx + ox) / ax.period);
+    return std::array<double, 2>{ox, oz};
+  };
   std::vector<long> cell_of(n);
   std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(nxc * nzc) + 1, 0), order(n);
   for (std::size_t p = 0; p < n; ++p) {
-    const long cx = std::min(nxc - 1, static_cast<long>((x_[p] - x0) / cell_));
-    const long cz = std::min(nzc - 1, static_cast<long>((z_[p] - z0) / cell_));
-    cell_of[p] = cz * nxc + cx;
+    cell_of[p] = cell_index(az, z_[p]) * nxc + cell_index(ax, xb[p]);
     ++cell_start[static_cast<std::size_t>(cell_of[p]) + 1];
   }
   std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
@@ -160,6 +300,8 @@ void Model::rebuild() {
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t p = 0; p < n; ++p) order[fill[static_cast<std::size_t>(cell_of[p])]++] = static_cast<std::uint32_t>(p);
   }
+  // A periodic axis of fewer than 3 cells visits a cell twice: partners are made unique.
+  const bool repeats = (ax.period > 0 && nxc < 3) || (az.period > 0 && nzc < 3);
 
   // New candidate pairs, per disk i its partners j > i, sorted.
   const int n_threads = omp_get_max_threads();
@@ -173,21 +315,28 @@ void Model::rebuild() {
       partners.clear();
       const long cx = cell_of[i] % nxc, cz = cell_of[i] / nxc;
       for (long dz = -1; dz <= 1; ++dz) {
-        const long qz = cz + dz;
-        if (qz < 0 || qz >= nzc) continue;
+        long qz = cz + dz;
+        if (az.period > 0) qz = (qz + nzc) % nzc;
+        else if (qz < 0 || qz >= nzc) continue;
         for (long dx = -1; dx <= 1; ++dx) {
-          const long qx = cx + dx;
-          if (qx < 0 || qx >= nxc) continue;
+          long qx = cx + dx;
+          if (ax.period > 0) qx = (qx + nxc) % nxc;
+          else if (qx < 0 || qx >= nxc) continue;
           const std::size_t c = static_cast<std::size_t>(qz * nxc + qx);
           for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
             const std::uint32_t j = order[s];
             if (j <= i) continue;
-            const double ddx = x_[j] - x_[i], ddz = z_[j] - z_[i], reach = r_[i] + r_[j] + skin;
+            double ddx = x_[j] - x_[i], ddz = z_[j] - z_[i];
+            const auto o = image_shift(ddx, ddz);
+            ddx += o[0];
+            ddz += o[1];
+            const double reach = r_[i] + r_[j] + skin;
             if (ddx * ddx + ddz * ddz < reach * reach) partners.push_back(j);
           }
         }
       }
       std::sort(partners.begin(), partners.end());
+      if (repeats) partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
       for (std::uint32_t j : partners) mine.push_back((static_cast<std::uint64_t>(i) << 32) | j);
     }
   }
@@ -250,6 +399,18 @@ void Model::rebuild() {
   pfz_ = std::move(nfz);
   pmi_ = std::move(nmi);
   pmj_ = std::move(nmj);
+  if (is_periodic()) {
+    pox_.resize(pi_.size());
+    poz_.resize(pi_.size());
+    for (std::size_t k = 0; k < pi_.size(); ++k) {
+      const auto o = image_shift(x_[pj_[k]] - x_[pi_[k]], z_[pj_[k]] - z_[pi_[k]]);
+      pox_[k] = o[0];
+      poz_[k] = o[1];
+    }
+  } else {
+    pox_.clear();
+    poz_.clear();
+  }
   refresh_pair_parameters();
   if (scaled_dt_ > 0) scale_masses(scaled_dt_);  // new contacts, new scaled masses (as PFC)
   build_gather();
@@ -308,7 +469,7 @@ void Model::gershgorin_rows(bool mass_scaled, std::vector<double>& rx, std::vect
   rr.assign(n, 0.0);
   for (std::size_t k = 0; k < pi_.size(); ++k) {
     const std::uint32_t i = pi_[k], j = pj_[k];
-    const double dx = x_[j] - x_[i], dz = z_[j] - z_[i], d = std::sqrt(dx * dx + dz * dz);
+    const double dx = branch_x(k), dz = branch_z(k), d = std::sqrt(dx * dx + dz * dz);
     const double nx = dx / d, nz = dz / d, tx = -nz, tz = nx;
     double Kn = pkn_[k], Ks = pks_[k], Kb = 0;
     if (pbond_[k] == static_cast<std::uint8_t>(BondKind::parallel)) {
@@ -389,6 +550,20 @@ void Model::physical_masses() {
   if (built_) refresh_pair_parameters();
 }
 
+void Model::scale_radii(double factor) {
+  if (!(factor > 0) || !std::isfinite(factor))
+    throw InputError(fmt::format("particles: radius factor = {}: must be > 0", factor));
+  for (std::size_t p = 0; p < x_.size(); ++p) {
+    r_[p] *= factor;
+    m_phys_[p] = materials_[mat_[p]].density * pi * r_[p] * r_[p];
+    if (scaled_dt_ == 0) {
+      m_[p] = m_phys_[p];
+      inertia_[p] = 0.5 * m_phys_[p] * r_[p] * r_[p];
+    }
+  }
+  if (built_) rebuild();
+}
+
 long Model::n_contacts() const {
   long n = 0;
   for (std::size_t k = 0; k < pi_.size(); ++k) n += pair(k).touching ? 1 : 0;
@@ -403,7 +578,7 @@ long Model::n_bonds() const {
 
 Model::PairView Model::pair(std::size_t k) const {
   const std::uint32_t i = pi_[k], j = pj_[k];
-  const double dx = x_[j] - x_[i], dz = z_[j] - z_[i], d = std::sqrt(dx * dx + dz * dz);
+  const double dx = branch_x(k), dz = branch_z(k), d = std::sqrt(dx * dx + dz * dz);
   const double un = r_[i] + r_[j] - d;
   PairView v{};
   v.i = i;
@@ -450,14 +625,15 @@ void Model::cycle(long n) {
   if (!built_) throw InputError("particles: finish_setup() before cycle()");
   if (n <= 0) return;
   const std::size_t n_broken = broken_.size();
-  if (opt_.track_energy) cycle_impl<true>(n);
-  else cycle_impl<false>(n);
+  const bool periodic = is_periodic();
+  if (opt_.track_energy) periodic ? cycle_impl<true, true>(n) : cycle_impl<true, false>(n);
+  else periodic ? cycle_impl<false, true>(n) : cycle_impl<false, false>(n);
   std::sort(broken_.begin() + static_cast<long>(n_broken), broken_.end(), [](const BrokenBond& a, const BrokenBond& b) {
     return a.cycle != b.cycle ? a.cycle < b.cycle : (a.i != b.i ? a.i < b.i : a.j < b.j);
   });
 }
 
-template <bool Track>
+template <bool Track, bool IsPeriodic>
 void Model::cycle_impl(long n_cycles) {
   const double dt = opt_.dt;
   const double alpha = opt_.local_damping, c_visc = opt_.viscous_damping;
@@ -486,6 +662,7 @@ void Model::cycle_impl(long n_cycles) {
     const double *X = x_.data(), *Z = z_.data(), *R = r_.data(), *VX = vx_.data(), *VZ = vz_.data(), *W = w_.data();
     double *FS = pfs_.data(), *BN = pbn_.data(), *BS = pbs_.data(), *BM = pbm_.data();
     double *FX = pfx_.data(), *FZ = pfz_.data(), *MI = pmi_.data(), *MJ = pmj_.data();
+    const double *OX = pox_.data(), *OZ = poz_.data();
     std::uint8_t* BOND = pbond_.data();
 
     // Sums that steer the run (the unbalanced-force ratio, the walls' forces for the servo) are
@@ -498,7 +675,11 @@ void Model::cycle_impl(long n_cycles) {
     const std::size_t k_end = std::min(np, (blk + 1) * kBlock);
     for (std::size_t k = blk * kBlock; k < k_end; ++k) {
       const std::uint32_t i = PI[k], j = PJ[k];
-      const double dx = X[j] - X[i], dz = Z[j] - Z[i];
+      double dx = X[j] - X[i], dz = Z[j] - Z[i];
+      if constexpr (IsPeriodic) {
+        dx += OX[k];
+        dz += OZ[k];
+      }
       const double d = std::sqrt(dx * dx + dz * dz);
       const double un = R[i] + R[j] - d;
       const std::uint8_t bond = BOND[k];
@@ -754,7 +935,9 @@ void Model::cycle_impl(long n_cycles) {
   }
 }
 
-template void Model::cycle_impl<true>(long);
-template void Model::cycle_impl<false>(long);
+template void Model::cycle_impl<true, false>(long);
+template void Model::cycle_impl<false, false>(long);
+template void Model::cycle_impl<true, true>(long);
+template void Model::cycle_impl<false, true>(long);
 
 }  // namespace fourd::geomech::particles

@@ -133,6 +133,22 @@ struct BrokenBond {
   std::uint32_t i, j;
 };
 
+// A periodic cell (PFC2D's "Pbrick" replicated, thesis §3.4.1): along x the model repeats
+// with period `width` (m, 0: not periodic), along z with period `height`. A pair interacts
+// through its nearest image (minimum image): the branch vector x_j - x_i is shifted by a whole
+// number of periods, fixed at each list rebuild. Positions are never wrapped (a disk that
+// leaves the cell keeps its coordinates; its images interact), so displacements stay
+// continuous. A period must exceed twice the largest reach, 2 (2 R_max + skin), so that a pair
+// has one nearest image. The origins x0, z0 (m) only place the cell grid. A sheared cell
+// (Lees-Edwards: the cell vectors (width, 0) and (shear, height)) imposes a simple shear
+// gamma = shear / height on a cell periodic in both directions: the image one period down sits
+// `shear` m to the right.
+struct Periodic {
+  double x0 = 0, width = 0;
+  double z0 = 0, height = 0;
+  double shear = 0;  // m; needs width > 0 and height > 0, |shear| <= width / 2
+};
+
 struct Options {
   double dt = 0;                    // time step, s (> 0; see critical_timestep())
   double skin = 0;                  // neighbour-list skin, m (>= 0; 0: 0.1 of the smallest radius)
@@ -155,6 +171,25 @@ class Model {
   std::size_t add_wall(const Wall& w);
   void set_options(const Options& o);
   const Options& options() const { return opt_; }
+  // Periodic boundaries (see Periodic). May be changed after setup, e.g. to strain the cell
+  // affinely (the caller maps the positions too): the contact list is rebuilt with its history.
+  // Throws InputError for a negative period, or one too short for the disks (at the rebuild).
+  void set_periodic(const Periodic& p);
+  const Periodic& periodic() const { return periodic_; }
+  // An affine strain step (extension positive): x += exx (x - x0) + gamma (z - z0),
+  // z += ezz (z - z0), about the cell's origin (Periodic::x0, z0), the periodic cell with it. The
+  // incremental springs (contact shear, parallel-bond forces) take the increment the step's
+  // relative displacement gives them, as a move by velocities would; the contact normal force
+  // follows from the new overlap. Walls stay. Small steps (|e| < 0.01).
+  void strain_affinely(double exx, double ezz, double gamma);
+  // A model of n_x by n_z copies of this periodic cell (periodic in x and z, unsheared, set up):
+  // periodic with n_x width by n_z height, disks numbered copy by copy (copy (bx, bz) holds
+  // disks (bz n_x + bx) N + p), the state (positions shifted by whole periods, velocities,
+  // rotations) and every pair's history (shear spring, bond and its forces) copied, so that a
+  // settled cell gives a settled replica: a prestressed packing stays at rest (thesis §3.4.1's
+  // replicated Pbricks). Masses (scaled or physical), options, materials and bond types as this
+  // model's.
+  Model replicate(long n_x, long n_z) const;
 
   // Builds the cell lists and the contact list; checks materials and options (InputError).
   void finish_setup();
@@ -182,6 +217,9 @@ class Model {
   void scale_masses(double dt);
   // Physical masses (density pi R^2, inertia m R^2 / 2 (1.18)) again.
   void physical_masses();
+  // Multiplies every radius by factor (> 0; radius expansion, e.g. to pack a periodic cell),
+  // with the physical masses and inertias that follow, and rebuilds the contact list.
+  void scale_radii(double factor);
 
   std::size_t n_disks() const { return x_.size(); }
   std::size_t n_pairs() const { return pi_.size(); }
@@ -231,7 +269,7 @@ class Model {
   // The contacts (pairs within the skin, or bonded), sorted by (i, j), i < j.
   struct PairView {
     std::uint32_t i, j;
-    double nx, nz, d;   // unit normal from i to j, centre distance (m)
+    double nx, nz, d;   // unit normal from i to j (to j's nearest image when periodic), centre distance (m)
     double fn, fs;      // normal (compression +) and shear force of the contact spring, N/m
     double fn_bond, fs_bond, m_bond;  // parallel bond's, N/m and N m/m
     BondKind bond;      // intact bond kind (none once broken)
@@ -246,8 +284,12 @@ class Model {
   void set_material(std::uint16_t m, const DiskMaterial& material);
 
  private:
-  template <bool Energy>
+  template <bool Energy, bool IsPeriodic>
   void cycle_impl(long n);
+  // Branch vector from i to j's interacting image for pair k, m.
+  double branch_x(std::size_t k) const { return x_[pj_[k]] - x_[pi_[k]] + (pox_.empty() ? 0.0 : pox_[k]); }
+  double branch_z(std::size_t k) const { return z_[pj_[k]] - z_[pi_[k]] + (poz_.empty() ? 0.0 : poz_[k]); }
+  bool is_periodic() const { return periodic_.width > 0 || periodic_.height > 0; }
   void rebuild();
   void build_gather();
   void check_setup() const;
@@ -258,6 +300,7 @@ class Model {
                        std::vector<double>& rr) const;
 
   Options opt_;
+  Periodic periodic_;
   std::vector<DiskMaterial> materials_;
   std::vector<BondType> bond_types_;
   std::vector<Wall> walls_;
@@ -277,6 +320,7 @@ class Model {
   std::vector<std::uint16_t> ptype_;                 // its bond type
   std::vector<double> pbn_, pbs_, pbm_;              // parallel bond force, shear, moment
   std::vector<double> pfx_, pfz_, pmi_, pmj_;        // results: force on j, moments on i and j
+  std::vector<double> pox_, poz_;                    // periodic image shifts of x_j - x_i (empty if not periodic)
   // per disk: its pairs, as 2 * pair + (1 if the disk is the pair's j)
   std::vector<std::uint32_t> gather_start_, gather_;
   double cell_ = 0;
@@ -300,7 +344,7 @@ long Model::install_bonds(std::uint16_t type, double tolerance, Accept accept) {
   for (std::size_t k = 0; k < pi_.size(); ++k) {
     const std::uint32_t i = pi_[k], j = pj_[k];
     if (pbond_[k] != 0) continue;
-    const double dx = x_[j] - x_[i], dz = z_[j] - z_[i];
+    const double dx = branch_x(k), dz = branch_z(k);
     const double gap = std::sqrt(dx * dx + dz * dz) - r_[i] - r_[j];
     if (gap > tolerance || !accept(i, j)) continue;
     pbond_[k] = static_cast<std::uint8_t>(bond_types_.at(type).kind);

@@ -120,6 +120,114 @@ CircleStress measure_stress(const Model& m, const Circle& c) {
   return out;
 }
 
+namespace {
+double cell_area(const Model& m, const char* what) {
+  const Periodic& p = m.periodic();
+  if (!(p.width > 0 && p.height > 0))
+    throw InputError(fmt::format("{}: the model must be periodic in x and z (width {} m, height {} m)", what, p.width,
+                                 p.height));
+  return p.width * p.height;
+}
+}  // namespace
+
+CircleStress measure_cell_stress(const Model& m) {
+  const double area = cell_area(m, "measure_cell_stress");
+  double s[2][2] = {{0, 0}, {0, 0}};
+  long contacts = 0;
+  for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+    const Model::PairView v = m.pair(k);
+    if (!v.touching) continue;
+    const auto f = m.pair_force(k);
+    const double lx = v.d * v.nx, lz = v.d * v.nz;
+    s[0][0] += f[0] * lx;
+    s[0][1] += f[0] * lz;
+    s[1][0] += f[1] * lx;
+    s[1][1] += f[1] * lz;
+    ++contacts;
+  }
+  double solid = 0;
+  for (double r : m.radius()) solid += pi * r * r;
+  CircleStress out;
+  out.sxx = s[0][0] / area;
+  out.szz = s[1][1] / area;
+  out.sxz = 0.5 * (s[0][1] + s[1][0]) / area;
+  out.porosity = 1.0 - solid / area;
+  out.coordination = 2.0 * static_cast<double>(contacts) / static_cast<double>(m.n_disks());
+  out.n_disks = static_cast<long>(m.n_disks());
+  return out;
+}
+
+// (3.14) written out per Voigt entry for a unit branch I = (n1, n2) of length d:
+// C1111 = d^2 (ks n1^2 + (kn - ks) n1^4), C2222 likewise with n2, C1122 = (kn - ks) d^2 n1^2 n2^2,
+// C1212 = d^2 (ks / 4 + (kn - ks) n1^2 n2^2), C1112 = d^2 n1 n2 (ks / 2 + (kn - ks) n1^2),
+// C2212 = d^2 n1 n2 (ks / 2 + (kn - ks) n2^2). (geomech does not depend on rockphys, whose
+// dem_stiffness is the general tensor form; the test compares the two.)
+std::array<std::array<double, 3>, 3> cell_affine_stiffness(const Model& m) {
+  const double area = cell_area(m, "cell_affine_stiffness");
+  std::array<std::array<double, 3>, 3> c{};
+  for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+    const Model::PairView v = m.pair(k);
+    if (!v.touching) continue;
+    const DiskMaterial& a = m.materials()[m.material_of()[v.i]];
+    const DiskMaterial& b = m.materials()[m.material_of()[v.j]];
+    const double kn = 2 * a.kn * b.kn / (a.kn + b.kn), ks = (a.ks > 0 && b.ks > 0) ? 2 * a.ks * b.ks / (a.ks + b.ks) : 0.0;
+    const double d2 = v.d * v.d / area, n1 = v.nx, n2 = v.nz, q = kn - ks;
+    c[0][0] += d2 * (ks * n1 * n1 + q * n1 * n1 * n1 * n1);
+    c[1][1] += d2 * (ks * n2 * n2 + q * n2 * n2 * n2 * n2);
+    c[0][1] += d2 * q * n1 * n1 * n2 * n2;
+    c[2][2] += d2 * (0.25 * ks + q * n1 * n1 * n2 * n2);
+    c[0][2] += d2 * n1 * n2 * (0.5 * ks + q * n1 * n1);
+    c[1][2] += d2 * n1 * n2 * (0.5 * ks + q * n2 * n2);
+  }
+  c[1][0] = c[0][1];
+  c[2][0] = c[0][2];
+  c[2][1] = c[1][2];
+  return c;
+}
+
+RelaxedStiffness cell_relaxed_stiffness(const Model& m, double strain, double tolerance, long max_cycles) {
+  cell_area(m, "cell_relaxed_stiffness");
+  if (!(strain > 0 && strain < 0.1)) throw InputError(fmt::format("cell_relaxed_stiffness: strain = {}: must be in (0, 0.1)", strain));
+  RelaxedStiffness out;
+  // A stress-free cell (no prestress: every force below 1e-6 of what the strain will bring)
+  // has an undefined unbalanced-force ratio: it is taken as settled.
+  const double scale = strain * std::max(cell_affine_stiffness(m)[0][0], cell_affine_stiffness(m)[1][1]);
+  auto relax = [&](Model& c) {
+    Options o = c.options();
+    o.local_damping = 0.7;
+    o.viscous_damping = 0;
+    c.set_options(o);
+    c.scale_masses(1.0);
+    long done = 0;
+    do {
+      c.cycle(200);
+      done += 200;
+      const CircleStress st = measure_cell_stress(c);
+      if (std::max({std::fabs(st.sxx), std::fabs(st.szz), std::fabs(st.sxz)}) < 1e-6 * scale) break;
+      if (done > max_cycles)
+        throw NumericalError(fmt::format("cell_relaxed_stiffness: unbalanced-force ratio {:.3g} after {} cycles, tolerance "
+                                         "{:.3g}: raise max_cycles or the tolerance",
+                                         c.unbalanced_ratio(), done, tolerance));
+    } while (c.unbalanced_ratio() > tolerance);
+    out.cycles += done;
+    return measure_cell_stress(c);
+  };
+  Model base = m;
+  const CircleStress s0 = relax(base);
+  out.unbalanced = base.unbalanced_ratio();
+  for (int mode = 0; mode < 3; ++mode) {
+    Model c = base;
+    c.strain_affinely(mode == 0 ? strain : 0.0, mode == 1 ? strain : 0.0, mode == 2 ? strain : 0.0);
+    const CircleStress s1 = relax(c);
+    out.unbalanced = std::max(out.unbalanced, c.unbalanced_ratio());
+    // compression-positive stress falls by C strain under an extension
+    out.c[0][mode] = -(s1.sxx - s0.sxx) / strain;
+    out.c[1][mode] = -(s1.szz - s0.szz) / strain;
+    out.c[2][mode] = -(s1.sxz - s0.sxz) / strain;
+  }
+  return out;
+}
+
 CircleStrain measure_strain(const Model& m, const std::vector<double>& x_ref, const std::vector<double>& z_ref,
                             const Circle& c) {
   const std::size_t n = m.n_disks();

@@ -18,6 +18,7 @@
 // u = u0 + G (x - x_mean) over the disks in the circle, from their displacements since the
 // reference positions; strain = (G + G^T) / 2, rotation (G_zx - G_xz) / 2 (rad, positive
 // turning x toward z). Small strain; at least 3 disks not on a line.
+#include <array>
 #include <vector>
 
 #include "geomech/particles.h"
@@ -37,6 +38,36 @@ struct CircleStress {
 
 // Throws InputError for a radius <= 0 or a circle with no disk centre inside.
 CircleStress measure_stress(const Model& m, const Circle& c);
+
+// Average stress of a periodic cell (both periods set, Model::set_periodic): thesis (3.10)-(3.11)
+// over the whole cell, sigma = (1 / A) sum_c sym(F_c (x) l_c) (compression positive, Pa), F_c
+// the force of contact c on its disk j (springs, bonds, dampers), l_c the branch vector from i
+// to j's image, A = width x height; porosity 1 - sum pi R^2 / A (the disks tile the cell once);
+// coordination z = 2 N_c / N_p over the touching or bonded pairs (all disks counted, rattlers
+// too, as (3.39)). Throws InputError when the model is not periodic in both directions.
+CircleStress measure_cell_stress(const Model& m);
+
+// Thesis (3.14) for the contacts of a periodic cell (touching or bonded pairs, each once, branch
+// to the nearest image, the contact's kn and ks): the affine stiffness of the cell, Pa, in
+// rockphys's Voigt form (voigt[0][0] = C11, [1][1] = C22, [0][2] = C16 ...). Same precondition.
+std::array<std::array<double, 3>, 3> cell_affine_stiffness(const Model& m);
+
+// The relaxed (static) stiffness of a periodic cell: for each of the strains xx, zz and the
+// simple shear xz (engineering gamma = 2 e_xz, by shearing the cell, Lees-Edwards), a copy of
+// the model is strained affinely by `strain` (Model::strain_affinely), relaxed with density scaling
+// and local damping 0.7 until the unbalanced-force ratio is below `tolerance`, and the change of
+// measure_cell_stress over the strain is one column of C (Voigt, Pa; sigma compression positive
+// against a compressive strain: C is the usual positive stiffness). The disks are free to move
+// non-affinely, so C is at most the affine (3.14) one (in the energy sense). The model should be
+// bonded (or prestressed) and settled. Throws NumericalError if a relaxation does not reach the
+// tolerance in max_cycles.
+struct RelaxedStiffness {
+  std::array<std::array<double, 3>, 3> c{};
+  long cycles = 0;
+  double unbalanced = 0;  // the largest final ratio of the three
+};
+RelaxedStiffness cell_relaxed_stiffness(const Model& m, double strain = 1e-4, double tolerance = 1e-7,
+                                        long max_cycles = 2000000);
 
 struct CircleStrain {
   double exx = 0, ezz = 0, exz = 0;  // extension positive

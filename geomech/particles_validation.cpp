@@ -8,6 +8,7 @@
 #include "geomech/packing.h"
 #include "geomech/particles.h"
 #include "geomech/particles_measure.h"
+#include "geomech/random_packing.h"
 #include "geomech/validation.h"
 
 namespace fourd::geomech {
@@ -335,45 +336,68 @@ double phase_delay(const std::vector<double>& a, const std::vector<double>& b, d
 // windowed pulses carry their energy (at f0 / 4 a window of 3 / f0 holds under a cycle, and the
 // phase there is the window's); the lattice's dispersion at f0 is about (k d)^2 / 24: 0.12 % for
 // P and 0.27 % for S in the hexagonal packing at 200 kHz (wavelengths 37 and 24 diameters).
-WaveSpeeds wave_speeds(const std::vector<particles::Disk>& disks, double d, double kn, double ks, double rho_s, double f0) {
+// The receivers' distances from the source (in d). periodic: the model is a ring, periodic in
+// x and z (a replicated cell): the source is the slab of disks within d of the smallest x and
+// the receivers every disk within d/2 of their distance (no edges: a plane wave that runs both
+// ways round the ring; the ring must be long enough that the wave going the other way reaches
+// the far receiver after the direct one has passed). Otherwise a finite strip: the source is
+// the first column (within 0.76 d) and the receivers the disks within 0.26 d of their column
+// and 10 d of the strip's middle.
+struct WaveSetup {
+  double x1_d = 20, x2_d = 80;
+  bool periodic = false;
+};
+
+// A lattice bonded by unbreakable contact bonds at every touching pair, undamped, at rest.
+particles::Model bonded_lattice(const std::vector<particles::Disk>& disks, double kn, double ks, double rho_s,
+                                const particles::Periodic& periodic = {}) {
   using namespace particles;
+  Model m;
+  const auto mat = m.add_material({kn, ks, 0.5, rho_s});
+  BondType cb;
+  cb.kind = BondKind::contact;
+  cb.normal_strength = cb.shear_strength = 1e300;
+  const auto bond = m.add_bond_type(cb);
+  for (const Disk& q : disks) m.add_disk(q.x, q.z, q.r, mat);
+  Options o;
+  o.dt = 1;
+  m.set_options(o);
+  m.set_periodic(periodic);
+  m.finish_setup();
+  m.install_bonds(bond);
+  return m;
+}
+
+// eligible: the disks that may be sources or receivers (not the square packing's centre disks).
+WaveSpeeds wave_speeds(const particles::Model& base, const std::vector<char>& eligible, double d, double kn,
+                       double rho_s, double f0, const WaveSetup& setup = {}) {
+  using namespace particles;
+  const bool periodic = setup.periodic;
   WaveSpeeds out;
-  double xmin = 1e300, zmin = 1e300, zmax = -1e300;
-  for (const Disk& q : disks) {
-    xmin = std::min(xmin, q.x);
-    zmin = std::min(zmin, q.z);
-    zmax = std::max(zmax, q.z);
-  }
-  const double zc = 0.5 * (zmin + zmax);
+  const std::size_t n = base.n_disks();
+  const auto &X = base.x(), &Z = base.z();
+  const double xmin = *std::min_element(X.begin(), X.end());
+  const double zc = 0.5 * (*std::min_element(Z.begin(), Z.end()) + *std::max_element(Z.begin(), Z.end()));
   for (int mode = 0; mode < 2; ++mode) {  // 0: P (forces along x), 1: S (along z)
-    Model m;
-    const auto mat = m.add_material({kn, ks, 0.5, rho_s});
-    BondType cb;
-    cb.kind = BondKind::contact;
-    cb.normal_strength = cb.shear_strength = 1e300;
-    const auto bond = m.add_bond_type(cb);
-    for (const Disk& q : disks) m.add_disk(q.x, q.z, q.r, mat);
-    Options o;
-    o.dt = 1;
-    m.set_options(o);
-    m.finish_setup();
-    m.install_bonds(bond);
+    Model m = base;
+    Options o = m.options();
     o.dt = 0.5 * m.critical_timestep();
+    o.local_damping = o.viscous_damping = o.contact_damping = 0;
     m.set_options(o);
     std::vector<std::size_t> source, rec1, rec2;
     double x1 = 0, x2 = 0;
-    for (std::size_t p = 0; p < disks.size(); ++p) {
-      const Disk& q = disks[p];
-      if (q.centre) continue;
-      if (q.x < xmin + 0.76 * d) source.push_back(p);
-      if (std::fabs(q.z - zc) > 10 * d) continue;
-      if (std::fabs(q.x - (xmin + 20 * d)) < 0.26 * d) {
+    for (std::size_t p = 0; p < n; ++p) {
+      if (!eligible[p]) continue;
+      if (X[p] < xmin + (periodic ? 1.0 : 0.76) * d) source.push_back(p);
+      if (!periodic && std::fabs(Z[p] - zc) > 10 * d) continue;
+      const double slab = periodic ? 0.5 * d : 0.26 * d;
+      if (std::fabs(X[p] - (xmin + setup.x1_d * d)) < slab) {
         rec1.push_back(p);
-        x1 += q.x;
+        x1 += X[p];
       }
-      if (std::fabs(q.x - (xmin + 80 * d)) < 0.26 * d) {
+      if (std::fabs(X[p] - (xmin + setup.x2_d * d)) < slab) {
         rec2.push_back(p);
-        x2 += q.x;
+        x2 += X[p];
       }
     }
     x1 /= static_cast<double>(rec1.size());
@@ -414,6 +438,12 @@ WaveSpeeds wave_speeds(const std::vector<particles::Disk>& disks, double d, doub
   return out;
 }
 
+WaveSpeeds wave_speeds(const std::vector<particles::Disk>& disks, double d, double kn, double ks, double rho_s, double f0) {
+  std::vector<char> eligible;
+  for (const particles::Disk& q : disks) eligible.push_back(q.centre ? 0 : 1);
+  return wave_speeds(bonded_lattice(disks, kn, ks, rho_s), eligible, d, kn, rho_s, f0);
+}
+
 }  // namespace
 
 // Table 3.1: hexagonal packing, kn = 8.8e10, ks = 4.4e10 N/m, rho_s = 2630 kg/m^3: Vp = 7477 m/s,
@@ -433,6 +463,44 @@ validation::Result particles_waves_hexagonal() {
   res.figures.push_back({"Vs, plane-wave phase velocity at f0, against (3.21)", w.vs, vs, 5e-3, Compare::relative, "m/s"});
   res.notes.push_back(fmt::format("{} disks, {} cycles; thesis Table 3.1: analytical 7477, 4895 m/s; PFC2D 7418, 4887 m/s",
                                   w.disks, w.cycles));
+  return res;
+}
+
+// §3.5, (3.69)-(3.70): the Cosserat case. With every disk's rotation held (theta = 0), a shear
+// wave turns the contacts' branches and stretches their shear springs by the macroscopic
+// rotation too: in the hexagonal packing (affine, z = 6) the shear modulus becomes
+// sqrt3/4 (kn + 3 ks), Vs^2 = 3 (kn + 3 ks) / (2 pi rho_s) = z (kn + 3 ks) / (4 pi rho_s) (3.69),
+// while Vp is (3.70) = (3.20). With ks = 3 kn the S wave outruns the P wave (Vs / Vp =
+// sqrt(10 / 6)), which no isotropic rock does: the reason the thesis lets the disks turn.
+validation::Result particles_cosserat_3_69() {
+  using validation::Compare;
+  // A ring: 720 columns by 4 rows of the packing, periodic in x and z (a plane wave without
+  // edges or ends; the wave going round the other way reaches the far receiver 160 diameters
+  // after the direct one, over 3 wavelengths at f0). f0 300 kHz: the waves are faster than
+  // Table 3.1's; their wavelengths here are 33 (P) and 42 (S) diameters.
+  const double kn = 8.8e10, ks = 3 * kn, rho_s = 2630, r = 0.5e-3, f0 = 300e3;
+  const std::size_t columns = 720, rows = 4;
+  const auto disks = particles::hexagonal_packing(columns, rows, r);
+  particles::Model m = bonded_lattice(disks, kn, ks, rho_s,
+                                      {-r, 2 * r * columns, -r, r * std::sqrt(3.0) * rows});
+  for (auto& f : m.fixity()) f |= particles::fix_rotation;
+  WaveSetup setup;
+  setup.x1_d = 40;
+  setup.x2_d = 280;
+  setup.periodic = true;
+  const WaveSpeeds w = wave_speeds(m, std::vector<char>(m.n_disks(), 1), 2 * r, kn, rho_s, f0, setup);
+  const double c = 3.0 / (2.0 * 3.14159265358979323846 * rho_s);
+  const double vp = std::sqrt(c * (3 * kn + ks)), vs = std::sqrt(c * (kn + 3 * ks));
+  validation::Result res;
+  // Tolerance as particles.waves_hexagonal (the lattice's dispersion at f0, (k d)^2 / 24 <= 0.15 %,
+  // and the phase measurement): 0.5 %.
+  res.figures.push_back({"Vp with rotations held, against (3.70)", w.vp, vp, 5e-3, Compare::relative, "m/s"});
+  res.figures.push_back({"Vs with rotations held, against (3.69)", w.vs, vs, 5e-3, Compare::relative, "m/s"});
+  res.figures.push_back({"Vs / Vp with rotations held (> 1: S faster than P)", w.vs / w.vp, std::sqrt(10.0 / 6.0), 5e-3,
+                         Compare::relative, "1"});
+  res.notes.push_back(fmt::format("hexagonal packing, {} disks, kn {:.3g}, ks = 3 kn; {} cycles; with free rotations (3.21) "
+                                  "would give Vs = {:.0f} m/s < Vp",
+                                  w.disks, kn, w.cycles, std::sqrt(c * (kn + ks))));
   return res;
 }
 
@@ -539,6 +607,227 @@ validation::Result particles_gravity_table_2_1() {
   res.notes.push_back(fmt::format("{} disks, {} cycles (density scaling), unbalanced-force ratio {:.2g}; next to the left wall "
                                   "the top row settled {:.4g} m ({:+.2f} %)",
                                   m.n_disks(), cycles, m.unbalanced_ratio(), settled_edge, 100 * (settled_edge / predicted - 1)));
+  return res;
+}
+
+}  // namespace fourd::geomech
+
+namespace fourd::geomech {
+
+// The Table 3.6 Pbrick: 120 disks (radii uniform over a ratio 1.5) in a 5 x 5 mm periodic cell,
+// packed by radius expansion with friction 0.1 (which gives the thesis's z = 3.4) at kn 30e9,
+// ks 15e9 N/m to a mean stress 1e-4 kn.
+particles::RandomPacking table_3_6_cell(long n_disks, std::uint64_t seed) {
+  particles::RandomPackingSpec s;
+  s.width = s.height = 5e-3 * std::sqrt(static_cast<double>(n_disks) / 120.0);
+  s.n_disks = n_disks;
+  s.radius_ratio = 1.5;
+  s.kn = 30e9;
+  s.ks = 15e9;
+  s.friction = 0.1;
+  s.seed = seed;
+  return particles::random_packing(s);
+}
+
+namespace {
+
+// A bonded periodic model of a packed cell (contact bonds that do not break on every touching
+// pair, as the thesis's dynamic tests).
+particles::Model bonded_cell(const particles::RandomPacking& cell, double kn, double ks, double rho_s) {
+  using namespace particles;
+  Model m;
+  const auto mat = m.add_material({kn, ks, 0.5, rho_s});
+  BondType cb;
+  cb.kind = BondKind::contact;
+  cb.normal_strength = cb.shear_strength = 1e300;
+  const auto bond = m.add_bond_type(cb);
+  for (const Disk& d : cell.disks) m.add_disk(d.x, d.z, d.r, mat);
+  Options o;
+  o.dt = 1;
+  m.set_options(o);
+  m.set_periodic({0, cell.width, 0, cell.height});
+  m.finish_setup();
+  m.install_bonds(bond, 0.0);
+  return m;
+}
+
+}  // namespace
+
+// Fig 3.12: C22/C11 and C16/C11 of (3.14) per cell against the number of disks per cell. For
+// contact normals drawn independently and uniformly, C22 - C11 = kn sum d^2 (-cos 2 theta) and
+// C11 = Nc (3 kn + ks) <d^2> / 8, so the spread of C22/C11 - 1 is 8 kn / ((3 kn + ks) sqrt(2 Nc))
+// and that of C16/C11 is 8 sqrt((kn^2 / 16 + (kn - ks)^2 / 64) / 2) / ((3 kn + ks) sqrt(Nc)):
+// isotropy comes as 1 / sqrt(contacts). A jammed packing's contacts are not independent (each
+// disk's contacts balance), which makes it more isotropic, not less: the independent spread is
+// an upper bound of the measured one.
+validation::Result particles_isotropy_fig_3_12() {
+  using validation::Compare;
+  const double kn = 30e9, ks = 15e9;
+  const std::vector<long> sizes = {16, 36, 64, 144};
+  const int seeds = 6;
+  validation::Result res;
+  validation::Table table{"Fig 3.12: (3.14) of random periodic cells, 6 packings per size",
+                          {"disks", "contacts (mean)", "rms C22/C11 - 1", "independent", "rms C16/C11", "independent",
+                           "mean C22/C11"},
+                          {}};
+  validation::Plot plot{"isotropy", "Fig 3.12: isotropy of (3.14) against disks per cell", "disks per cell",
+                        "C22/C11, C16/C11", {}};
+  validation::Plot::Curve c22{"C22/C11 (each packing)", {}, {}}, c16{"C16/C11 (each packing)", {}, {}};
+  validation::Plot::Curve b_hi{"1 + independent spread", {}, {}}, b_lo{"1 - independent spread", {}, {}};
+  double worst_ratio22 = 0, worst_ratio16 = 0, sum22 = 0, sum22sq = 0;
+  int n_all = 0;
+  std::vector<double> rms22_of;
+  for (long np : sizes) {
+    double s22 = 0, s16 = 0, m22 = 0, nc = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const particles::RandomPacking cell = table_3_6_cell(np, static_cast<std::uint64_t>(seed));
+      const particles::Model m = bonded_cell(cell, kn, ks, 2630);
+      const auto C = particles::cell_affine_stiffness(m);
+      const double a = C[1][1] / C[0][0], b = C[0][2] / C[0][0];
+      s22 += (a - 1) * (a - 1);
+      s16 += b * b;
+      m22 += a;
+      sum22 += a;
+      sum22sq += a * a;
+      ++n_all;
+      nc += 0.5 * cell.coordination * static_cast<double>(np);
+      c22.x.push_back(static_cast<double>(np));
+      c22.y.push_back(a);
+      c16.x.push_back(static_cast<double>(np));
+      c16.y.push_back(b);
+    }
+    nc /= seeds;
+    const double rms22 = std::sqrt(s22 / seeds), rms16 = std::sqrt(s16 / seeds);
+    const double ind22 = 8 * kn / ((3 * kn + ks) * std::sqrt(2 * nc));
+    const double ind16 = 8 * std::sqrt((kn * kn / 16 + (kn - ks) * (kn - ks) / 64) / 2) / ((3 * kn + ks) * std::sqrt(nc));
+    worst_ratio22 = std::max(worst_ratio22, rms22 / ind22);
+    worst_ratio16 = std::max(worst_ratio16, rms16 / ind16);
+    rms22_of.push_back(rms22);
+    b_hi.x.push_back(static_cast<double>(np));
+    b_hi.y.push_back(1 + ind22);
+    b_lo.x.push_back(static_cast<double>(np));
+    b_lo.y.push_back(1 - ind22);
+    table.rows.push_back({fmt::format("{}", np), fmt::format("{:.1f}", nc), fmt::format("{:.4f}", rms22),
+                          fmt::format("{:.4f}", ind22), fmt::format("{:.4f}", rms16), fmt::format("{:.4f}", ind16),
+                          fmt::format("{:.4f}", m22 / seeds)});
+  }
+  const double mean22 = sum22 / n_all, se22 = std::sqrt((sum22sq / n_all - mean22 * mean22) / (n_all - 1));
+  // The rms of 6 packings scatters by ~1 / sqrt(12) = 29 % of itself: the bound is asserted on
+  // the worst size with that margin (1.3 x the independent spread) ...
+  res.figures.push_back({"rms C22/C11 - 1 over the independent-contact spread, worst size", worst_ratio22, 1.0, 1.3,
+                         Compare::at_most, "1"});
+  res.figures.push_back({"rms C16/C11 over the independent-contact spread, worst size", worst_ratio16, 1.0, 1.3,
+                         Compare::at_most, "1"});
+  // ... and the fall with size: 144 disks against 16 (9 x the contacts: 1/3 expected).
+  res.figures.push_back({"rms C22/C11 - 1 at 144 disks over that at 16 (1/sqrt(9) for independent contacts)",
+                         rms22_of.back() / rms22_of.front(), 1.0 / 3.0, 0.6, Compare::at_most, "1"});
+  // No bias between x and z: the mean of the 24 packings' C22/C11 within 3 standard errors of 1.
+  res.figures.push_back({"mean C22/C11 over all packings", mean22, 1.0, 3 * se22, Compare::absolute, "1"});
+  res.tables.push_back(table);
+  plot.curves = {c22, c16, b_hi, b_lo};
+  res.plots.push_back(plot);
+  res.notes.push_back("thesis: around 100 disks per Pbrick give isotropy (Fig 3.12, one packing per size); here 6 packings per "
+                      "size (friction 0.1 while packing, radius ratio 1.5)");
+  return res;
+}
+
+// Table 3.6: the random packing, kn 30e9, ks 15e9 N/m, rho_s 2630 kg/m^3, z = 3.4: (3.43)-(3.44)
+// give Vp 3286, Vs 2151 m/s; PFC2D's arrivals 3111, 2040 m/s. The dynamic test of §3.4.1 with
+// plane waves: the Pbrick replicated along a strip 400 mean diameters long, periodic in z with
+// the brick's height (a plane wave with no edges), 80 kHz Ricker line forces, receivers at 40
+// and 280 mean diameters. The references:
+//  - the cell's static relaxed stiffness (cell_relaxed_stiffness: the disks free to move
+//    non-affinely) with the density of the disks that carry the wave (rattlers excluded): the
+//    long-wave limit the plane wave must approach;
+//  - the affine (3.14) stiffness of the same contacts, an upper bound (Voigt);
+//  - (3.43)-(3.44) at the cell's own z, and the thesis's figures, for context.
+validation::Result particles_waves_random() {
+  using validation::Compare;
+  const double kn = 30e9, ks = 15e9, rho_s = 2630, f0 = 80e3;
+  const particles::RandomPacking cell = table_3_6_cell(120, 1);
+  const particles::Model m = bonded_cell(cell, kn, ks, rho_s);
+  const auto C = particles::cell_affine_stiffness(m);
+  const particles::RelaxedStiffness R = particles::cell_relaxed_stiffness(m);
+  // density of the connected disks
+  std::vector<int> contacts(m.n_disks(), 0);
+  for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+    const auto v = m.pair(k);
+    if (v.touching) ++contacts[v.i], ++contacts[v.j];
+  }
+  double mass = 0, mass_all = 0;
+  for (std::size_t p = 0; p < m.n_disks(); ++p) {
+    mass_all += m.physical_mass()[p];
+    if (contacts[p] > 0) mass += m.physical_mass()[p];
+  }
+  const double area = cell.width * cell.height, rho = mass / area, rho_all = mass_all / area;
+  const double vp_static = std::sqrt(R.c[0][0] / rho), vs_static = std::sqrt(R.c[2][2] / rho);
+  const double vp_affine = std::sqrt(C[0][0] / rho), vs_affine = std::sqrt(C[2][2] / rho);
+  const double z = cell.coordination, pi = 3.14159265358979323846;
+  const double vp_343 = std::sqrt(z / (4 * pi * rho_s) * (3 * kn + ks)), vs_344 = std::sqrt(z / (4 * pi * rho_s) * (kn + ks));
+  const double d = 2 * cell.mean_radius;
+  // The bonded cell settled (its shear springs start from zero, the packing's friction had
+  // carried part of the load): density scaling and local damping to an unbalanced-force ratio of
+  // 1e-9, then at rest with physical masses, replicated with its state into a ring 720 mean
+  // diameters round (the wave going the other way reaches the far receiver 160 diameters after
+  // the direct one, over 2 P wavelengths).
+  particles::Model settled = m;
+  {
+    particles::Options o = settled.options();
+    o.local_damping = 0.7;
+    settled.set_options(o);
+    settled.scale_masses(1.0);
+    for (int k = 0; k < 2000 && !(settled.unbalanced_ratio() > 0 && settled.unbalanced_ratio() < 1e-9); ++k) settled.cycle(500);
+    settled.physical_masses();
+    std::fill(settled.vx().begin(), settled.vx().end(), 0.0);
+    std::fill(settled.vz().begin(), settled.vz().end(), 0.0);
+    std::fill(settled.w().begin(), settled.w().end(), 0.0);
+  }
+  const double settle_ratio = settled.unbalanced_ratio();
+  const long settle_cycles = settled.cycles_done();
+  const long n_bricks = static_cast<long>(std::ceil(720 * d / cell.width));
+  const particles::Model ring = settled.replicate(n_bricks, 1);
+  WaveSetup setup;
+  setup.x1_d = 40;
+  setup.x2_d = 280;
+  setup.periodic = true;
+  const WaveSpeeds w = wave_speeds(ring, std::vector<char>(ring.n_disks(), 1), d, kn, rho_s, f0, setup);
+  validation::Result res;
+  // Tolerance 3 %: the wave at 80 kHz (P wavelength ~70 mean diameters, ~7 bricks) is not quite
+  // the long-wave limit; dispersion raises the phase velocity toward the affine one as the
+  // frequency rises (measured: docs/validation.md).
+  res.figures.push_back({"Vp, plane-wave phase velocity at 80 kHz, against the cell's static relaxed sqrt(C11/rho)", w.vp,
+                         vp_static, 3e-2, Compare::relative, "m/s"});
+  res.figures.push_back({"Vs, plane-wave phase velocity at 80 kHz, against the cell's static relaxed sqrt(C66/rho)", w.vs,
+                         vs_static, 3e-2, Compare::relative, "m/s"});
+  res.figures.push_back({"relaxed C11 over the affine (3.14) C11 (at most 1: the Voigt bound)", R.c[0][0] / C[0][0], 1.0, 1.0,
+                         Compare::at_most, "1"});
+  res.figures.push_back({"relaxed C66 over the affine (3.14) C66", R.c[2][2] / C[2][2], 1.0, 1.0, Compare::at_most, "1"});
+  // Reciprocity of the relaxed stiffness (Maxwell-Betti): C12 = C21 to the relaxation's
+  // tolerance (unbalanced ratio 1e-7 against stresses of ~1e-4 of the moduli: ~1e-3).
+  res.figures.push_back({"relaxed |C12 - C21| / C11 (reciprocity)", std::fabs(R.c[0][1] - R.c[1][0]) / R.c[0][0], 0.0, 2e-3,
+                         Compare::at_most, "1"});
+  // The coordination the packing reaches: the seeds' spread is +-0.1 (3.32 to 3.53 over three).
+  res.figures.push_back({"coordination number z = 2 Nc / Np of the cell, against the thesis's", z, 3.4, 0.15,
+                         Compare::absolute, "1"});
+  validation::Table t{"Table 3.6 with the cell's own z", {"", "Vp m/s", "Vs m/s"}, {}};
+  auto row = [&](const std::string& what, double vp, double vs) {
+    t.rows.push_back({what, fmt::format("{:.0f}", vp), fmt::format("{:.0f}", vs)});
+  };
+  row(fmt::format("(3.43)-(3.44) at z = {:.3f}", z), vp_343, vs_344);
+  row("thesis (3.43)-(3.44), z = 3.4", 3286, 2151);
+  row("affine (3.14) of the cell", vp_affine, vs_affine);
+  row("static relaxed, the cell", vp_static, vs_static);
+  row("plane waves at 80 kHz (this run)", w.vp, w.vs);
+  row("thesis PFC2D arrivals", 3111, 2040);
+  res.tables.push_back(t);
+  res.notes.push_back(fmt::format("cell: {} disks, porosity {:.4f}, z {:.3f}, {} rattlers (density {:.0f} of {:.0f} kg/m^3 "
+                                  "carries the wave); settled in {} cycles to an unbalanced ratio {:.2g}; ring of {} bricks, {} disks, {} "
+                                  "cycles; static relaxation {} cycles",
+                                  cell.disks.size(), cell.porosity, z, cell.rattlers, rho, rho_all, settle_cycles,
+                                  settle_ratio, n_bricks, w.disks, w.cycles, R.cycles));
+  res.notes.push_back(fmt::format("against (3.43)-(3.44) at the cell's z: plane waves {:+.1f} % (Vp), {:+.1f} % (Vs); the "
+                                  "thesis's PFC2D -5.3 %, -5.2 %",
+                                  100 * (w.vp / vp_343 - 1), 100 * (w.vs / vs_344 - 1)));
   return res;
 }
 

@@ -1279,6 +1279,15 @@ std::vector<validation::Case> validation_cases() {
        particles_waves_hexagonal},
       {"particles.waves_square", "thesis Table 3.4: the same in the square packing with centre disks against (3.28)-(3.29)",
        particles_waves_square},
+      {"particles.isotropy_fig_3_12", "thesis Fig 3.12: C22/C11 and C16/C11 of (3.14) for random periodic cells of 16 to 144 "
+                                      "disks against the spread of independent contact normals",
+       particles_isotropy_fig_3_12},
+      {"particles.waves_random", "thesis Table 3.6: plane waves (80 kHz) through the replicated random Pbrick (z = 3.4) "
+                                 "against the cell's static relaxed stiffness, the affine (3.14) bound and (3.43)-(3.44)",
+       particles_waves_random},
+      {"particles.cosserat_3_69", "thesis (3.69)-(3.70): plane waves through a bonded hexagonal packing with every rotation "
+                                  "held and ks = 3 kn: S faster than P, as the Cosserat relations say",
+       particles_cosserat_3_69},
       {"particles.gravity_table_2_1", "thesis §2.4.1: the Table 2.1 model (31,250 disks, R 20 m) settled by gravity between rigid "
                                       "walls against the discrete hexagonal column's prediction",
        particles_gravity_table_2_1},
