@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "geomech/validation.h"
 #include "seismic/validation.h"
+#include "apps/particles_velocity.h"
 
 namespace fs = std::filesystem;
 
@@ -21,6 +22,10 @@ namespace fourd::apps {
 std::vector<validation::Case> all_validation_cases() {
   std::vector<validation::Case> cases = geomech::validation_cases();
   for (auto& c : seismic::validation_cases()) cases.push_back(std::move(c));
+  cases.push_back({"particles.hertz_mindlin_3_49",
+                   "thesis §3.6: contact stiffnesses from each contact's force by Hertz-Mindlin (3.49)-(3.52), (3.14) per "
+                   "control volume: a compressed hexagonal cell against the closed form, a random cell under uniaxial strain",
+                   particles_hertz_mindlin_3_49});
   return cases;
 }
 

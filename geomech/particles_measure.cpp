@@ -228,6 +228,68 @@ RelaxedStiffness cell_relaxed_stiffness(const Model& m, double strain, double to
   return out;
 }
 
+long settle_statically(Model& m, double tolerance, long max_cycles) {
+  if (!(tolerance > 0)) throw InputError(fmt::format("settle_statically: tolerance = {}: must be > 0", tolerance));
+  Options o = m.options();
+  o.local_damping = 0.7;
+  m.set_options(o);
+  m.scale_masses(1.0);
+  long done = 0;
+  while (!(done > 0 && m.unbalanced_ratio() < tolerance)) {
+    if (done >= max_cycles)
+      throw NumericalError(fmt::format("settle_statically: unbalanced-force ratio {:.3g} after {} cycles, tolerance {:.3g}",
+                                       m.unbalanced_ratio(), done, tolerance));
+    m.cycle(500);
+    done += 500;
+  }
+  return done;
+}
+
+ControlVolumes control_volume_contacts(const Model& m, double x0, double z0, double dx, double dz, long n_x, long n_z) {
+  if (n_x < 1 || n_z < 1 || !(dx > 0) || !(dz > 0))
+    throw InputError(fmt::format("control volumes: {} x {} rectangles of {} x {} m: counts must be >= 1 and sides > 0",
+                                 n_x, n_z, dx, dz));
+  ControlVolumes out;
+  out.x0 = x0;
+  out.z0 = z0;
+  out.dx = dx;
+  out.dz = dz;
+  out.n_x = n_x;
+  out.n_z = n_z;
+  const std::size_t cells = static_cast<std::size_t>(n_x * n_z);
+  out.contacts.assign(cells, {});
+  out.mass.assign(cells, 0.0);
+  const Periodic& per = m.periodic();
+  auto wrap = [](double c, double origin, double period) {
+    return period > 0 ? origin + (c - origin) - period * std::floor((c - origin) / period) : c;
+  };
+  auto index = [&](double x, double z) -> long {
+    x = wrap(x, per.x0, per.width);
+    z = wrap(z, per.z0, per.height);
+    const double fx = std::floor((x - x0) / dx), fz = std::floor((z - z0) / dz);
+    if (fx < 0 || fz < 0 || fx >= static_cast<double>(n_x) || fz >= static_cast<double>(n_z)) return -1;
+    return static_cast<long>(fz) * n_x + static_cast<long>(fx);
+  };
+  const auto &X = m.x(), &Z = m.z(), &R = m.radius();
+  for (std::size_t p = 0; p < m.n_disks(); ++p) {
+    const long c = index(X[p], Z[p]);
+    if (c >= 0) out.mass[static_cast<std::size_t>(c)] += m.physical_mass()[p];
+  }
+  std::vector<std::uint64_t> broken;
+  for (const BrokenBond& b : m.broken_bonds()) broken.push_back((static_cast<std::uint64_t>(b.i) << 32) | b.j);
+  std::sort(broken.begin(), broken.end());
+  for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+    const Model::PairView v = m.pair(k);
+    if (!v.touching) continue;
+    const double un = R[v.i] + R[v.j] - v.d, ri = R[v.i] - 0.5 * un;
+    const long c = index(X[v.i] + ri * v.nx, Z[v.i] + ri * v.nz);
+    if (c < 0) continue;
+    const bool cracked = std::binary_search(broken.begin(), broken.end(), (static_cast<std::uint64_t>(v.i) << 32) | v.j);
+    out.contacts[static_cast<std::size_t>(c)].push_back({v.nx, v.nz, v.d, v.fn + v.fn_bond, R[v.i], R[v.j], cracked});
+  }
+  return out;
+}
+
 CircleStrain measure_strain(const Model& m, const std::vector<double>& x_ref, const std::vector<double>& z_ref,
                             const Circle& c) {
   const std::size_t n = m.n_disks();

@@ -69,6 +69,35 @@ struct RelaxedStiffness {
 RelaxedStiffness cell_relaxed_stiffness(const Model& m, double strain = 1e-4, double tolerance = 1e-7,
                                         long max_cycles = 2000000);
 
+// Settles a model statically: density scaling (dt = 1), local damping 0.7, cycles of 500 until
+// the unbalanced-force ratio is below tolerance (> 0); returns the cycles. Leaves the scaled
+// masses and the damping set (physical_masses() and set_options() restore them). Throws
+// NumericalError if max_cycles pass first.
+long settle_statically(Model& m, double tolerance, long max_cycles = 2000000);
+
+// Contacts by control volume (thesis §3.6: the model divided into control volumes, e.g. the
+// reporting grid's cells or Pbricks): a grid of n_x by n_z rectangles from (x0, z0), sides dx,
+// dz (m); a contact belongs to the rectangle holding its contact point (wrapped into the cell
+// along a periodic axis); contacts outside the grid are left out. Each carries its unit branch
+// (i to j), branch length d (m), normal force (contact spring plus parallel bond, N/m,
+// compression positive), the two radii (m) and whether its pair's bond broke (a crack). Per
+// rectangle also the mass of the disks whose centres lie in it (kg/m; the bulk density is
+// mass / (dx dz)). Only touching or bonded pairs count.
+struct VolumeContact {
+  double nx, nz, d;
+  double normal_force;
+  double r1, r2;
+  bool cracked;
+};
+struct ControlVolumes {
+  double x0 = 0, z0 = 0, dx = 0, dz = 0;
+  long n_x = 0, n_z = 0;
+  std::vector<std::vector<VolumeContact>> contacts;  // per rectangle, row-major (z outer)
+  std::vector<double> mass;                          // kg/m per rectangle
+};
+// Throws InputError for n_x, n_z < 1 or dx, dz <= 0.
+ControlVolumes control_volume_contacts(const Model& m, double x0, double z0, double dx, double dz, long n_x, long n_z);
+
 struct CircleStrain {
   double exx = 0, ezz = 0, exz = 0;  // extension positive
   double rotation = 0;               // rad

@@ -771,17 +771,11 @@ validation::Result particles_waves_random() {
   // diameters round (the wave going the other way reaches the far receiver 160 diameters after
   // the direct one, over 2 P wavelengths).
   particles::Model settled = m;
-  {
-    particles::Options o = settled.options();
-    o.local_damping = 0.7;
-    settled.set_options(o);
-    settled.scale_masses(1.0);
-    for (int k = 0; k < 2000 && !(settled.unbalanced_ratio() > 0 && settled.unbalanced_ratio() < 1e-9); ++k) settled.cycle(500);
-    settled.physical_masses();
-    std::fill(settled.vx().begin(), settled.vx().end(), 0.0);
-    std::fill(settled.vz().begin(), settled.vz().end(), 0.0);
-    std::fill(settled.w().begin(), settled.w().end(), 0.0);
-  }
+  particles::settle_statically(settled, 1e-9);
+  settled.physical_masses();
+  std::fill(settled.vx().begin(), settled.vx().end(), 0.0);
+  std::fill(settled.vz().begin(), settled.vz().end(), 0.0);
+  std::fill(settled.w().begin(), settled.w().end(), 0.0);
   const double settle_ratio = settled.unbalanced_ratio();
   const long settle_cycles = settled.cycles_done();
   const long n_bricks = static_cast<long>(std::ceil(720 * d / cell.width));

@@ -1,5 +1,7 @@
 #include "rockphys/dem_micromacro.h"
 
+#include "rockphys/granular.h"
+
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -225,6 +227,30 @@ ContactStiffness2 dem_inverse_from_velocities(Packing p, double vp, double vs, d
   const double kn = rho_s * (vp * vp - vs * vs) / (2.0 * c);
   const double ks = rho_s * (3.0 * vs * vs - vp * vp) / (2.0 * c);
   return {kn, ks > 0.0 ? ks : 0.0};  // ks may round to -1e-16 kn at vp/vs = sqrt(3)
+}
+
+DemVelocities dem_hertz_mindlin_velocities(const std::vector<ForceContact>& contacts, double area, double rho,
+                                           double grain_shear_modulus, double grain_poisson, double thickness) {
+  constexpr const char* where = "dem_hertz_mindlin_velocities";
+  require_non_negative(where, "thickness (m)", thickness);
+  require_positive(where, "area (m^2)", area);
+  require_positive(where, "rho (kg/m^3)", rho);
+  std::vector<Contact> springs;
+  springs.reserve(contacts.size());
+  DemVelocities out{};
+  for (const ForceContact& f : contacts) {
+    if (f.cracked) continue;
+    const double t = thickness > 0 ? thickness : f.r1 + f.r2;
+    const ContactStiffness k = hertz_mindlin_contact(grain_shear_modulus, grain_poisson, f.normal_force * t, f.r1, f.r2);
+    if (k.kn == 0.0) continue;
+    springs.push_back({f.nx, f.nz, f.d, k.kn / t, k.ks / t});
+    ++out.active;
+  }
+  out.c = dem_stiffness(springs, area);
+  out.vp_x = std::sqrt(out.c[0][0] / rho);
+  out.vp_z = std::sqrt(out.c[1][1] / rho);
+  out.vs = std::sqrt(out.c[2][2] / rho);
+  return out;
 }
 
 }  // namespace fourd::rockphys

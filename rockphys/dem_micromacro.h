@@ -145,4 +145,41 @@ ContactStiffness2 dem_inverse_from_E_nu(Packing p, double E, double nu, double c
 ContactStiffness2 dem_inverse_from_velocities(Packing p, double vp, double vs, double rho_s,
                                               double coordination = 6, double porosity = 0);
 
+// The velocity update of thesis §3.6: per control volume (a Pbrick, a reporting cell) every
+// contact's stiffness from its current normal force by Hertz-Mindlin, (3.49)-(3.52)
+// (rockphys/granular.h hertz_mindlin_contact); kn = ks = 0 for a contact in tension (F_n <= 0)
+// or cracked (a broken bond); then (3.14) over the control volume's contacts gives C and, with
+// the volume's bulk density, the velocities.
+// The 2D model's forces are per metre of thickness, Hertz's are those on a sphere. A 2D contact
+// is taken as a sphere contact across a slice of thickness t: F = F_2D t on the spheres, and
+// the 2D stiffnesses are the sphere's over t. thickness = 0 (the default) uses t = R1 + R2, the
+// pair's mean diameter: each disk stands for a sphere of its radius, which keeps the contact
+// radius a small against R (a / R ~ 0.05 at 5 MPa for quartz; Hertz's half-space) and gives a
+// pack's moduli of the 3D Hertz-Mindlin size. thickness = 1 m is the thesis's literal use of
+// PFC2D's forces (N on disks 1 m thick): at millimetre grains a / R reaches ~0.5 and the moduli
+// come out ~100 times softer. Either way kn, ks ~ F_n^(1/3): under a load that scales every
+// contact force alike, C ~ sigma^(1/3) and V ~ sigma^(1/6) ((1.97)-(1.98)).
+// Units: F_n N/m (per metre of thickness), radii and t m, kn, ks N/m per metre as particles.h.
+// A contact of a control volume with its current state: unit branch (nx, nz), branch length d
+// (m), normal force (N per metre, compression positive), the two radii (m), and whether it is
+// cracked (its bond broke).
+struct ForceContact {
+  double nx, nz, d;
+  double normal_force;
+  double r1, r2;
+  bool cracked = false;
+};
+
+struct DemVelocities {
+  Voigt3 c{};             // (3.14), Pa
+  double vp_x, vp_z, vs;  // sqrt(C11 / rho), sqrt(C22 / rho), sqrt(C66 / rho), m/s
+  long active = 0;        // contacts in compression and not cracked
+};
+
+// Hertz-Mindlin stiffnesses per contact, (3.14) over the area (m^2, > 0), velocities for the
+// bulk density rho (kg/m^3, > 0). Inputs as hertz_mindlin_contact and dem_stiffness.
+// grain_shear_modulus > 0 (Pa), grain_poisson in (-1, 0.5), thickness >= 0 (m, see above).
+DemVelocities dem_hertz_mindlin_velocities(const std::vector<ForceContact>& contacts, double area, double rho,
+                                           double grain_shear_modulus, double grain_poisson, double thickness = 0);
+
 }  // namespace fourd::rockphys

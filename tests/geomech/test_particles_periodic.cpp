@@ -209,3 +209,47 @@ TEST_CASE("a settled prestressed cell replicated with its history stays at rest,
   fresh.cycle(1);
   CHECK(fresh.unbalanced_ratio() > 1e3 * big.unbalanced_ratio());
 }
+
+TEST_CASE("control volumes hold each contact at its contact point, the disks' mass at their centres, and cracks", "[geomech]") {
+  const double r = 1e-3;
+  const Model m = hexagonal_cell(r);
+  const Periodic& p = m.periodic();
+  // 2 x 2 rectangles over the periodic cell: every contact lands in one, wrapped across the seams
+  const ControlVolumes cv = control_volume_contacts(m, p.x0, p.z0, 0.5 * p.width, 0.5 * p.height, 2, 2);
+  std::size_t n = 0;
+  double mass = 0, total = 0;
+  for (std::size_t c = 0; c < 4; ++c) {
+    n += cv.contacts[c].size();
+    mass += cv.mass[c];
+    for (const VolumeContact& v : cv.contacts[c]) CHECK(v.normal_force == Approx(0.0).margin(1e-6));  // stress-free: round-off, kn r 1e-15
+  }
+  for (double q : m.physical_mass()) total += q;
+  CHECK(n == 300);
+  CHECK(mass == Approx(total).epsilon(1e-14));
+  CHECK(cv.contacts[0].size() == 75);  // the lattice splits evenly into quarters
+  // a contact bond sheared to breaking while the disks overlap: still a contact, cracked
+  Model two;
+  const auto mat = two.add_material({1e9, 5e8, 0.5, 1000.0});
+  BondType cb;
+  cb.kind = BondKind::contact;
+  cb.normal_strength = 1e9;
+  cb.shear_strength = 1e5;
+  const auto bond = two.add_bond_type(cb);
+  two.add_disk(0, 0, 1, mat);
+  two.add_disk(1.999, 0, 1, mat);  // 1 mm overlap: 1e6 N/m compression
+  Options o;
+  o.dt = 1e-4;
+  two.set_options(o);
+  two.finish_setup();
+  REQUIRE(two.install_bonds(bond) == 1);
+  for (std::size_t q = 0; q < 2; ++q) two.fixity()[q] = fix_x | fix_z | fix_rotation;
+  two.vz()[1] = 1e-3;
+  for (int c = 0; c < 20000 && two.n_bonds() == 1; ++c) two.cycle(1);
+  REQUIRE(two.broken_bonds().size() == 1);
+  two.vz()[1] = 0;
+  const ControlVolumes cv2 = control_volume_contacts(two, -2, -2, 5, 5, 1, 1);
+  REQUIRE(cv2.contacts[0].size() == 1);
+  CHECK(cv2.contacts[0][0].cracked);
+  CHECK(cv2.contacts[0][0].normal_force == Approx(1e6).epsilon(1e-3));
+  CHECK_THROWS_AS(control_volume_contacts(two, 0, 0, 0.0, 1, 1, 1), InputError);
+}

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "rockphys/dem_micromacro.h"
+#include "rockphys/granular.h"
 #include "tests/support/tolerances.h"
 
 using namespace fourd;
@@ -388,4 +389,42 @@ TEST_CASE("bad contacts, areas and stiffnesses are refused, naming the input", "
   const auto v = dem_stiffness({{1.0, 0.0, 1.0, 0.0, 0.0}}, 1.0);
   CHECK(v[0][0] == 0.0);
   CHECK(dem_stiffness({}, 1.0)[2][2] == 0.0);
+}
+
+TEST_CASE("the Hertz-Mindlin update (3.49)-(3.52) drops open and cracked contacts and scales as F^(1/3) t^(-2/3)",
+          "[rockphys][dem]") {
+  using namespace fourd::rockphys;
+  const double G = 44e9, nu = 0.08, r = 0.3e-3;
+  // three contacts of a hexagonal disk (0, 60, 120 degrees), one disk's area, F per metre
+  const double F = 2000.0, area = 2 * std::sqrt(3.0) * r * r, rho = 2400;
+  std::vector<ForceContact> c;
+  for (double deg : {0.0, 60.0, 120.0}) {
+    const double a = deg * 3.14159265358979323846 / 180;
+    c.push_back({std::cos(a), std::sin(a), 2 * r, F, r, r, false});
+  }
+  const DemVelocities v = dem_hertz_mindlin_velocities(c, area, rho, G, nu);
+  CHECK(v.active == 3);
+  // the closed form: (3.20)-(3.21)'s moduli with kn, ks of granular.h's (3.49)-(3.52) at F t,
+  // divided by t = 2 r
+  ContactStiffness k = hertz_mindlin_contact(G, nu, F * 2 * r, r, r);
+  const double kn = k.kn / (2 * r), ks = k.ks / (2 * r);
+  CHECK(v.vp_x == Approx(std::sqrt(std::sqrt(3.0) / 4 * (3 * kn + ks) / rho)).epsilon(1e-12));
+  CHECK(v.vp_z == Approx(v.vp_x).epsilon(1e-12));
+  CHECK(v.vs == Approx(std::sqrt(std::sqrt(3.0) / 4 * (kn + ks) / rho)).epsilon(1e-12));
+  // the thesis's literal unit thickness: stiffness ratio (t1 / t2)^(-2/3), velocity its root
+  const DemVelocities lit = dem_hertz_mindlin_velocities(c, area, rho, G, nu, 1.0);
+  CHECK(lit.vp_x / v.vp_x == Approx(std::pow(1.0 / (2 * r), -1.0 / 3.0)).epsilon(1e-12));
+  // doubling every force: V x 2^(1/6)
+  auto c2 = c;
+  for (auto& x : c2) x.normal_force *= 2;
+  CHECK(dem_hertz_mindlin_velocities(c2, area, rho, G, nu).vp_x / v.vp_x == Approx(std::pow(2.0, 1.0 / 6.0)).epsilon(1e-12));
+  // a contact in tension and a cracked one carry nothing: C from the one left
+  c[1].normal_force = -5.0;
+  c[2].cracked = true;
+  const DemVelocities one = dem_hertz_mindlin_velocities(c, area, rho, G, nu);
+  CHECK(one.active == 1);
+  CHECK(one.c[0][0] == Approx(kn * 4 * r * r / area).epsilon(1e-12));  // (3.14): d^2 (ks n1^2 + (kn - ks) n1^4) / V
+  CHECK(one.c[1][1] == Approx(0.0).margin(1e-20));
+  CHECK_THROWS_WITH(dem_hertz_mindlin_velocities(c, area, -1.0, G, nu), Catch::Contains("rho (kg/m^3) = -1"));
+  CHECK_THROWS_WITH(dem_hertz_mindlin_velocities(c, area, rho, G, nu, -2.0), Catch::Contains("thickness (m) = -2"));
 }
