@@ -98,7 +98,8 @@ const KeySpec kSchema[] = {
     {"reservoir", "x_right", Type::quantity, D::length, "", 0, kInf, false, false, "", "Rectangle form: right edge."},
     {"reservoir", "top", Type::quantity, D::length, "", 0, kInf, true, false, "", "Rectangle form: top depth (> 0)."},
     {"reservoir", "bottom", Type::quantity, D::length, "", 0, kInf, true, false, "", "Rectangle form: bottom depth."},
-    {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma|geertsma3d|mdem", "Geomechanics engine: geertsma = analytic 2D nucleus of strain in a homogeneous half-plane, (1.70)-(1.79) (a reservoir infinitely long out of the plane); geertsma3d = Geertsma's (1973) 3D nucleus of strain for a disc-shaped reservoir (the rectangular reservoir read as the section through the disc's axis), reported on that section; mdem = modified DEM on a meshed section (thesis ch. 4): layered stiffness, several compartments, finite box."},
+    {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma|geertsma3d|mdem|particles", "Geomechanics engine: geertsma = analytic 2D nucleus of strain in a homogeneous half-plane, (1.70)-(1.79) (a reservoir infinitely long out of the plane); geertsma3d = Geertsma's (1973) 3D nucleus of strain for a disc-shaped reservoir (the rectangular reservoir read as the section through the disc's axis), reported on that section; mdem = modified DEM on a meshed section (thesis ch. 4): layered stiffness, several compartments, finite box; particles = bonded-particle DEM (thesis ch. 2-3): a hexagonal packing of disks depleted by forces on the reservoirs' boundary disks (elastic so far: no strengths, no faults)."},
+    {"geomech", "particle_radius", Type::quantity, D::length, "", 0, kInf, true, false, "", "particles: the disks' radius (default: the radius that fills the section with about 30,000 disks, the thesis's Table 2.1 model: 20 m for 10 x 4.3 km)."},
     {"geomech", "E", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Drained Young's modulus of materials that give none (required unless every material has E)."},
     {"geomech", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio of materials that give none (required unless every material has nu)."},
     {"geomech", "static_moduli", Type::string, D::dimensionless, "given", 0, 0, false, false, "given|horsrud", "Default of materials.*.static_moduli: given (E, nu from the materials or here) or horsrud (E from Vp, Horsrud 2001)."},
@@ -110,7 +111,7 @@ const KeySpec kSchema[] = {
     {"geomech", "pp_profile_depths", Type::quantities, D::length, "", 0, kInf, false, true, "", "An initial pore-pressure profile (overpressure): the depths, increasing, of the points whose pressures pp_profile_values gives; pp is linear between them and follows pp_gradient above the first and below the last. With sigma_v from the densities it sets sigma'_v = sigma_v - biot pp."},
     {"geomech", "pp_profile_values", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "The pore pressures at pp_profile_depths (one each)."},
     {"geomech", "pp_gradient", Type::quantity, D::pressure_gradient, "9.81 kPa/m", 0, kInf, false, true, "", "Initial pore-pressure gradient (pore pressure = gradient * z, or below pp_profile's last point its continuation)."},
-    {"geomech", "bottom", Type::string, D::dimensionless, "fixed", 0, 0, false, false, "fixed|roller", "mdem: bottom boundary, fixed (ux = uz = 0) or roller (uz = 0); the sides are rollers (ux = 0), the top is free."},
+    {"geomech", "bottom", Type::string, D::dimensionless, "fixed", 0, 0, false, false, "fixed|roller", "mdem and particles: bottom boundary, fixed (ux = uz = 0) or roller (uz = 0); the sides are rollers (ux = 0), the top is free."},
     {"geomech", "solver", Type::string, D::dimensionless, "explicit", 0, 0, false, false, "explicit|fem", "mdem: static solver, the explicit DEM cycle (1.16)-(1.21) or the sparse FEM reference on the same mesh."},
     {"geomech", "explicit_start", Type::string, D::dimensionless, "fem", 0, 0, false, false, "fem|previous", "mdem explicit: start each step's relaxation from the FEM solution on the same mesh (fem: an intact model is then already in equilibrium and the cycle confirms it) or from the previous step's answer (previous: the cycle does all the work)."},
     {"geomech", "seed", Type::quantity, D::dimensionless, "1", 0, 2147483647, false, false, "", "Seed of the per-cluster uniform draws of strengths given as [low, high] ranges (the same seed, the same draws)."},
@@ -120,8 +121,8 @@ const KeySpec kSchema[] = {
     {"geomech", "max_failure_rounds", Type::quantity, D::dimensionless, "1000", 1, 100000, false, false, "", "mdem with strengths: failure rounds per schedule step at most (a step still failing then is reported)."},
     {"geomech", "damping", Type::string, D::dimensionless, "cundall", 0, 0, false, false, "cundall|adaptive|fire", "mdem explicit: Cundall local damping (1.26), adaptive viscous damping (Underwood 1983) or FIRE (Bitzek et al. 2006; the fastest from rest, docs/geomech.md \"Performance\")."},
     {"geomech", "damping_alpha", Type::quantity, D::dimensionless, "0.7", 0, 1, false, true, "", "mdem explicit: Cundall damping factor alpha (1.26)."},
-    {"geomech", "tolerance", Type::quantity, D::dimensionless, "1e-7", 0, 0.01, true, false, "", "mdem explicit: convergence when the unbalanced-force ratio (residual over the load) is below this."},
-    {"geomech", "max_cycles", Type::quantity, D::dimensionless, "2e6", 1, 1e9, false, false, "", "mdem explicit: cycles before a relaxation that has not converged stops with its residual history."},
+    {"geomech", "tolerance", Type::quantity, D::dimensionless, "1e-7", 0, 0.01, true, false, "", "mdem explicit and particles: convergence when the unbalanced-force ratio (residual over the load) is below this."},
+    {"geomech", "max_cycles", Type::quantity, D::dimensionless, "2e6", 1, 1e9, false, false, "", "mdem explicit and particles: cycles before a relaxation that has not converged stops with its residual history."},
     {"mesh", "size_background", Type::quantity, D::length, "200 m", 0, kInf, true, true, "", "mdem: element size far from the reservoirs."},
     {"mesh", "size_reservoir", Type::quantity, D::length, "50 m", 0, kInf, true, true, "", "mdem: element size in the reservoirs (at most size_background)."},
     {"mesh", "growth", Type::quantity, D::dimensionless, "1.2", 1, 3, false, false, "", "mdem: size growth between neighbouring elements away from the reservoirs: h(d) = size_reservoir + (growth - 1) d."},
@@ -805,6 +806,7 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     sc.geomech.damping_alpha = num(v, "damping_alpha");
     sc.geomech.tolerance = num(v, "tolerance");
     sc.geomech.max_cycles = num(v, "max_cycles");
+    if (has(v, "particle_radius")) sc.geomech.particle_radius = num(v, "particle_radius");
     // Static moduli: each material's source (given, or Horsrud 2001 from its Vp).
     sc.geomech.static_moduli = v.at("static_moduli").text;
     const toml::table* gt = table_of("geomech", false);
@@ -1237,6 +1239,8 @@ std::string geomech_inputs(const Scene& s) {
     t += fmt::format("mdem {} {} {} {} {:.17g} {:.17g} {:.17g}|mesh {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}|", g.bottom,
                      g.solver, g.explicit_start, g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
                      s.mesh.growth, s.mesh.min_angle, s.mesh.max_triangles);
+  if (g.engine == "particles")
+    t += fmt::format("particles {} {:.17g} {:.17g} {:.17g}|", g.bottom, g.particle_radius, g.tolerance, g.max_cycles);
   for (const auto& f : s.faults)
     t += fmt::format("fault {} {:.17g} {} {} {:.17g} {}{}|", f.name, f.friction_angle, f.sliding, f.from_step, f.reduced_friction_angle,
                      f.reduced_from_step, points_text(f.points));

@@ -102,6 +102,7 @@ struct Geomech {
   double damping_alpha = 0.7;
   double tolerance = 1e-7;           // unbalanced-force ratio
   double max_cycles = 2e6;
+  double particle_radius = 0;  // m; 0: the engine's default (particles)
 };
 
 struct Mesh {

@@ -30,6 +30,7 @@ const std::map<std::string, Engine>& registry() {
       {"geertsma", {run_geertsma_engine, check_geertsma_inputs}},
       {"geertsma3d", {run_geertsma3d_engine, check_geertsma3d_inputs}},
       {"mdem", {run_mdem_engine, check_mdem_inputs}},
+      {"particles", {run_particles_engine, check_particles_inputs}},
   };
   return engines;
 }

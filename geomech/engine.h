@@ -73,6 +73,10 @@ struct GeomechInputs {
   // Progressive failure (materials with a strength): the rounds rule and the draws' seed.
   FailureOptions failure;
   unsigned seed = 1;
+  // Particle DEM engine only (particles_engine.cpp): the disks' radius, m (0: the radius that
+  // fills the section with about 30,000 disks, the Table 2.1 model's count). The relaxation
+  // uses relax.tolerance and relax.max_cycles.
+  double particle_radius = 0;
 };
 
 using Progress = std::function<void(long, long)>;
@@ -93,6 +97,10 @@ void check_engine_inputs(const std::string& name, const GeomechInputs& in);
 // The engines (also reachable by name).
 GeomechState run_geertsma_engine(const GeomechInputs& in, const Progress& progress);
 GeomechState run_mdem_engine(const GeomechInputs& in, const Progress& progress);
+// The bonded-particle DEM (geomech/particles.h) of the section, depleted by forces on the
+// reservoirs' boundary disks (thesis §2.4.1); particles_engine.cpp.
+GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progress);
+void check_particles_inputs(const GeomechInputs& in);
 // Geertsma's 3D disc (geomech/geertsma3d.h) on the section through its axis: one homogeneous
 // medium, one rectangular reservoir read as a disc of radius (x_right - x_left) / 2 centred on
 // the rectangle's middle; outputs as the 2D engine's (ux radial, syy the hoop stress).

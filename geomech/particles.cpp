@@ -104,7 +104,7 @@ void Model::set_options(const Options& o) {
 }
 
 void Model::set_periodic(const Periodic& p) {
-  if (p.shear != 0 && !(p.width > 0 && p.height > 0 && std::fabs(p.shear) <= 0.5 * p.width))
+  if (!std::isfinite(p.shear) || (p.shear != 0 && !(p.width > 0 && p.height > 0 && std::fabs(p.shear) <= 0.5 * p.width)))
     throw InputError(fmt::format("particles: periodic shear = {} m needs a cell periodic in x and z with |shear| <= width / "
                                  "2 (width {} m, height {} m)",
                                  p.shear, p.width, p.height));
@@ -121,6 +121,16 @@ void Model::strain_affinely(double exx, double ezz, double gamma) {
   if (!(std::fabs(exx) < 0.01 && std::fabs(ezz) < 0.01 && std::fabs(gamma) < 0.01))
     throw InputError(fmt::format("particles: affine strain step ({}, {}, {}): each must be below 0.01", exx, ezz, gamma));
   if (!built_) throw InputError("particles: finish_setup() before strain_affinely()");
+  const bool px = periodic_.width > 0, pz = periodic_.height > 0;
+  if (gamma != 0 && px != pz)
+    throw InputError("particles: a shear step (gamma != 0) on a model periodic along one axis only: a sheared cell needs "
+                     "both periods (Lees-Edwards)");
+  Periodic p = periodic_;
+  p.width *= 1 + exx;
+  p.shear = p.shear * (1 + exx) + gamma * p.height;
+  p.height *= 1 + ezz;
+  if (px && pz && std::fabs(p.shear) > 0.5 * p.width) p.shear -= p.width * std::nearbyint(p.shear / p.width);
+  if (!px || !pz) p.shear = 0;
   for (std::size_t k = 0; k < pi_.size(); ++k) {
     const double lx = branch_x(k), lz = branch_z(k), d = std::sqrt(lx * lx + lz * lz);
     const double nx = lx / d, nz = lz / d;
@@ -139,18 +149,13 @@ void Model::strain_affinely(double exx, double ezz, double gamma) {
     x_[p] += exx * (x_[p] - x0) + gamma * (z_[p] - z0);
     z_[p] += ezz * (z_[p] - z0);
   }
-  Periodic p = periodic_;
-  p.width *= 1 + exx;
-  p.shear = p.shear * (1 + exx) + gamma * p.height;
-  p.height *= 1 + ezz;
-  if (p.height > 0 && p.width > 0 && std::fabs(p.shear) > 0.5 * p.width) p.shear -= p.width * std::nearbyint(p.shear / p.width);
   periodic_ = p;
   rebuild();
 }
 
 Model Model::replicate(long n_x, long n_z) const {
-  if (!(periodic_.width > 0 && periodic_.height > 0) || periodic_.shear != 0 || !built_)
-    throw InputError("particles: replicate() needs a set-up cell periodic in x and z, unsheared");
+  if (!(periodic_.width > 0 && periodic_.height > 0) || !built_)
+    throw InputError("particles: replicate() needs a set-up cell periodic in x and z");
   if (n_x < 1 || n_z < 1) throw InputError(fmt::format("particles: replicate {} x {}: both must be >= 1", n_x, n_z));
   Model out;
   out.materials_ = materials_;
@@ -160,7 +165,9 @@ Model Model::replicate(long n_x, long n_z) const {
   for (long bz = 0; bz < n_z; ++bz)
     for (long bx = 0; bx < n_x; ++bx)
       for (std::size_t p = 0; p < n; ++p) {
-        const std::uint32_t q = out.add_disk(x_[p] + static_cast<double>(bx) * periodic_.width,
+        // copy (bx, bz) is the cell's image bx widths right and bz heights down (each carrying the shear)
+        const std::uint32_t q = out.add_disk(x_[p] + static_cast<double>(bx) * periodic_.width +
+                                                 static_cast<double>(bz) * periodic_.shear,
                                              z_[p] + static_cast<double>(bz) * periodic_.height, r_[p], mat_[p]);
         out.vx_[q] = vx_[p];
         out.vz_[q] = vz_[p];
@@ -169,11 +176,15 @@ Model Model::replicate(long n_x, long n_z) const {
         out.fix_[q] = fix_[p];
         out.m_[q] = m_[p];
         out.inertia_[q] = inertia_[p];
+        out.fx_ext_[q] = fx_ext_[p];
+        out.fz_ext_[q] = fz_ext_[p];
       }
   out.scaled_dt_ = scaled_dt_;
   Periodic pr = periodic_;
   pr.width *= static_cast<double>(n_x);
   pr.height *= static_cast<double>(n_z);
+  pr.shear *= static_cast<double>(n_z);
+  if (std::fabs(pr.shear) > 0.5 * pr.width) pr.shear -= pr.width * std::nearbyint(pr.shear / pr.width);
   out.periodic_ = pr;
   out.finish_setup();
   // Each replica pair (I, J) is the cell's pair of (I mod N, J mod N); swapped, the normal and
@@ -201,6 +212,13 @@ Model Model::replicate(long n_x, long n_z) const {
     out.pbs_[k] = pbs_[c];
     out.pbm_[k] = swapped ? -pbm_[c] : pbm_[c];
   }
+  // A bond stretched beyond the skin stays listed in the cell but is not found by distance in
+  // the replica: refused rather than lost.
+  const long copies = n_x * n_z;
+  if (out.n_bonds() != copies * n_bonds())
+    throw InputError(fmt::format("particles: replicate(): the replica holds {} bonds, {} x {} expected: a bond of the cell is "
+                                 "stretched beyond the neighbour-list skin; enlarge the skin (Options::skin) first",
+                                 out.n_bonds(), copies, n_bonds()));
   return out;
 }
 

@@ -139,7 +139,8 @@ struct BrokenBond {
 // number of periods, fixed at each list rebuild. Positions are never wrapped (a disk that
 // leaves the cell keeps its coordinates; its images interact), so displacements stay
 // continuous. A period must exceed twice the largest reach, 2 (2 R_max + skin), so that a pair
-// has one nearest image. The origins x0, z0 (m) only place the cell grid. A sheared cell
+// has one nearest image; a sheared cell's width twice that times (1 + |shear| / height) (its
+// cell lists are binned in the sheared coordinate). The origins x0, z0 (m) only place the cell grid. A sheared cell
 // (Lees-Edwards: the cell vectors (width, 0) and (shear, height)) imposes a simple shear
 // gamma = shear / height on a cell periodic in both directions: the image one period down sits
 // `shear` m to the right.
@@ -180,15 +181,19 @@ class Model {
   // z += ezz (z - z0), about the cell's origin (Periodic::x0, z0), the periodic cell with it. The
   // incremental springs (contact shear, parallel-bond forces) take the increment the step's
   // relative displacement gives them, as a move by velocities would; the contact normal force
-  // follows from the new overlap. Walls stay. Small steps (|e| < 0.01).
+  // follows from the new overlap. Walls stay. Small steps (|e| < 0.01); a shear needs both periods
+  // or neither. The work of the step is not added to the energy bookkeeping.
   void strain_affinely(double exx, double ezz, double gamma);
-  // A model of n_x by n_z copies of this periodic cell (periodic in x and z, unsheared, set up):
+  // A model of n_x by n_z copies of this periodic cell (periodic in x and z, set up; a sheared
+  // cell's copies below carry its shear):
   // periodic with n_x width by n_z height, disks numbered copy by copy (copy (bx, bz) holds
   // disks (bz n_x + bx) N + p), the state (positions shifted by whole periods, velocities,
   // rotations) and every pair's history (shear spring, bond and its forces) copied, so that a
   // settled cell gives a settled replica: a prestressed packing stays at rest (thesis §3.4.1's
-  // replicated Pbricks). Masses (scaled or physical), options, materials and bond types as this
-  // model's.
+  // replicated Pbricks). Masses (scaled or physical), external forces, options, materials and
+  // bond types as this model's; the last cycle's results (pair_force) are zero until it cycles.
+  // Throws InputError if a bond of the cell is stretched beyond the skin (the replica would
+  // lose it).
   Model replicate(long n_x, long n_z) const;
 
   // Builds the cell lists and the contact list; checks materials and options (InputError).

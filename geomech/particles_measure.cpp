@@ -187,7 +187,7 @@ std::array<std::array<double, 3>, 3> cell_affine_stiffness(const Model& m) {
 
 RelaxedStiffness cell_relaxed_stiffness(const Model& m, double strain, double tolerance, long max_cycles) {
   cell_area(m, "cell_relaxed_stiffness");
-  if (!(strain > 0 && strain < 0.1)) throw InputError(fmt::format("cell_relaxed_stiffness: strain = {}: must be in (0, 0.1)", strain));
+  if (!(strain > 0 && strain < 0.01)) throw InputError(fmt::format("cell_relaxed_stiffness: strain = {}: must be in (0, 0.01)", strain));
   RelaxedStiffness out;
   // A stress-free cell (no prestress: every force below 1e-6 of what the strain will bring)
   // has an undefined unbalanced-force ratio: it is taken as settled.
@@ -260,12 +260,14 @@ ControlVolumes control_volume_contacts(const Model& m, double x0, double z0, dou
   out.contacts.assign(cells, {});
   out.mass.assign(cells, 0.0);
   const Periodic& per = m.periodic();
-  auto wrap = [](double c, double origin, double period) {
-    return period > 0 ? origin + (c - origin) - period * std::floor((c - origin) / period) : c;
-  };
+  // into the cell: z by whole heights (each carrying the shear in x), then x by widths
   auto index = [&](double x, double z) -> long {
-    x = wrap(x, per.x0, per.width);
-    z = wrap(z, per.z0, per.height);
+    if (per.height > 0) {
+      const double q = std::floor((z - per.z0) / per.height);
+      z -= q * per.height;
+      x -= q * per.shear;
+    }
+    if (per.width > 0) x -= per.width * std::floor((x - per.x0) / per.width);
     const double fx = std::floor((x - x0) / dx), fz = std::floor((z - z0) / dz);
     if (fx < 0 || fz < 0 || fx >= static_cast<double>(n_x) || fz >= static_cast<double>(n_z)) return -1;
     return static_cast<long>(fz) * n_x + static_cast<long>(fx);

@@ -58,7 +58,8 @@ std::array<std::array<double, 3>, 3> cell_affine_stiffness(const Model& m);
 // and local damping 0.7 until the unbalanced-force ratio is below `tolerance`, and the change of
 // measure_cell_stress over the strain is one column of C (Voigt, Pa; sigma compression positive
 // against a compressive strain: C is the usual positive stiffness). The disks are free to move
-// non-affinely, so C is at most the affine (3.14) one (in the energy sense). The model should be
+// non-affinely, so for contact springs (unbonded or contact-bonded) C is at most the affine
+// (3.14) one in the energy sense (cell_affine_stiffness counts no parallel bond). The model should be
 // bonded (or prestressed) and settled. Throws NumericalError if a relaxation does not reach the
 // tolerance in max_cycles.
 struct RelaxedStiffness {

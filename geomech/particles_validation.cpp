@@ -733,9 +733,9 @@ validation::Result particles_isotropy_fig_3_12() {
 
 // Table 3.6: the random packing, kn 30e9, ks 15e9 N/m, rho_s 2630 kg/m^3, z = 3.4: (3.43)-(3.44)
 // give Vp 3286, Vs 2151 m/s; PFC2D's arrivals 3111, 2040 m/s. The dynamic test of §3.4.1 with
-// plane waves: the Pbrick replicated along a strip 400 mean diameters long, periodic in z with
-// the brick's height (a plane wave with no edges), 80 kHz Ricker line forces, receivers at 40
-// and 280 mean diameters. The references:
+// plane waves: the Pbrick, bonded and settled, replicated with its state into a ring 720 mean
+// diameters round, periodic in x and z (a plane wave with no edges or ends), 80 kHz Ricker line
+// forces, receivers at 40 and 280 mean diameters. The references:
 //  - the cell's static relaxed stiffness (cell_relaxed_stiffness: the disks free to move
 //    non-affinely) with the density of the disks that carry the wave (rattlers excluded): the
 //    long-wave limit the plane wave must approach;
@@ -800,7 +800,7 @@ validation::Result particles_waves_random() {
   // tolerance (unbalanced ratio 1e-7 against stresses of ~1e-4 of the moduli: ~1e-3).
   res.figures.push_back({"relaxed |C12 - C21| / C11 (reciprocity)", std::fabs(R.c[0][1] - R.c[1][0]) / R.c[0][0], 0.0, 2e-3,
                          Compare::at_most, "1"});
-  // The coordination the packing reaches: the seeds' spread is +-0.1 (3.32 to 3.53 over three).
+  // The coordination the packing reaches: the seeds' spread is +-0.1 (3.30 to 3.45 over seeds 1-3).
   res.figures.push_back({"coordination number z = 2 Nc / Np of the cell, against the thesis's", z, 3.4, 0.15,
                          Compare::absolute, "1"});
   validation::Table t{"Table 3.6 with the cell's own z", {"", "Vp m/s", "Vs m/s"}, {}};

@@ -245,6 +245,69 @@ Result geertsma_far_field() {
   return res;
 }
 
+// Thesis §2.4.1 (Figs 2.3-2.4): the Table 2.1 depletion with the particle engine. The DEM's
+// kn = 24 GN/m, ks = 12 GN/m are, through the hexagonal packing's (3.15)-(3.17), the plane-strain
+// E = 35.07 GPa, nu = 0.125 (lambda = sqrt3/4 (kn - ks), mu = sqrt3/4 (kn + ks)); the thesis's
+// 30 GPa and 0.14 came from a biaxial test. The references on the same E, nu: the FEM on the
+// same box (rollers, fixed bottom), which leaves the discreteness of the packing and of its
+// depletion forces, and the Geertsma half-plane, which differs from both by the box's
+// boundaries as well (mdem.box_size).
+Result particles_depletion_table_2_1() {
+  Result res;
+  const double radius = 20;
+  GeomechInputs in = table_2_1(10000, 4300, 50);
+  const double f = std::sqrt(3.0) / 4, kn = 24e9, ks = 12e9;
+  const double lambda = f * (kn - ks), mu = f * (kn + ks);
+  const double nu = lambda / (2 * (lambda + mu)), E = 2 * mu * (1 + nu);
+  for (auto& m : in.materials) {
+    m.E = E;
+    m.nu = nu;
+  }
+  in.particle_radius = radius;
+  in.relax.tolerance = 1e-6;  // 1e-7 and 1e-8 gave the same figures to 1e-4 (trial runs at 40 m disks)
+  const GeomechState dem = run_engine("particles", in);
+  const GeomechState fem = run_engine("mdem", in);
+  const GeomechState ref = run_engine("geertsma", in);
+  const int mid = in.grid.nx / 2;
+  const auto& sd = dem.steps[1].surface_uz.values;
+  const auto& sf = fem.steps[1].surface_uz.values;
+  const auto& sg = ref.steps[1].surface_uz.values;
+  const auto& td = dem.steps[1].reservoir_top_uz.values;
+  const auto& tf = fem.steps[1].reservoir_top_uz.values;
+  const auto& tg = ref.steps[1].reservoir_top_uz.values;
+  const auto& cd = dem.steps[1].compaction.values;
+  const auto& cf = fem.steps[1].compaction.values;
+  Table t{"Table 2.1 depletion (10 MPa), the centre of the section", {"", "particles", "FEM, same box", "Geertsma half-plane"}, {}};
+  t.rows.push_back({"surface uz (m)", fmt::format("{:.5f}", sd[mid]), fmt::format("{:.5f}", sf[mid]), fmt::format("{:.5f}", sg[mid])});
+  t.rows.push_back({"reservoir-top uz (m)", fmt::format("{:.5f}", td[mid]), fmt::format("{:.5f}", tf[mid]), fmt::format("{:.5f}", tg[mid])});
+  t.rows.push_back({"compaction (m)", fmt::format("{:.5f}", cd[mid]), fmt::format("{:.5f}", cf[mid]),
+                    fmt::format("{:.5f}", ref.steps[1].compaction.values[mid])});
+  res.tables.push_back(t);
+  // Tolerance 4 %: the packing's rows follow the reservoir's outline to the nearest face between
+  // rows, so the DEM's reservoir is 14 rows of cells, 485 m thick against 500 m (-3 % of the
+  // nucleus strength; particles_engine.cpp), and its lattice box ends 40-60 m short of the right
+  // side; the FEM's own error on this mesh is under 1 % (mdem.geertsma_far_field).
+  res.figures.push_back({"surface uz above the centre against the FEM on the same box", sd[mid], sf[mid], 0.04, Compare::relative, "m"});
+  res.figures.push_back({"compaction at the centre against the FEM on the same box", cd[mid], cf[mid], 0.04, Compare::relative, "m"});
+  res.figures.push_back({"surface uz, max error / max against the FEM on the same box",
+                         profile_error(dem.steps[1].surface_uz, fem.steps[1].surface_uz), 0, 0.04, Compare::at_most, "1"});
+  res.notes.push_back(fmt::format("against Geertsma's half-plane: surface uz {:+.1f} %, reservoir top {:+.1f} % (the FEM on the "
+                                  "box: {:+.1f} %, {:+.1f} %: the box's boundaries)",
+                                  100 * (sd[mid] / sg[mid] - 1), 100 * (td[mid] / tg[mid] - 1), 100 * (sf[mid] / sg[mid] - 1),
+                                  100 * (tf[mid] / tg[mid] - 1)));
+  Plot plot{"profiles", "Table 2.1 depletion: surface and reservoir-top uz", "x (m)", "uz (m)", {}};
+  std::vector<double> xs;
+  for (int i = 0; i < in.grid.nx; ++i) xs.push_back(in.grid.x(i));
+  plot.curves.push_back({"particles, surface", xs, sd});
+  plot.curves.push_back({"FEM same box, surface", xs, sf});
+  plot.curves.push_back({"Geertsma, surface", xs, sg});
+  plot.curves.push_back({"particles, reservoir top", xs, td});
+  plot.curves.push_back({"FEM same box, reservoir top", xs, tf});
+  plot.curves.push_back({"Geertsma, reservoir top", xs, tg});
+  res.plots.push_back(plot);
+  return res;
+}
+
 // Case b, second half: the ordinary boundaries. A nucleus of strain's displacement decays as
 // 1 / r in 2D, so rollers (ux = 0) at distance W / 2 and a fixed bottom (u = 0) at depth D
 // remove a boundary field of order 1 / L, and the subsidence deficit against the half-plane
@@ -1291,6 +1354,9 @@ std::vector<validation::Case> validation_cases() {
       {"particles.gravity_table_2_1", "thesis §2.4.1: the Table 2.1 model (31,250 disks, R 20 m) settled by gravity between rigid "
                                       "walls against the discrete hexagonal column's prediction",
        particles_gravity_table_2_1},
+      {"particles.depletion_table_2_1", "thesis §2.4.1: the Table 2.1 depletion (10 MPa) by the particle engine (31,250 disks "
+                                        "of 20 m) against the FEM on the same box and Geertsma's half-plane",
+       particles_depletion_table_2_1},
   };
 }
 

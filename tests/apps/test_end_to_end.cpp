@@ -817,3 +817,35 @@ TEST_CASE("the fault reactivation scene (thesis §5.4, Elgin-Franklin-like) runs
   CHECK(r.numbers.centre_below_true > 0);
   CHECK(r.numbers.centre_below_measured > 0.5 * r.numbers.centre_below_true);
 }
+
+TEST_CASE("the Table 2.1 particle scene runs end to end: compaction and subsidence reach geomech.h5 and the seismic", "[apps][e2e]") {
+  const auto dir = test::temp_dir("e2e_table21_particles");
+  std::ifstream in(std::string(FOURD_SOURCE_DIR) + "/data/scenes/table21_particles.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // coarser disks (about 1,600) and the convolutional survey keep the test short
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  };
+  replace("particle_radius = \"20 m\"", "particle_radius = \"90 m\"");
+  replace("method = \"fd\"", "method = \"convolution\"");
+  text += "\n[outputs]\npng = false\nreport = false\n";
+  apps::RunOptions opt;
+  opt.verbose = false;
+  opt.out_dir = dir.string();
+  const apps::RunResult r = apps::run_scene(scene::load(test::write_file(dir / "s.toml", text)), opt);
+  const std::string g = (dir / "geomech.h5").string();
+  const Field uz = read_field(g, "/step_1/uz"), szz0 = read_field(g, "/step_0/szz"), szz1 = read_field(g, "/step_1/szz");
+  // the reservoir's middle (x = 5 km, z = 2250 m) compacts: its top moves down more than its bottom
+  auto at = [&](const Field& f, double x, double z) {
+    const int i = static_cast<int>(std::lround((x - f.grid.x0) / f.grid.dx));
+    const int k = static_cast<int>(std::lround((z - f.grid.z0) / f.grid.dz));
+    return f(k, i);
+  };
+  CHECK(at(uz, 5000, 2050) > at(uz, 5000, 2450) + 0.05);
+  CHECK(at(uz, 5000, 100) > 0.05);  // subsidence (z down positive)
+  // the overburden's total vertical stress hardly changes; the reservoir's effective stress rises
+  CHECK(std::fabs(at(szz1, 5000, 1000) - at(szz0, 5000, 1000)) < 1e6);
+  CHECK(r.numbers.centre_below_true != 0.0);
+}

@@ -253,3 +253,53 @@ TEST_CASE("control volumes hold each contact at its contact point, the disks' ma
   CHECK(cv2.contacts[0][0].normal_force == Approx(1e6).epsilon(1e-3));
   CHECK_THROWS_AS(control_volume_contacts(two, 0, 0, 0.0, 1, 1, 1), InputError);
 }
+
+TEST_CASE("a replica of a sheared parallel-bonded cell moves copy for copy as the cell does; stretched bonds are refused",
+          "[geomech]") {
+  const double r = 1e-3;
+  Model m;
+  const auto mat = m.add_material({kn, ks, 0.5, 2630});
+  BondType pb;
+  pb.kind = BondKind::parallel;
+  pb.kn = kn / (4 * r);
+  pb.ks = ks / (4 * r);
+  pb.tensile_strength = pb.shear_strength_pb = 1e300;
+  const auto bond = m.add_bond_type(pb);
+  for (const Disk& d : hexagonal_packing(10, 10, r)) m.add_disk(d.x, d.z, d.r, mat);
+  Options o;
+  o.dt = 1;
+  m.set_options(o);
+  m.set_periodic({-r, 20 * r, -r, 10 * std::sqrt(3.0) * r});
+  m.finish_setup();
+  REQUIRE(m.install_bonds(bond) == 300);
+  o.dt = 0.3 * m.critical_timestep();
+  m.set_options(o);
+  // a shear and a stretch, then a random kick: moments, rotations and shear springs all non-zero
+  m.strain_affinely(1e-3, -5e-4, 2e-3);
+  for (std::size_t p = 0; p < m.n_disks(); ++p) m.w()[p] = 1e-3 * std::sin(3.7 * static_cast<double>(p));
+  m.cycle(50);
+  Model big = m.replicate(2, 2);
+  m.cycle(20);
+  big.cycle(20);
+  const std::size_t n = m.n_disks();
+  double worst_w = 0, worst_x = 0, scale_w = 0;
+  for (std::size_t c = 0; c < 4; ++c)
+    for (std::size_t p = 0; p < n; ++p) {
+      const std::size_t q = c * n + p;
+      const double shift_x = static_cast<double>(c % 2) * m.periodic().width + static_cast<double>(c / 2) * m.periodic().shear;
+      worst_w = std::max(worst_w, std::fabs(big.w()[q] - m.w()[p]));
+      scale_w = std::max(scale_w, std::fabs(m.w()[p]));
+      worst_x = std::max(worst_x, std::fabs(big.x()[q] - shift_x - m.x()[p]));
+    }
+  CHECK(scale_w > 0);
+  CHECK(worst_w < 1e-9 * scale_w);
+  CHECK(worst_x < 1e-12);
+  // a bond stretched beyond the skin (kept in the cell's list) cannot be found in a replica
+  Model stretched = m;
+  for (int k = 0; k < 6; ++k) stretched.strain_affinely(9e-3, 9e-3, 0);
+  CHECK_THROWS_WITH(stretched.replicate(2, 1), Catch::Contains("stretched beyond the neighbour-list skin"));
+  // a shear on a model periodic along one axis only is refused
+  Model strip = hexagonal_cell(r);
+  strip.set_periodic({-r, 0, -r, 10 * std::sqrt(3.0) * r});
+  CHECK_THROWS_WITH(strip.strain_affinely(0, 0, 1e-3), Catch::Contains("periodic along one axis only"));
+}

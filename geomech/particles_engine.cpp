@@ -1,0 +1,479 @@
+// The particle DEM engine (`[geomech] engine = "particles"`): the section as a bonded hexagonal
+// packing (thesis §2.4.1, the Table 2.1 model), depleted by forces on the reservoirs' boundary
+// disks, relaxed statically per schedule step, and measured onto the reporting grid.
+//
+// The model:
+//  - disks of one radius R in a hexagonal packing from the section's top-left corner (the top
+//    row touching z = 0), rows R sqrt3 apart, filling the section but for less than a disk at
+//    the right and the bottom;
+//  - each disk takes the material at its centre (geomech/section_column.h classify); the
+//    contact stiffnesses follow from the material's drained E, nu (plane strain: lambda, mu)
+//    by the hexagonal packing's (3.15)-(3.17), lambda = f (kn - ks), mu = f (kn + ks),
+//    f = sqrt3 / 4: kn = (lambda + mu) / (2 f), ks = (mu - lambda) / (2 f), which needs
+//    lambda <= mu, nu <= 1/4 (the packing's limit Vp/Vs <= sqrt3); the disks' density is the
+//    bulk density over (1 - the packing's porosity (3.19)). A contact between two materials
+//    takes the harmonic means (particles.h);
+//  - every touching pair joined by an unbreakable contact bond (the model is linear elastic:
+//    no strength is taken yet, a material with one is refused);
+//  - the sides are rollers (each row's end disks held in x), the bottom row is fixed (or a
+//    roller, `bottom`), the top free;
+//  - depletion (§2.4.1, after Gambolati et al. 2001): a pore-pressure change dp in a
+//    compartment acts on the skeleton as the body force -alpha grad p, for a uniform dp the
+//    traction alpha dp n on the compartment's outline, applied as forces on the disks at the
+//    outline: each face between two neighbours whose cells hold different pressure changes
+//    carries (alpha_i dp_i - alpha_j dp_j) l n_ij, half on each (see the code);
+//  - per step the model relaxes from the previous one (density scaling, local damping 0.7) to
+//    the unbalanced-force ratio relax.tolerance.
+// The DEM carries the change of effective stress from a stress-free start (a linear elastic
+// model: the change does not depend on the initial state). The reported total stress is the
+// geostatic state (geomech/geostatic.h, as the other engines') plus that change plus alpha dp;
+// syy adds nu (change of sxx' + szz') + alpha dp (plane strain).
+// Onto the reporting grid, per node, with the weight w(r) = (1 - r^2 / rho^2)^3 within rho =
+// max(6 R, 1.5 max(dx, dz)) of the node, over the disks of the node's own region (its
+// compartment, or the outside: the jump of strain and stress at a reservoir's outline is kept,
+// as the mesh engine keeps it): displacement and strain from the weighted least-squares linear
+// fit of the disks' displacements (value and gradient at the node; all disks where the region
+// has fewer than 3 within reach); stress, (3.11) as a weighted volume average,
+// sum_c w(r_c) F_c (x) l_c / sum_p w(r_p) V_p over the contacts' points and the disks' centres
+// (V_p = 2 sqrt3 R^2 each: a window cut by the free surface or a side counts only the disks
+// inside), a contact across the outline counted as half a contact with the force it stands for
+// on the region's side (see ContactRecord). Surface subsidence at z = 0 and the
+// compartments' compaction from the same fit over the disks of the compartment (a column's top
+// and bottom inside it).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "geomech/engine.h"
+#include "geomech/geostatic.h"
+#include "geomech/packing.h"
+#include "geomech/particles.h"
+#include "geomech/particles_measure.h"
+#include "geomech/section_column.h"
+
+namespace fourd::geomech {
+
+namespace {
+
+constexpr double kSqrt3 = 1.7320508075688772;
+constexpr double kPi = 3.14159265358979323846;
+
+double disk_radius(const GeomechInputs& in) {
+  if (in.particle_radius > 0) return in.particle_radius;
+  return std::sqrt(in.geometry.width * in.geometry.depth / (30000.0 * 2.0 * kSqrt3));
+}
+
+struct Stiffness {
+  double kn, ks, density;
+};
+
+Stiffness contact_stiffness(const MechanicalMaterial& m) {
+  const double lambda = m.E * m.nu / ((1 + m.nu) * (1 - 2 * m.nu)), mu = m.E / (2 * (1 + m.nu));
+  const double f = kSqrt3 / 4;
+  const double porosity = 1 - kPi / (2 * kSqrt3);  // (3.19)
+  return {(lambda + mu) / (2 * f), (mu - lambda) / (2 * f), m.rho / (1 - porosity)};
+}
+
+// Weighted fits around a point over a set of disks (binned).
+struct Bins {
+  double x0, z0, side;
+  long nx, nz;
+  std::vector<std::vector<std::uint32_t>> items;
+  template <class F>
+  void around(double x, double z, double reach, F f) const {
+    const long i0 = std::max(0L, static_cast<long>(std::floor((x - reach - x0) / side)));
+    const long i1 = std::min(nx - 1, static_cast<long>(std::floor((x + reach - x0) / side)));
+    const long k0 = std::max(0L, static_cast<long>(std::floor((z - reach - z0) / side)));
+    const long k1 = std::min(nz - 1, static_cast<long>(std::floor((z + reach - z0) / side)));
+    for (long k = k0; k <= k1; ++k)
+      for (long i = i0; i <= i1; ++i)
+        for (std::uint32_t q : items[static_cast<std::size_t>(k * nx + i)]) f(q);
+  }
+};
+
+Bins make_bins(const std::vector<double>& x, const std::vector<double>& z, double x0, double z0, double w, double d,
+               double side) {
+  Bins b{x0, z0, side, std::max(1L, static_cast<long>(w / side) + 1), std::max(1L, static_cast<long>(d / side) + 1), {}};
+  b.items.assign(static_cast<std::size_t>(b.nx * b.nz), {});
+  for (std::size_t p = 0; p < x.size(); ++p) {
+    const long i = std::clamp(static_cast<long>(std::floor((x[p] - x0) / side)), 0L, b.nx - 1);
+    const long k = std::clamp(static_cast<long>(std::floor((z[p] - z0) / side)), 0L, b.nz - 1);
+    b.items[static_cast<std::size_t>(k * b.nx + i)].push_back(static_cast<std::uint32_t>(p));
+  }
+  return b;
+}
+
+double weight(double r2, double rho2) {
+  if (r2 >= rho2) return 0.0;
+  const double q = 1.0 - r2 / rho2;
+  return q * q * q;
+}
+
+// Weighted least squares u = a + G (x - x_n): returns a (the value at the node) and G, per
+// component; false when fewer than 3 disks or a degenerate set.
+struct Fit {
+  double ux, uz, gxx, gxz, gzx, gzz;  // G_ab = d u_a / d x_b
+};
+template <class Accept>
+bool fit_at(const Bins& bins, const std::vector<double>& X, const std::vector<double>& Z, const std::vector<double>& UX,
+            const std::vector<double>& UZ, double x, double z, double rho, Accept accept, Fit& out) {
+  const double rho2 = rho * rho;
+  double S[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, bx[3] = {0, 0, 0}, bz[3] = {0, 0, 0};
+  long n = 0;
+  bins.around(x, z, rho, [&](std::uint32_t p) {
+    if (!accept(p)) return;
+    const double dx = X[p] - x, dz = Z[p] - z, w = weight(dx * dx + dz * dz, rho2);
+    if (w == 0) return;
+    const double v[3] = {1.0, dx, dz};
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) S[a][b] += w * v[a] * v[b];
+      bx[a] += w * v[a] * UX[p];
+      bz[a] += w * v[a] * UZ[p];
+    }
+    ++n;
+  });
+  if (n < 3) return false;
+  // Cramer's rule on the 3 x 3 normal equations
+  auto det3 = [](const double M[3][3]) {
+    return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  };
+  const double D = det3(S);
+  if (!(std::fabs(D) > 1e-12 * std::fabs(S[0][0] * S[1][1] * S[2][2]))) return false;
+  auto solve = [&](const double b[3], double out3[3]) {
+    for (int c = 0; c < 3; ++c) {
+      double M[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int q = 0; q < 3; ++q) M[a][q] = q == c ? b[a] : S[a][q];
+      out3[c] = det3(M) / D;
+    }
+  };
+  double cx[3], cz[3];
+  solve(bx, cx);
+  solve(bz, cz);
+  out = {cx[0], cz[0], cx[1], cx[2], cz[1], cz[2]};
+  return true;
+}
+
+}  // namespace
+
+void check_particles_inputs(const GeomechInputs& in) {
+  for (const auto& m : in.materials) {
+    if (!(m.E > 0) || !std::isfinite(m.E))
+      throw InputError(fmt::format("materials.{}.E = {:g} Pa: Young's modulus must be finite and > 0", m.name, m.E));
+    if (!(m.nu >= -1 && m.nu <= 0.25))
+      throw InputError(fmt::format("materials.{}.nu = {:g}: the particles engine's hexagonal packing allows Poisson's ratio "
+                                   "in (-1, 0.25] (ks >= 0: Vp/Vs <= sqrt 3, thesis ch. 3); use engine = \"mdem\" for a "
+                                   "larger one",
+                                   m.name, m.nu));
+    if (!(m.biot > 0 && m.biot <= 1))
+      throw InputError(fmt::format("materials.{}.biot = {:g}: must be in (0, 1]", m.name, m.biot));
+    if (!(m.rho > 0)) throw InputError(fmt::format("materials.{}.rho = {:g} kg/m^3: must be > 0", m.name, m.rho));
+    if (m.strength.given)
+      throw InputError(fmt::format("materials.{}: a strength (cohesion, friction_angle) with engine = \"particles\": the "
+                                   "particle engine is elastic so far (no bond breakage from the initial stress); remove "
+                                   "the strength or use engine = \"mdem\"",
+                                   m.name));
+  }
+  if (!in.geometry.faults.empty())
+    throw InputError("[[faults]] with engine = \"particles\": faults as particle properties are not implemented yet; use "
+                     "engine = \"mdem\"");
+  for (std::size_t k = 0; k < in.dp.size(); ++k) {
+    if (in.dp[k].size() != in.geometry.reservoirs.size())
+      throw InputError(fmt::format("particles engine: schedule step {} has {} dp values for {} compartments", k + 1,
+                                   in.dp[k].size(), in.geometry.reservoirs.size()));
+    for (double d : in.dp[k])
+      if (!std::isfinite(d)) throw InputError(fmt::format("schedule[{}].dp = {:g}: must be finite", k, d));
+  }
+  validate(in.initial, in.geometry.depth);
+  const double r = disk_radius(in);
+  if (!(r > 0) || !std::isfinite(r))
+    throw InputError(fmt::format("geomech.particle_radius = {:g} m: must be > 0", in.particle_radius));
+  const double n = in.geometry.width * in.geometry.depth / (2 * kSqrt3 * r * r);
+  if (n > 2e6)
+    throw InputError(fmt::format("geomech.particle_radius = {:g} m gives about {:.3g} disks for the {:g} x {:g} m section: "
+                                 "more than 2e6; use a larger radius",
+                                 r, n, in.geometry.width, in.geometry.depth));
+  if (r > 0.1 * std::min(in.geometry.width, in.geometry.depth))
+    throw InputError(fmt::format("geomech.particle_radius = {:g} m: larger than a tenth of the section's smaller side ({:g} m)",
+                                 r, std::min(in.geometry.width, in.geometry.depth)));
+}
+
+GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progress) {
+  using namespace particles;
+  check_particles_inputs(in);
+  const SectionGeometry& g = in.geometry;
+  const double R = disk_radius(in);
+  const std::size_t ncol = static_cast<std::size_t>(std::floor((g.width - R) / (2 * R)));
+  const std::size_t nrow = static_cast<std::size_t>(std::floor((g.depth - 2 * R) / (R * kSqrt3))) + 1;
+  const std::vector<Disk> disks = hexagonal_packing(ncol, nrow, R, 0, 0);  // the top row touches z = 0
+  const std::size_t n = disks.size();
+  const long total_ticks = static_cast<long>(in.dp.size()) + 2;
+  long ticks = 0;
+  auto tick = [&] {
+    if (progress) progress(++ticks, total_ticks);
+  };
+
+  Model m;
+  std::vector<std::uint16_t> mat_index(in.materials.size());
+  for (std::size_t q = 0; q < in.materials.size(); ++q) {
+    const Stiffness k = contact_stiffness(in.materials[q]);
+    mat_index[q] = m.add_material({k.kn, std::max(0.0, k.ks), 0.5, k.density});
+  }
+  BondType cb;
+  cb.kind = BondKind::contact;
+  cb.normal_strength = cb.shear_strength = std::numeric_limits<double>::infinity();
+  const auto bond = m.add_bond_type(cb);
+  std::vector<int> compartment(n), material(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const PointClass c = classify(g, disks[p].x, disks[p].z);
+    compartment[p] = c.compartment;
+    material[p] = c.material;
+    m.add_disk(disks[p].x, disks[p].z, R, mat_index[static_cast<std::size_t>(c.material)]);
+  }
+  Options o;
+  o.dt = 1;
+  m.set_options(o);
+  m.finish_setup();
+  m.install_bonds(bond, 1e-9 * R);
+  for (std::size_t p = 0; p < n; ++p) {
+    const bool first = disks[p].column == 0, last = disks[p].column == static_cast<int>(ncol) - 1;
+    if (first || last) m.fixity()[p] |= fix_x;
+    if (disks[p].row == static_cast<int>(nrow) - 1)
+      m.fixity()[p] |= in.bottom == Bottom::fixed ? (fix_x | fix_z) : fix_z;
+  }
+  // Depletion: each disk stands for its cell of the packing (2 R by R sqrt3, the hexagonal
+  // Voronoi cell's area) and takes the pressure change of the compartment holding its centre,
+  // as it takes the material there: the reservoir is the union of its disks' cells, with its
+  // stiffness and its pressure change together. Across the face between two bonded neighbours
+  // i, j the body force -grad(alpha p) is the force (alpha_i dp_i - alpha_j dp_j) l n_ij (l =
+  // 2 R / sqrt3, n_ij toward j), half on each disk: a straight edge carries alpha dp per metre,
+  // the loads sum to zero, and a layer of n rows compacts as a continuum n R sqrt3 thick (the
+  // outline is followed to a cell: the thickness differs from the geometry's by up to R sqrt3 / 2
+  // per edge). (Sharing the cells cut by the outline between the compartments' pressures, with
+  // the material still the centre's, came out worse: 4.7 % against 3.9 % on a 200 m layer of
+  // 20 m disks.)
+  const double face = 2 * R / kSqrt3;
+  struct Face {
+    std::uint32_t i, j;
+    double nx, nz;
+  };
+  std::vector<Face> faces;
+  for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+    const Model::PairView v = m.pair(k);
+    if (v.bond != BondKind::none && compartment[v.i] != compartment[v.j]) faces.push_back({v.i, v.j, v.nx, v.nz});
+  }
+  const std::vector<double> x_ref = m.x(), z_ref = m.z();
+  std::vector<std::vector<double>> ux_steps{std::vector<double>(n, 0.0)}, uz_steps{std::vector<double>(n, 0.0)};
+  tick();
+  // The effective-stress change is measured from the contacts: per step, each contact's
+  // force and branch at its contact point.
+  // A contact across a compartment's outline carries the mean of the two sides' forces: the
+  // force it stands for on i's side is F - L / 2, on j's F + L / 2, with L the face's load
+  // (alpha_i dp_i - alpha_j dp_j) l n_ij (in 1D: the full change inside, none outside).
+  struct ContactRecord {
+    double x, z;
+    std::array<double, 3> on_i, on_j;  // F (x) l, symmetric part (xx, zz, xz), for i's and j's region, N m / m
+    int ci, cj;                        // the two disks' compartments
+  };
+  std::vector<std::vector<ContactRecord>> contact_steps(1);
+  auto record_contacts = [&](const std::vector<double>& alpha_dp) {
+    std::vector<ContactRecord> out;
+    out.reserve(m.n_pairs());
+    for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+      const Model::PairView v = m.pair(k);
+      if (!v.touching) continue;
+      const auto f = m.pair_force(k);
+      const double lx = v.d * v.nx, lz = v.d * v.nz;
+      const double ri = m.radius()[v.i] - 0.5 * (m.radius()[v.i] + m.radius()[v.j] - v.d);
+      const double L = compartment[v.i] != compartment[v.j] ? (alpha_dp[v.i] - alpha_dp[v.j]) * face : 0.0;
+      auto tensor = [&](double fx, double fz) {
+        return std::array<double, 3>{fx * lx, fz * lz, 0.5 * (fx * lz + fz * lx)};
+      };
+      out.push_back({m.x()[v.i] + ri * v.nx, m.z()[v.i] + ri * v.nz, tensor(f[0] - 0.5 * L * v.nx, f[1] - 0.5 * L * v.nz),
+                     tensor(f[0] + 0.5 * L * v.nx, f[1] + 0.5 * L * v.nz), compartment[v.i], compartment[v.j]});
+    }
+    return out;
+  };
+  for (std::size_t k = 0; k < in.dp.size(); ++k) {
+    std::vector<double> alpha_dp(n, 0.0);
+    for (std::size_t p = 0; p < n; ++p) {
+      const int c = compartment[p];
+      const double d = c >= 0 ? in.dp[k][static_cast<std::size_t>(c)] : 0.0;
+      alpha_dp[p] = in.materials[static_cast<std::size_t>(material[p])].biot * d;
+    }
+    std::fill(m.fx_external().begin(), m.fx_external().end(), 0.0);
+    std::fill(m.fz_external().begin(), m.fz_external().end(), 0.0);
+    for (const Face& f : faces) {
+      const double half = 0.5 * (alpha_dp[f.i] - alpha_dp[f.j]) * face;
+      for (std::uint32_t p : {f.i, f.j}) {
+        m.fx_external()[p] += half * f.nx;
+        m.fz_external()[p] += half * f.nz;
+      }
+    }
+    try {
+      settle_statically(m, in.relax.tolerance, in.relax.max_cycles);
+    } catch (const NumericalError& e) {
+      throw NumericalError(fmt::format("particles engine: schedule step {}: {}: raise geomech.max_cycles or the tolerance", k + 1,
+                                       e.what()));
+    }
+    std::vector<double> ux(n), uz(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      ux[p] = m.x()[p] - x_ref[p];
+      uz[p] = m.z()[p] - z_ref[p];
+    }
+    ux_steps.push_back(std::move(ux));
+    uz_steps.push_back(std::move(uz));
+    contact_steps.push_back(record_contacts(alpha_dp));
+    tick();
+  }
+
+  // ---- Onto the reporting grid.
+  const Grid2D& grid = in.grid;
+  const double rho = std::max(6 * R, 1.5 * std::max(grid.dx, grid.dz));
+  const Bins disk_bins = make_bins(x_ref, z_ref, 0, 0, g.width, g.depth, rho);
+  const double v_disk = 2 * kSqrt3 * R * R;
+  // the geostatic state per node (density and nu per node: the material at the node)
+  Field density(grid, "kg/m^3");
+  std::vector<int> node_material(grid.size()), node_compartment(grid.size());
+  for (int kk = 0; kk < grid.nz; ++kk)
+    for (int i = 0; i < grid.nx; ++i) {
+      const std::size_t q = grid.index(kk, i);
+      const PointClass c = classify(g, grid.x(i), grid.z(kk));
+      node_material[q] = c.material;
+      node_compartment[q] = c.compartment;
+      density.data[q] = in.materials[static_cast<std::size_t>(c.material)].rho;
+    }
+  const MechanicalMaterial& m0 = in.materials.front();
+  StepState initial = geostatic_state(density, m0.nu, m0.biot, in.initial);
+  // per node nu and biot: the horizontal stress again with the node's own
+  for (int kk = 0; kk < grid.nz; ++kk)
+    for (int i = 0; i < grid.nx; ++i) {
+      const std::size_t q = grid.index(kk, i);
+      const MechanicalMaterial& mm = in.materials[static_cast<std::size_t>(node_material[q])];
+      const double pp = initial.pp.data[q], sv_eff = initial.szz.data[q] - mm.biot * pp;
+      const double sh = horizontal_effective_stress(in.initial, sv_eff, mm.nu, grid.z(kk)) + mm.biot * pp;
+      initial.sxx.data[q] = sh;
+      initial.syy.data[q] = sh;
+    }
+  // per node, the disks' weight sum (for the stress's volume) and the fits' disks
+  std::vector<double> wsum(grid.size(), 0.0);
+  const double rho2 = rho * rho;
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < grid.size(); ++q) {
+    const double x = grid.x(static_cast<int>(q % static_cast<std::size_t>(grid.nx)));
+    const double z = grid.z(static_cast<int>(q / static_cast<std::size_t>(grid.nx)));
+    double s = 0;
+    disk_bins.around(x, z, rho, [&](std::uint32_t p) {
+      if (compartment[p] != node_compartment[q]) return;
+      const double dx = x_ref[p] - x, dz = z_ref[p] - z;
+      s += weight(dx * dx + dz * dz, rho2) * v_disk;
+    });
+    wsum[q] = s;
+  }
+
+  GeomechState st;
+  st.grid = grid;
+  st.region.resize(grid.size());
+  for (std::size_t q = 0; q < grid.size(); ++q) st.region[q] = node_compartment[q] >= 0 ? kReservoir : kOutside;
+  bool uniform_biot = true;
+  for (const auto& mm : in.materials) uniform_biot = uniform_biot && mm.biot == m0.biot;
+  st.biot = m0.biot;
+  if (!uniform_biot) {
+    st.biot_field = Field(grid, "1");
+    for (std::size_t q = 0; q < grid.size(); ++q) st.biot_field.data[q] = in.materials[static_cast<std::size_t>(node_material[q])].biot;
+  }
+  auto all = [](std::uint32_t) { return true; };
+  for (std::size_t k = 0; k < ux_steps.size(); ++k) {
+    const auto &UX = ux_steps[k], &UZ = uz_steps[k];
+    StepState s;
+    s.dp = k == 0 || in.dp[k - 1].empty() ? 0.0 : in.dp[k - 1][0];
+    if (k > 0 && k - 1 < in.sw.size()) s.sw = in.sw[k - 1];
+    for (Field* f : {&s.ux, &s.uz}) *f = Field(grid, "m");
+    for (Field* f : {&s.sxx, &s.szz, &s.sxz, &s.syy, &s.pp}) *f = Field(grid, "Pa");
+    for (Field* f : {&s.exx, &s.ezz, &s.exz}) *f = Field(grid, "1");
+    std::vector<double> cx, cz;
+    for (const ContactRecord& c : contact_steps[k]) {
+      cx.push_back(c.x);
+      cz.push_back(c.z);
+    }
+    const Bins contact_bins = make_bins(cx, cz, 0, 0, g.width, g.depth, rho);
+    const auto& C = contact_steps[k];
+#pragma omp parallel for schedule(static)
+    for (std::size_t q = 0; q < grid.size(); ++q) {
+      const int kk = static_cast<int>(q / static_cast<std::size_t>(grid.nx)), i = static_cast<int>(q % static_cast<std::size_t>(grid.nx));
+      const double x = grid.x(i), z = grid.z(kk);
+      Fit f{};
+      const int cn = node_compartment[q];
+      auto same = [&](std::uint32_t p) { return compartment[p] == cn; };
+      if (k > 0 && (fit_at(disk_bins, x_ref, z_ref, UX, UZ, x, z, rho, same, f) ||
+                    fit_at(disk_bins, x_ref, z_ref, UX, UZ, x, z, rho, all, f))) {
+        s.ux.data[q] = f.ux;
+        s.uz.data[q] = f.uz;
+        s.exx.data[q] = f.gxx;
+        s.ezz.data[q] = f.gzz;
+        s.exz.data[q] = 0.5 * (f.gxz + f.gzx);
+      }
+      double a = 0, b = 0, c = 0;
+      if (k > 0 && wsum[q] > 0)
+        contact_bins.around(x, z, rho, [&](std::uint32_t e) {
+          if (C[e].ci != cn && C[e].cj != cn) return;
+          const double dx = C[e].x - x, dz = C[e].z - z, w = 0.5 * weight(dx * dx + dz * dz, rho2);
+          for (int side = 0; side < 2; ++side) {
+            if ((side == 0 ? C[e].ci : C[e].cj) != cn) continue;
+            const std::array<double, 3>& t = side == 0 ? C[e].on_i : C[e].on_j;
+            a += w * t[0];
+            b += w * t[1];
+            c += w * t[2];
+          }
+        });
+      const double vol = wsum[q];
+      const double dsxx = vol > 0 ? a / vol : 0.0, dszz = vol > 0 ? b / vol : 0.0, dsxz = vol > 0 ? c / vol : 0.0;
+      const MechanicalMaterial& mm = in.materials[static_cast<std::size_t>(node_material[q])];
+      const int comp = node_compartment[q];
+      const double dp = k == 0 || comp < 0 ? 0.0 : in.dp[k - 1][static_cast<std::size_t>(comp)];
+      s.sxx.data[q] = initial.sxx.data[q] + dsxx + mm.biot * dp;
+      s.szz.data[q] = initial.szz.data[q] + dszz + mm.biot * dp;
+      s.sxz.data[q] = initial.sxz.data[q] + dsxz;
+      s.syy.data[q] = initial.syy.data[q] + mm.nu * (dsxx + dszz) + mm.biot * dp;
+      s.pp.data[q] = initial.pp.data[q] + dp;
+    }
+    s.surface_uz = Profile{grid.x0, grid.dx, std::vector<double>(static_cast<std::size_t>(grid.nx), 0.0), "m"};
+    s.compaction = Profile{grid.x0, grid.dx, std::vector<double>(static_cast<std::size_t>(grid.nx), NAN), "m"};
+    s.reservoir_top_uz = s.compaction;
+    for (int i = 0; i < grid.nx; ++i) {
+      const double x = grid.x(i);
+      Fit f{};
+      if (k > 0 && fit_at(disk_bins, x_ref, z_ref, UX, UZ, x, 0.0, rho, all, f)) s.surface_uz.values[static_cast<std::size_t>(i)] = f.uz;
+      double compaction = 0, top = 1e300;
+      bool any = false;
+      for (std::size_t c = 0; c < g.reservoirs.size(); ++c) {
+        double t = 0, bt = 0;
+        if (!vertical_extent(g.reservoirs[c], x, t, bt)) continue;
+        auto inside = [&](std::uint32_t p) { return compartment[p] == static_cast<int>(c); };
+        Fit ft{}, fb{};
+        double ut = 0, ub = 0;
+        if (k > 0) {
+          if (!fit_at(disk_bins, x_ref, z_ref, UX, UZ, x, t, rho, inside, ft) ||
+              !fit_at(disk_bins, x_ref, z_ref, UX, UZ, x, bt, rho, inside, fb))
+            continue;
+          ut = ft.uz;
+          ub = fb.uz;
+        }
+        any = true;
+        compaction += ut - ub;
+        if (t < top) top = t, s.reservoir_top_uz.values[static_cast<std::size_t>(i)] = ut;
+      }
+      if (any) s.compaction.values[static_cast<std::size_t>(i)] = compaction;
+    }
+    st.steps.push_back(std::move(s));
+  }
+  tick();
+  return st;
+}
+
+}  // namespace fourd::geomech
