@@ -7,6 +7,7 @@
 
 #include "geomech/packing.h"
 #include "geomech/particles.h"
+#include "geomech/random_packing.h"
 #include "geomech/validation.h"
 #include "rockphys/granular.h"
 
@@ -39,20 +40,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kKn = 8.8e9, kKs = 4.4e9, kGrainMu = 44e9, kGrainNu = 0.08, kRhoS = 2650;
 
 Model bonded_periodic(const std::vector<Disk>& disks, const Periodic& cell) {
-  Model m;
-  const auto mat = m.add_material({kKn, kKs, 0.5, kRhoS});
-  BondType cb;
-  cb.kind = BondKind::contact;
-  cb.normal_strength = cb.shear_strength = 1e300;
-  const auto bond = m.add_bond_type(cb);
-  for (const Disk& d : disks) m.add_disk(d.x, d.z, d.r, mat);
-  Options o;
-  o.dt = 1;
-  m.set_options(o);
-  m.set_periodic(cell);
-  m.finish_setup();
-  m.install_bonds(bond, 1e-9 * disks.front().r);
-  return m;
+  return bonded_packing(disks, {kKn, kKs, 0.5, kRhoS}, cell, 1e-9 * disks.front().r);
 }
 
 // Loads the periodic cell by affine steps toward (sxx, szz) (compression positive, Pa) with the

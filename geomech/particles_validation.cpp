@@ -351,21 +351,7 @@ struct WaveSetup {
 // A lattice bonded by unbreakable contact bonds at every touching pair, undamped, at rest.
 particles::Model bonded_lattice(const std::vector<particles::Disk>& disks, double kn, double ks, double rho_s,
                                 const particles::Periodic& periodic = {}) {
-  using namespace particles;
-  Model m;
-  const auto mat = m.add_material({kn, ks, 0.5, rho_s});
-  BondType cb;
-  cb.kind = BondKind::contact;
-  cb.normal_strength = cb.shear_strength = 1e300;
-  const auto bond = m.add_bond_type(cb);
-  for (const Disk& q : disks) m.add_disk(q.x, q.z, q.r, mat);
-  Options o;
-  o.dt = 1;
-  m.set_options(o);
-  m.set_periodic(periodic);
-  m.finish_setup();
-  m.install_bonds(bond);
-  return m;
+  return particles::bonded_packing(disks, {kn, ks, 0.5, rho_s}, periodic);
 }
 
 // eligible: the disks that may be sources or receivers (not the square packing's centre disks).
@@ -634,21 +620,7 @@ namespace {
 // A bonded periodic model of a packed cell (contact bonds that do not break on every touching
 // pair, as the thesis's dynamic tests).
 particles::Model bonded_cell(const particles::RandomPacking& cell, double kn, double ks, double rho_s) {
-  using namespace particles;
-  Model m;
-  const auto mat = m.add_material({kn, ks, 0.5, rho_s});
-  BondType cb;
-  cb.kind = BondKind::contact;
-  cb.normal_strength = cb.shear_strength = 1e300;
-  const auto bond = m.add_bond_type(cb);
-  for (const Disk& d : cell.disks) m.add_disk(d.x, d.z, d.r, mat);
-  Options o;
-  o.dt = 1;
-  m.set_options(o);
-  m.set_periodic({0, cell.width, 0, cell.height});
-  m.finish_setup();
-  m.install_bonds(bond, 0.0);
-  return m;
+  return particles::bonded_packing(cell.disks, {kn, ks, 0.5, rho_s}, {0, cell.width, 0, cell.height}, 0.0);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/error.h"
@@ -99,6 +100,24 @@ RandomPacking random_packing(const RandomPackingSpec& spec) {
   }
   out.mean_radius = rsum / static_cast<double>(n);
   return out;
+}
+
+Model bonded_packing(const std::vector<Disk>& disks, const DiskMaterial& material, const Periodic& periodic,
+                     double tolerance) {
+  Model m;
+  const auto mat = m.add_material(material);
+  BondType cb;
+  cb.kind = BondKind::contact;
+  cb.normal_strength = cb.shear_strength = std::numeric_limits<double>::infinity();
+  const auto bond = m.add_bond_type(cb);
+  for (const Disk& d : disks) m.add_disk(d.x, d.z, d.r, mat);
+  Options o;
+  o.dt = 1;
+  m.set_options(o);
+  m.set_periodic(periodic);
+  m.finish_setup();
+  m.install_bonds(bond, tolerance);
+  return m;
 }
 
 std::vector<Disk> replicate(const RandomPacking& cell, long n_x, long n_z, double x0, double z0) {

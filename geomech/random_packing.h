@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "geomech/packing.h"
+#include "geomech/particles.h"
 
 namespace fourd::geomech::particles {
 
@@ -48,5 +49,12 @@ RandomPacking random_packing(const RandomPackingSpec& spec);
 // The cell replicated n_x times along x and n_z times along z (thesis §3.4.1: "all the Pbricks
 // are identical replicas"), origin at (x0, z0). n_x, n_z >= 1.
 std::vector<Disk> replicate(const RandomPacking& cell, long n_x, long n_z, double x0 = 0, double z0 = 0);
+
+// A model of these disks, all of `material`, joined by unbreakable contact bonds at every pair
+// whose gap is at most `tolerance` (m; 0: touching or overlapping), periodic as given; dt = 1
+// until the caller sets it, undamped, at rest. The elastic assemblies of the thesis's ch. 3
+// tests.
+Model bonded_packing(const std::vector<Disk>& disks, const DiskMaterial& material, const Periodic& periodic = {},
+                     double tolerance = 1e-9);
 
 }  // namespace fourd::geomech::particles

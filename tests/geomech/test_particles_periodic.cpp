@@ -23,19 +23,8 @@ constexpr double kn = 30e9, ks = 15e9;
 // A 10 x 10 hexagonal cell of radius r, periodic (width 20 r, height 10 sqrt3 r), joined by
 // unbreakable contact bonds.
 Model hexagonal_cell(double r) {
-  Model m;
-  const auto mat = m.add_material({kn, ks, 0.5, 2630});
-  BondType cb;
-  cb.kind = BondKind::contact;
-  cb.normal_strength = cb.shear_strength = 1e300;
-  const auto bond = m.add_bond_type(cb);
-  for (const Disk& d : hexagonal_packing(10, 10, r)) m.add_disk(d.x, d.z, d.r, mat);
-  Options o;
-  o.dt = 1;
-  m.set_options(o);
-  m.set_periodic({-r, 20 * r, -r, 10 * std::sqrt(3.0) * r});
-  m.finish_setup();
-  REQUIRE(m.install_bonds(bond) == 300);  // 3 per disk: every disk has six neighbours, across the seams too
+  Model m = bonded_packing(hexagonal_packing(10, 10, r), {kn, ks, 0.5, 2630}, {-r, 20 * r, -r, 10 * std::sqrt(3.0) * r});
+  REQUIRE(m.n_bonds() == 300);  // 3 per disk: every disk has six neighbours, across the seams too
   return m;
 }
 
@@ -168,20 +157,10 @@ TEST_CASE("bad random-packing input names the value", "[geomech]") {
 
 TEST_CASE("a settled prestressed cell replicated with its history stays at rest, with the cell's stress", "[geomech]") {
   const RandomPacking cell = fourd::geomech::table_3_6_cell(40, 3);
-  Model m;
-  const auto mat = m.add_material({kn, ks, 0.5, 2630});
-  BondType cb;
-  cb.kind = BondKind::contact;
-  cb.normal_strength = cb.shear_strength = 1e300;
-  const auto bond = m.add_bond_type(cb);
-  for (const Disk& d : cell.disks) m.add_disk(d.x, d.z, d.r, mat);
-  Options o;
-  o.dt = 1;
+  Model m = bonded_packing(cell.disks, {kn, ks, 0.5, 2630}, {0, cell.width, 0, cell.height}, 0.0);
+  Options o = m.options();
   o.local_damping = 0.7;
   m.set_options(o);
-  m.set_periodic({0, cell.width, 0, cell.height});
-  m.finish_setup();
-  m.install_bonds(bond, 0.0);
   m.scale_masses(1.0);
   for (int k = 0; k < 400 && !(m.unbalanced_ratio() > 0 && m.unbalanced_ratio() < 1e-10); ++k) m.cycle(500);
   REQUIRE(m.unbalanced_ratio() < 1e-10);
@@ -198,14 +177,11 @@ TEST_CASE("a settled prestressed cell replicated with its history stays at rest,
   CHECK(big.n_pairs() == 6 * m.n_pairs());
   CHECK(big.n_bonds() == 6 * m.n_bonds());
   // without the history (bonds installed afresh, shear springs at zero) it is not at rest
-  Model fresh;
-  const auto mat2 = fresh.add_material({kn, ks, 0.5, 2630});
-  const auto bond2 = fresh.add_bond_type(cb);
-  for (std::size_t p = 0; p < big.n_disks(); ++p) fresh.add_disk(big.x()[p], big.z()[p], big.radius()[p], mat2);
+  std::vector<Disk> disks;
+  for (std::size_t p = 0; p < big.n_disks(); ++p) disks.push_back({big.x()[p], big.z()[p], big.radius()[p], 0, 0, false});
+  Model fresh = bonded_packing(disks, {kn, ks, 0.5, 2630}, big.periodic(), 1e-15);
   fresh.set_options(o);
-  fresh.set_periodic(big.periodic());
-  fresh.finish_setup();
-  fresh.install_bonds(bond2, 1e-15);
+  fresh.scale_masses(1.0);
   fresh.cycle(1);
   CHECK(fresh.unbalanced_ratio() > 1e3 * big.unbalanced_ratio());
 }
