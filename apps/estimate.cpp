@@ -34,6 +34,14 @@ RunEstimate estimate_run(const scene::Scene& s) {
     const geomech::GeomechInputs in = engine_inputs(s);
     e.stages.push_back({"geomech", geomech::mdem_memory_bytes(in),
                         fmt::format("about {:.3g} clusters", geomech::estimate_triangles(in.geometry, in.mesh))});
+  } else if (s.geomech.engine == "particles") {
+    // disks as geomech/particles_engine.cpp makes them; per disk ~120 B and three contacts of
+    // ~150 B in the model, per step its displacement (16 B) and three contact records (72 B)
+    const double r = s.geomech.particle_radius > 0 ? s.geomech.particle_radius
+                                                  : std::sqrt(s.width * s.depth / (30000.0 * 2.0 * std::sqrt(3.0)));
+    const double disks = s.width * s.depth / (2.0 * std::sqrt(3.0) * r * r);
+    e.stages.push_back({"geomech", disks * (120 + 3 * 150 + n_models * (16 + 3 * 72)) + 14 * 8 * n_rep * (n_models + 1),
+                        fmt::format("about {:.3g} disks of {:g} m", disks, r)});
   } else {
     e.stages.push_back({"geomech", 14 * 8 * n_rep * (n_models + 1), fmt::format("{} x {} reporting grid", rep.nx, rep.nz)});
   }

@@ -24,7 +24,9 @@ struct RunEstimate {
 
 // Counts, for the scene's sizes (doubles 8 B, FD floats 4 B):
 //   geomech: Geertsma 14 doubles per reporting node and step (+ one unit response); mdem
-//            geomech::mdem_memory_bytes (measured per-triangle footprints);
+//            geomech::mdem_memory_bytes (measured per-triangle footprints); particles ~120 B
+//            per disk and 3 contacts of ~150 B, per step 16 B and 3 contact records of 72 B
+//            per disk, and the reporting fields as Geertsma's;
 //   rockphys: per seismic cell and step 7 fields (vp, vs, rho, c11 c13 c33 c55 where Hudson
 //            cracks are used, else 3), plus the base model and material map (5 doubles);
 //   seismic: the FD arrays (p, vx, vz, three coefficients) and the model (2) on the grid with
