@@ -77,6 +77,7 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
   in.failure.round_tolerance_factor = s.geomech.failure_round_tolerance;
   in.seed = s.geomech.seed;
   in.particle_radius = s.geomech.particle_radius;
+  in.particle_loading = s.geomech.particle_loading;
   in.mesh.size_background = s.mesh.size_background;
   in.mesh.size_reservoir = s.mesh.size_reservoir;
   in.mesh.growth = s.mesh.growth;

@@ -1080,6 +1080,65 @@ void render_cracks(Context& c, const geomech::MeshData& md, std::size_t k, Add a
                                                    "(penny cracks of the trace length's diameter; docs/geomech.md).");
 }
 
+// The cracks of an engine without a mesh (the particle engine's broken bonds, thesis Figs 2.9,
+// 2.10: tensile dark yellow, shear red) over the section around them, and the crack density.
+template <typename Add>
+void render_particle_cracks(Context& c, std::size_t k, Add add) {
+  const geomech::StepState& st = c.geo->steps[k];
+  const std::size_t n_cracks = st.cracks.size() / 6;
+  double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
+  for (std::size_t i = 0; i < n_cracks; ++i)
+    x0 = std::min(x0, st.cracks[6 * i]), x1 = std::max(x1, st.cracks[6 * i]), z0 = std::min(z0, st.cracks[6 * i + 1]),
+    z1 = std::max(z1, st.cracks[6 * i + 1]);
+  for (const auto& r : c.s.reservoirs)
+    for (const auto& v : r.polygon) x0 = std::min(x0, v[0]), x1 = std::max(x1, v[0]), z0 = std::min(z0, v[1]), z1 = std::max(z1, v[1]);
+  if (!(x1 > x0)) x0 = 0, x1 = c.s.width;
+  if (!(z1 > z0)) z0 = 0, z1 = c.s.depth;
+  const double xc = 0.5 * (x0 + x1), zc = 0.5 * (z0 + z1);
+  const double wx = 0.6 * (x1 - x0) + 0.02 * c.s.width, wz = std::max(0.6 * (z1 - z0) + 0.02 * c.s.width, 0.2 * wx);
+  render::MeshImageOptions o;
+  o.window = std::array<double, 4>{std::max(0.0, xc - wx), std::min(c.s.width, xc + wx), std::max(0.0, zc - wz),
+                                   std::min(c.s.depth, zc + wz)};
+  std::size_t c_t = 0;
+  for (std::size_t i = 0; i < n_cracks; ++i) c_t += st.cracks[6 * i + 3] == 1;
+  o.title = fmt::format("{}: {} broken bonds ({} tensile, {} shear)", c.s.schedule[k - 1].name, n_cracks, c_t, n_cracks - c_t);
+  // the canvas: the section as two triangles, one category (the reservoirs' outlines drawn as segments)
+  geomech::TriMesh canvas;
+  canvas.nodes = {{0, 0}, {c.s.width, 0}, {c.s.width, c.s.depth}, {0, c.s.depth}};
+  canvas.triangles = {{0, 3, 2}, {0, 2, 1}};
+  canvas.material = {0, 0};
+  canvas.compartment = {-1, -1};
+  o.category_names = {"rock"};
+  o.category_colours = {{{235, 235, 235}}};
+  o.colorbar_label = "bonded particles";
+  o.draw_edges = false;  // the canvas's own diagonal
+  o.x_label = "x (m)";
+  o.y_label = "z (m)";
+  o.axis_scale = 1;
+  for (const auto& r : c.s.reservoirs)
+    for (std::size_t v = 0; v < r.polygon.size(); ++v) {
+      const auto& a = r.polygon[v];
+      const auto& b = r.polygon[(v + 1) % r.polygon.size()];
+      o.segments.push_back({a[0], a[1], b[0], b[1], std::array<unsigned char, 3>{90, 90, 90}});
+    }
+  for (std::size_t i = 0; i < n_cracks; ++i) {
+    const double* r = &st.cracks[6 * i];
+    const double tx = -std::sin(r[2]), tz = std::cos(r[2]), h = 0.5 * r[5];  // the crack lies across its normal r[2]
+    o.segments.push_back({r[0] - h * tx, r[1] - h * tz, r[0] + h * tx, r[1] + h * tz,
+                          r[3] == 1 ? std::array<unsigned char, 3>{200, 150, 0} : std::array<unsigned char, 3>{200, 0, 0}});
+  }
+  const std::string name = fmt::format("cracks_step_{}.png", k);
+  render::mesh_png(c.file(name), canvas, {0.0, 0.0}, o);
+  add(name, "Broken bonds of the particle engine (dark yellow: tensile, mode 1; red: shear, mode 2), each drawn across its "
+            "contact's normal, one disk diameter long; reservoir outlines grey (thesis Figs 2.9, 2.10).");
+  render::ImageOptions f;
+  f.title = fmt::format("Crack density (1.88), {}", c.s.schedule[k - 1].name);
+  f.colorbar_label = "crack density (-)";
+  render::field_png(c.file(fmt::format("crack_density_step_{}.png", k)), st.crack_density, f);
+  add(fmt::format("crack_density_step_{}.png", k), "Crack density per reporting cell, sum L^2 / (8 A_cell) of the cracks in it "
+                                                   "(penny cracks of the trace length's diameter; docs/geomech.md).");
+}
+
 // The middle shot's gather of the base and each monitor's difference from it (vz for the
 // elastic solver, p for the acoustic), on one colour scale, with a gain of t (s) so that the
 // deep reflections show beside the direct wave.
@@ -1261,6 +1320,9 @@ std::vector<Figure> render_all(Context& c) {
   render::curves_png(c.file("compaction.png"), comp, co);
   add("compaction.png", "Reservoir compaction along x.");
 
+  if (!c.geo->mesh)  // engines that crack without a mesh (particles with strengths)
+    for (std::size_t k = 1; k < c.geo->steps.size(); ++k)
+      if (!c.geo->steps[k].crack_density.data.empty()) render_particle_cracks(c, k, add);
   if (c.geo->mesh) {  // mesh-based engines: the mesh and its results on the clusters
     const geomech::MeshData& md = *c.geo->mesh;
     render::MeshImageOptions mo;

@@ -98,7 +98,8 @@ const KeySpec kSchema[] = {
     {"reservoir", "x_right", Type::quantity, D::length, "", 0, kInf, false, false, "", "Rectangle form: right edge."},
     {"reservoir", "top", Type::quantity, D::length, "", 0, kInf, true, false, "", "Rectangle form: top depth (> 0)."},
     {"reservoir", "bottom", Type::quantity, D::length, "", 0, kInf, true, false, "", "Rectangle form: bottom depth."},
-    {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma|geertsma3d|mdem|particles", "Geomechanics engine: geertsma = analytic 2D nucleus of strain in a homogeneous half-plane, (1.70)-(1.79) (a reservoir infinitely long out of the plane); geertsma3d = Geertsma's (1973) 3D nucleus of strain for a disc-shaped reservoir (the rectangular reservoir read as the section through the disc's axis), reported on that section; mdem = modified DEM on a meshed section (thesis ch. 4): layered stiffness, several compartments, finite box; particles = bonded-particle DEM (thesis ch. 2-3): a hexagonal packing of disks depleted by forces on the reservoirs' boundary disks (elastic so far: no strengths, no faults)."},
+    {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma|geertsma3d|mdem|particles", "Geomechanics engine: geertsma = analytic 2D nucleus of strain in a homogeneous half-plane, (1.70)-(1.79) (a reservoir infinitely long out of the plane); geertsma3d = Geertsma's (1973) 3D nucleus of strain for a disc-shaped reservoir (the rectangular reservoir read as the section through the disc's axis), reported on that section; mdem = modified DEM on a meshed section (thesis ch. 4): layered stiffness, several compartments, finite box; particles = bonded-particle DEM (thesis ch. 2-3): a hexagonal packing of disks depleted by forces on the reservoirs' boundary disks; with strengths settled under gravity first, then parallel bonds that break (no faults yet)."},
+    {"geomech", "particle_loading", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|faces|inner", "particles: where the depletion's forces sit at a reservoir's outline: faces = half on each disk of a face between the reservoir's cells and the rock's (the reservoir compacts as the union of its disks' cells; the rock's outer row carries half the outline's load, up to alpha dp / 2 of spurious tension on its bonds); inner = on the reservoir's boundary disks (thesis §2.4.1: the rock's bonds see the right change; the reservoir compacts as if a row of cells thinner); auto = faces without strengths, inner with them (docs/geomech.md)."},
     {"geomech", "particle_radius", Type::quantity, D::length, "", 0, kInf, true, false, "", "particles: the disks' radius (default: the radius that fills the section with about 30,000 disks, the thesis's Table 2.1 model: 20 m for 10 x 4.3 km)."},
     {"geomech", "E", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Drained Young's modulus of materials that give none (required unless every material has E)."},
     {"geomech", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio of materials that give none (required unless every material has nu)."},
@@ -807,6 +808,7 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     sc.geomech.tolerance = num(v, "tolerance");
     sc.geomech.max_cycles = num(v, "max_cycles");
     if (has(v, "particle_radius")) sc.geomech.particle_radius = num(v, "particle_radius");
+    sc.geomech.particle_loading = v.at("particle_loading").text;
     // Static moduli: each material's source (given, or Horsrud 2001 from its Vp).
     sc.geomech.static_moduli = v.at("static_moduli").text;
     const toml::table* gt = table_of("geomech", false);
@@ -1240,7 +1242,8 @@ std::string geomech_inputs(const Scene& s) {
                      g.solver, g.explicit_start, g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
                      s.mesh.growth, s.mesh.min_angle, s.mesh.max_triangles);
   if (g.engine == "particles")
-    t += fmt::format("particles {} {:.17g} {:.17g} {:.17g}|", g.bottom, g.particle_radius, g.tolerance, g.max_cycles);
+    t += fmt::format("particles {} {:.17g} {} {:.17g} {:.17g}|", g.bottom, g.particle_radius, g.particle_loading, g.tolerance,
+                     g.max_cycles) + strength_inputs(s);
   for (const auto& f : s.faults)
     t += fmt::format("fault {} {:.17g} {} {} {:.17g} {}{}|", f.name, f.friction_angle, f.sliding, f.from_step, f.reduced_friction_angle,
                      f.reduced_from_step, points_text(f.points));

@@ -103,6 +103,7 @@ struct Geomech {
   double tolerance = 1e-7;           // unbalanced-force ratio
   double max_cycles = 2e6;
   double particle_radius = 0;  // m; 0: the engine's default (particles)
+  std::string particle_loading = "auto";
 };
 
 struct Mesh {

@@ -77,6 +77,12 @@ struct GeomechInputs {
   // fills the section with about 30,000 disks, the Table 2.1 model's count). The relaxation
   // uses relax.tolerance and relax.max_cycles.
   double particle_radius = 0;
+  // How the depletion's forces sit on the disks at an outline (particles_engine.cpp): "faces"
+  // (half on each side of a face: a reservoir compacts as the union of its disks' cells),
+  // "inner" (on the reservoir's boundary disks, thesis §2.4.1: the rock outside carries no
+  // share of the outline's load, a reservoir compacts as if a row of cells thinner), "auto"
+  // (faces without strengths, inner with them).
+  std::string particle_loading = "auto";
 };
 
 using Progress = std::function<void(long, long)>;

@@ -13,19 +13,23 @@
 //    lambda <= mu, nu <= 1/4 (the packing's limit Vp/Vs <= sqrt3); the disks' density is the
 //    bulk density over (1 - the packing's porosity (3.19)). A contact between two materials
 //    takes the harmonic means (particles.h);
-//  - every touching pair joined by an unbreakable contact bond (the model is linear elastic:
-//    no strength is taken yet, a material with one is refused);
+//  - without strengths every touching pair joined by an unbreakable contact bond (linear
+//    elastic); with strengths the unbonded packing settles under gravity first, then parallel
+//    bonds are installed stress-free, the stiffness split half and half between contacts and
+//    bonds, which break at the materials' tensile strength and cohesion (see the code);
 //  - the sides are rollers (each row's end disks held in x), the bottom row is fixed (or a
 //    roller, `bottom`), the top free;
 //  - depletion (§2.4.1, after Gambolati et al. 2001): a pore-pressure change dp in a
 //    compartment acts on the skeleton as the body force -alpha grad p, for a uniform dp the
 //    traction alpha dp n on the compartment's outline, applied as forces on the disks at the
 //    outline: each face between two neighbours whose cells hold different pressure changes
-//    carries (alpha_i dp_i - alpha_j dp_j) l n_ij, half on each (see the code);
+//    carries (alpha_i dp_i - alpha_j dp_j) l n_ij, half on each disk (particle_loading =
+//    faces) or each disk its own pressure's share (inner: on the reservoir's boundary disks);
 //  - per step the model relaxes from the previous one (density scaling, local damping 0.7) to
 //    the unbalanced-force ratio relax.tolerance.
-// The DEM carries the change of effective stress from a stress-free start (a linear elastic
-// model: the change does not depend on the initial state). The reported total stress is the
+// Without strengths the DEM carries the change of effective stress from a stress-free start (a
+// linear elastic model: the change does not depend on the initial state); with them the change
+// is measured from the settled gravity state. The reported total stress is the
 // geostatic state (geomech/geostatic.h, as the other engines') plus that change plus alpha dp;
 // syy adds nu (change of sxx' + szz') + alpha dp (plane strain).
 // Onto the reporting grid, per node, with the weight w(r) = (1 - r^2 / rho^2)^3 within rho =
@@ -173,12 +177,9 @@ void check_particles_inputs(const GeomechInputs& in) {
     if (!(m.biot > 0 && m.biot <= 1))
       throw InputError(fmt::format("materials.{}.biot = {:g}: must be in (0, 1]", m.name, m.biot));
     if (!(m.rho > 0)) throw InputError(fmt::format("materials.{}.rho = {:g} kg/m^3: must be > 0", m.name, m.rho));
-    if (m.strength.given)
-      throw InputError(fmt::format("materials.{}: a strength (cohesion, friction_angle) with engine = \"particles\": the "
-                                   "particle engine is elastic so far (no bond breakage from the initial stress); remove "
-                                   "the strength or use engine = \"mdem\"",
-                                   m.name));
   }
+  if (in.particle_loading != "auto" && in.particle_loading != "faces" && in.particle_loading != "inner")
+    throw InputError(fmt::format("geomech.particle_loading = \"{}\": allowed auto, faces, inner", in.particle_loading));
   if (!in.geometry.faults.empty())
     throw InputError("[[faults]] with engine = \"particles\": faults as particle properties are not implemented yet; use "
                      "engine = \"mdem\"");
@@ -220,9 +221,24 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
 
   Model m;
   std::vector<std::uint16_t> mat_index(in.materials.size());
+  bool failing = false;
+  for (const auto& mm : in.materials) failing = failing || mm.strength.given;
+  // With strengths the stiffness is split: half in the contact springs (which carry gravity),
+  // half in parallel bonds installed stress-free after it (thesis §2.4.1; Potyondy & Cundall
+  // 2004), so that the bonds' strengths are met by the changes, as the thesis's PFC2D model's.
+  // The hexagonal lattice deforms affinely (no relative rotation): the bonds' moments do not
+  // change its moduli, and contact plus bond give (3.15)-(3.17) of the full kn, ks.
+  const double contact_share = failing ? 0.5 : 1.0;
+  std::vector<Stiffness> stiffness;
   for (std::size_t q = 0; q < in.materials.size(); ++q) {
-    const Stiffness k = contact_stiffness(in.materials[q]);
-    mat_index[q] = m.add_material({k.kn, std::max(0.0, k.ks), 0.5, k.density});
+    const MechanicalMaterial& mm = in.materials[q];
+    const Stiffness k = contact_stiffness(mm);
+    stiffness.push_back(k);
+    // contact friction: tan of the material's friction angle (the mean of its range) as a first
+    // guess, 0.5 without a strength (a DEM's contact friction is not the rock's; calibration
+    // relates them)
+    const double mu = mm.strength.given ? std::tan(0.5 * (mm.strength.friction[0] + mm.strength.friction[1])) : 0.5;
+    mat_index[q] = m.add_material({contact_share * k.kn, contact_share * std::max(0.0, k.ks), mu, k.density});
   }
   BondType cb;
   cb.kind = BondKind::contact;
@@ -239,12 +255,53 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
   o.dt = 1;
   m.set_options(o);
   m.finish_setup();
-  m.install_bonds(bond, 1e-9 * R);
   for (std::size_t p = 0; p < n; ++p) {
     const bool first = disks[p].column == 0, last = disks[p].column == static_cast<int>(ncol) - 1;
     if (first || last) m.fixity()[p] |= fix_x;
     if (disks[p].row == static_cast<int>(nrow) - 1)
       m.fixity()[p] |= in.bottom == Bottom::fixed ? (fix_x | fix_z) : fix_z;
+  }
+  if (failing) {
+    // Gravity first, unbonded, under the box's rollers (thesis §2.4.1: "after packing,
+    // gravitational force is added under zero lateral strain ... finally, [the] bonds are
+    // inserted"): the bonds' strengths then see the section's own stress.
+    Options q = m.options();
+    q.gravity_z = in.initial.gravity;
+    m.set_options(q);
+    try {
+      settle_statically(m, in.relax.tolerance, in.relax.max_cycles);
+    } catch (const NumericalError& e) {
+      throw NumericalError(fmt::format("particles engine: settling under gravity: {}: raise geomech.max_cycles or the tolerance",
+                                       e.what()));
+    }
+    std::fill(m.vx().begin(), m.vx().end(), 0.0);
+    std::fill(m.vz().begin(), m.vz().end(), 0.0);
+    std::fill(m.w().begin(), m.w().end(), 0.0);
+    // A parallel bond per pair of materials (radius R, area A = 2 R, the other half of the
+    // pair's harmonic-mean kn and ks as kn_b A, ks_b A): tensile strength the smaller tensile
+    // strength of the two (the mean of each range), shear strength the smaller cohesion; a
+    // material without a strength does not break.
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::size_t nm = in.materials.size();
+    auto harmonic = [](double a, double b) { return a > 0 && b > 0 ? 2 * a * b / (a + b) : 0.0; };
+    for (std::size_t a = 0; a < nm; ++a)
+      for (std::size_t b = 0; b < nm; ++b) {
+        auto mean = [](const double r[2]) { return 0.5 * (r[0] + r[1]); };
+        const StrengthRange &sa = in.materials[a].strength, &sb = in.materials[b].strength;
+        BondType t;
+        t.kind = BondKind::parallel;
+        t.radius_factor = 1;
+        t.kn = 0.5 * harmonic(stiffness[a].kn, stiffness[b].kn) / (2 * R);
+        t.ks = 0.5 * harmonic(std::max(0.0, stiffness[a].ks), std::max(0.0, stiffness[b].ks)) / (2 * R);
+        t.tensile_strength = std::min(sa.given ? mean(sa.tensile) : inf, sb.given ? mean(sb.tensile) : inf);
+        t.shear_strength_pb = std::min(sa.given ? mean(sa.cohesion) : inf, sb.given ? mean(sb.cohesion) : inf);
+        const std::uint16_t type = m.add_bond_type(t);
+        m.install_bonds(type, 1e-9 * R, [&](std::uint32_t i, std::uint32_t j) {
+          return static_cast<std::size_t>(material[i]) == a && static_cast<std::size_t>(material[j]) == b;
+        });
+      }
+  } else {
+    m.install_bonds(bond, 1e-9 * R);
   }
   // Depletion: each disk stands for its cell of the packing (2 R by R sqrt3, the hexagonal
   // Voronoi cell's area) and takes the pressure change of the compartment holding its centre,
@@ -258,6 +315,15 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
   // the material still the centre's, came out worse: 4.7 % against 3.9 % on a 200 m layer of
   // 20 m disks.)
   const double face = 2 * R / kSqrt3;
+  // The face's loads on i and on j along n_ij, per unit alpha dp difference (see the header):
+  // "faces" half each; "inner" each disk its own pressure's share, alpha dp_i l on i and
+  // -alpha dp_j l on j (the thesis's forces on the reservoir's boundary particles).
+  const bool inner = in.particle_loading == "inner" || (in.particle_loading == "auto" && failing);
+  auto face_loads = [&](double adp_i, double adp_j) {
+    if (inner) return std::array<double, 2>{adp_i * face, -adp_j * face};
+    const double half = 0.5 * (adp_i - adp_j) * face;
+    return std::array<double, 2>{half, half};
+  };
   struct Face {
     std::uint32_t i, j;
     double nx, nz;
@@ -272,15 +338,16 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
   tick();
   // The effective-stress change is measured from the contacts: per step, each contact's
   // force and branch at its contact point.
-  // A contact across a compartment's outline carries the mean of the two sides' forces: the
-  // force it stands for on i's side is F - L / 2, on j's F + L / 2, with L the face's load
-  // (alpha_i dp_i - alpha_j dp_j) l n_ij (in 1D: the full change inside, none outside).
+  // A contact across a compartment's outline carries a force between the two sides': with the
+  // face's loads F_i on i and F_j on j (along n_ij), the force it stands for on i's side is
+  // F - F_i, on j's F + F_j (the two half-springs of a load at the contact point; in 1D: the
+  // full change inside, none outside, for either loading).
   struct ContactRecord {
     double x, z;
     std::array<double, 3> on_i, on_j;  // F (x) l, symmetric part (xx, zz, xz), for i's and j's region, N m / m
     int ci, cj;                        // the two disks' compartments
   };
-  std::vector<std::vector<ContactRecord>> contact_steps(1);
+  std::vector<std::vector<ContactRecord>> contact_steps;
   auto record_contacts = [&](const std::vector<double>& alpha_dp) {
     std::vector<ContactRecord> out;
     out.reserve(m.n_pairs());
@@ -290,15 +357,19 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
       const auto f = m.pair_force(k);
       const double lx = v.d * v.nx, lz = v.d * v.nz;
       const double ri = m.radius()[v.i] - 0.5 * (m.radius()[v.i] + m.radius()[v.j] - v.d);
-      const double L = compartment[v.i] != compartment[v.j] ? (alpha_dp[v.i] - alpha_dp[v.j]) * face : 0.0;
+      const auto [li, lj] = compartment[v.i] != compartment[v.j] ? face_loads(alpha_dp[v.i], alpha_dp[v.j])
+                                                                 : std::array<double, 2>{0.0, 0.0};
       auto tensor = [&](double fx, double fz) {
         return std::array<double, 3>{fx * lx, fz * lz, 0.5 * (fx * lz + fz * lx)};
       };
-      out.push_back({m.x()[v.i] + ri * v.nx, m.z()[v.i] + ri * v.nz, tensor(f[0] - 0.5 * L * v.nx, f[1] - 0.5 * L * v.nz),
-                     tensor(f[0] + 0.5 * L * v.nx, f[1] + 0.5 * L * v.nz), compartment[v.i], compartment[v.j]});
+      out.push_back({m.x()[v.i] + ri * v.nx, m.z()[v.i] + ri * v.nz, tensor(f[0] - li * v.nx, f[1] - li * v.nz),
+                     tensor(f[0] + lj * v.nx, f[1] + lj * v.nz), compartment[v.i], compartment[v.j]});
     }
     return out;
   };
+  // step 0: the settled state (stress-free without gravity); the changes are measured from it
+  contact_steps.push_back(failing ? record_contacts(std::vector<double>(n, 0.0)) : std::vector<ContactRecord>{});
+  std::vector<long> step_end_cycle{m.cycles_done()};
   for (std::size_t k = 0; k < in.dp.size(); ++k) {
     std::vector<double> alpha_dp(n, 0.0);
     for (std::size_t p = 0; p < n; ++p) {
@@ -309,11 +380,11 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     std::fill(m.fx_external().begin(), m.fx_external().end(), 0.0);
     std::fill(m.fz_external().begin(), m.fz_external().end(), 0.0);
     for (const Face& f : faces) {
-      const double half = 0.5 * (alpha_dp[f.i] - alpha_dp[f.j]) * face;
-      for (std::uint32_t p : {f.i, f.j}) {
-        m.fx_external()[p] += half * f.nx;
-        m.fz_external()[p] += half * f.nz;
-      }
+      const auto [li, lj] = face_loads(alpha_dp[f.i], alpha_dp[f.j]);
+      m.fx_external()[f.i] += li * f.nx;
+      m.fz_external()[f.i] += li * f.nz;
+      m.fx_external()[f.j] += lj * f.nx;
+      m.fz_external()[f.j] += lj * f.nz;
     }
     try {
       settle_statically(m, in.relax.tolerance, in.relax.max_cycles);
@@ -329,6 +400,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     ux_steps.push_back(std::move(ux));
     uz_steps.push_back(std::move(uz));
     contact_steps.push_back(record_contacts(alpha_dp));
+    step_end_cycle.push_back(m.cycles_done());
     tick();
   }
 
@@ -388,6 +460,49 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     for (std::size_t q = 0; q < grid.size(); ++q) st.biot_field.data[q] = in.materials[static_cast<std::size_t>(node_material[q])].biot;
   }
   auto all = [](std::uint32_t) { return true; };
+  // (3.11) over the node's window and region: sum w F (x) l / sum w V_p (see the header)
+  std::vector<Bins> contact_bins_of;
+  for (const auto& C : contact_steps) {
+    std::vector<double> cx, cz;
+    for (const ContactRecord& c : C) {
+      cx.push_back(c.x);
+      cz.push_back(c.z);
+    }
+    contact_bins_of.push_back(make_bins(cx, cz, 0, 0, g.width, g.depth, rho));
+  }
+  auto node_stress = [&](const std::vector<ContactRecord>& C, const Bins& bins, std::size_t q) {
+    std::array<double, 3> out{0, 0, 0};
+    if (!(wsum[q] > 0)) return out;
+    const double x = grid.x(static_cast<int>(q % static_cast<std::size_t>(grid.nx)));
+    const double z = grid.z(static_cast<int>(q / static_cast<std::size_t>(grid.nx)));
+    const int cn = node_compartment[q];
+    bins.around(x, z, rho, [&](std::uint32_t e) {
+      if (C[e].ci != cn && C[e].cj != cn) return;
+      const double dx = C[e].x - x, dz = C[e].z - z, w = 0.5 * weight(dx * dx + dz * dz, rho2);
+      for (int side = 0; side < 2; ++side) {
+        if ((side == 0 ? C[e].ci : C[e].cj) != cn) continue;
+        const std::array<double, 3>& t = side == 0 ? C[e].on_i : C[e].on_j;
+        for (int a = 0; a < 3; ++a) out[a] += w * t[a];
+      }
+    });
+    for (double& v : out) v /= wsum[q];
+    return out;
+  };
+  // the settled state's (zero without gravity): the changes are measured from it
+  std::vector<std::array<double, 3>> stress0(grid.size(), {0.0, 0.0, 0.0});
+  if (failing)
+#pragma omp parallel for schedule(static)
+    for (std::size_t q = 0; q < grid.size(); ++q) stress0[q] = node_stress(contact_steps[0], contact_bins_of[0], q);
+  // cracks: the broken bonds, each with the schedule step it broke in
+  std::vector<Crack> all_cracks;
+  for (const BrokenBond& b : m.broken_bonds()) {
+    int step = 1;
+    while (step + 1 < static_cast<int>(step_end_cycle.size()) && b.cycle > step_end_cycle[static_cast<std::size_t>(step)]) ++step;
+    double angle = b.angle;  // the contact normal: the crack's normal, into (-pi/2, pi/2]
+    if (angle > kPi / 2) angle -= kPi;
+    if (angle <= -kPi / 2) angle += kPi;
+    all_cracks.push_back({b.x, b.z, angle, b.mode, step, b.length, 0});
+  }
   for (std::size_t k = 0; k < ux_steps.size(); ++k) {
     const auto &UX = ux_steps[k], &UZ = uz_steps[k];
     StepState s;
@@ -396,12 +511,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     for (Field* f : {&s.ux, &s.uz}) *f = Field(grid, "m");
     for (Field* f : {&s.sxx, &s.szz, &s.sxz, &s.syy, &s.pp}) *f = Field(grid, "Pa");
     for (Field* f : {&s.exx, &s.ezz, &s.exz}) *f = Field(grid, "1");
-    std::vector<double> cx, cz;
-    for (const ContactRecord& c : contact_steps[k]) {
-      cx.push_back(c.x);
-      cz.push_back(c.z);
-    }
-    const Bins contact_bins = make_bins(cx, cz, 0, 0, g.width, g.depth, rho);
+    const Bins& contact_bins = contact_bins_of[k];
     const auto& C = contact_steps[k];
 #pragma omp parallel for schedule(static)
     for (std::size_t q = 0; q < grid.size(); ++q) {
@@ -418,21 +528,9 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
         s.ezz.data[q] = f.gzz;
         s.exz.data[q] = 0.5 * (f.gxz + f.gzx);
       }
-      double a = 0, b = 0, c = 0;
-      if (k > 0 && wsum[q] > 0)
-        contact_bins.around(x, z, rho, [&](std::uint32_t e) {
-          if (C[e].ci != cn && C[e].cj != cn) return;
-          const double dx = C[e].x - x, dz = C[e].z - z, w = 0.5 * weight(dx * dx + dz * dz, rho2);
-          for (int side = 0; side < 2; ++side) {
-            if ((side == 0 ? C[e].ci : C[e].cj) != cn) continue;
-            const std::array<double, 3>& t = side == 0 ? C[e].on_i : C[e].on_j;
-            a += w * t[0];
-            b += w * t[1];
-            c += w * t[2];
-          }
-        });
-      const double vol = wsum[q];
-      const double dsxx = vol > 0 ? a / vol : 0.0, dszz = vol > 0 ? b / vol : 0.0, dsxz = vol > 0 ? c / vol : 0.0;
+      std::array<double, 3> now = stress0[q];
+      if (k > 0) now = node_stress(C, contact_bins, q);
+      const double dsxx = now[0] - stress0[q][0], dszz = now[1] - stress0[q][1], dsxz = now[2] - stress0[q][2];
       const MechanicalMaterial& mm = in.materials[static_cast<std::size_t>(node_material[q])];
       const int comp = node_compartment[q];
       const double dp = k == 0 || comp < 0 ? 0.0 : in.dp[k - 1][static_cast<std::size_t>(comp)];
@@ -469,6 +567,16 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
         if (t < top) top = t, s.reservoir_top_uz.values[static_cast<std::size_t>(i)] = ut;
       }
       if (any) s.compaction.values[static_cast<std::size_t>(i)] = compaction;
+    }
+    if (failing) {
+      std::vector<Crack> present;
+      for (const Crack& c : all_cracks)
+        if (c.step <= static_cast<int>(k)) present.push_back(c);
+      for (const Crack& c : present)
+        s.cracks.insert(s.cracks.end(), {c.x, c.z, c.angle, static_cast<double>(c.mode), static_cast<double>(c.step), c.length});
+      s.crack_density = crack_density_on_grid(present, grid);
+      s.crack_orientation = crack_orientation_on_grid(present, grid);
+      s.crack_orientation_sin = crack_orientation_on_grid(present, grid, CrackMoment::sin2);
     }
     st.steps.push_back(std::move(s));
   }

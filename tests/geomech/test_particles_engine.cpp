@@ -44,8 +44,14 @@ GeomechInputs layer_inputs() {
 
 TEST_CASE("the particle engine compacts a reservoir layer by c_m alpha dp h (uniaxial strain), the overburden rigidly",
           "[geomech]") {
-  const GeomechInputs in = layer_inputs();
+  GeomechInputs in = layer_inputs();
   const GeomechState st = run_engine("particles", in);
+  // the thesis's loading on the boundary disks: the layer's strain is the same, but the
+  // overburden moves as if the layer were one row thinner (5 of its 6 rows of cells)
+  in.particle_loading = "inner";
+  const GeomechState thin = run_engine("particles", in);
+  CHECK(thin.steps[2].surface_uz.values[in.grid.nx / 2] / st.steps[2].surface_uz.values[in.grid.nx / 2] ==
+        Approx(5.0 / 6.0).epsilon(2e-3));
   REQUIRE(st.steps.size() == 3);
   const MechanicalMaterial& s = in.materials[1];
   const double E = s.E, nu = s.nu;
@@ -84,12 +90,90 @@ TEST_CASE("the particle engine refuses what it cannot model, naming the key", "[
   in.materials[1].nu = 0.3;
   CHECK_THROWS_WITH(run_engine("particles", in), Catch::Contains("materials.sand.nu = 0.3") && Catch::Contains("0.25"));
   in = layer_inputs();
-  in.materials[0].strength.given = true;
-  CHECK_THROWS_WITH(check_engine_inputs("particles", in), Catch::Contains("materials.rock") && Catch::Contains("strength"));
-  in = layer_inputs();
   in.geometry.faults = {{{100, 100}, {200, 800}}};
   CHECK_THROWS_WITH(check_engine_inputs("particles", in), Catch::Contains("faults"));
   in = layer_inputs();
   in.particle_radius = 0.1;
   CHECK_THROWS_WITH(check_engine_inputs("particles", in), Catch::Contains("geomech.particle_radius = 0.1 m"));
+  in = layer_inputs();
+  in.particle_loading = "middle";
+  CHECK_THROWS_WITH(check_engine_inputs("particles", in), Catch::Contains("geomech.particle_loading = \"middle\""));
+}
+
+namespace {
+
+StrengthRange strength(double cohesion, double tensile, double friction_deg) {
+  StrengthRange s;
+  s.given = true;
+  for (int i = 0; i < 2; ++i) {
+    s.cohesion[i] = cohesion;
+    s.tensile[i] = tensile;
+    s.friction[i] = friction_deg * 3.14159265358979323846 / 180;
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("with strengths the particle engine settles under gravity first; unbreakable bonds give the elastic change",
+          "[geomech]") {
+  GeomechInputs elastic = layer_inputs();
+  elastic.dp = {{-5e6}};
+  elastic.sw = {std::nullopt};
+  elastic.particle_loading = "inner";  // what "auto" picks with strengths
+  GeomechInputs strong = elastic;
+  for (auto& m : strong.materials) m.strength = strength(1e12, 1e12, 30);
+  const GeomechState a = run_engine("particles", elastic), b = run_engine("particles", strong);
+  const int mid = elastic.grid.nx / 2;
+  // the springs and bonds are linear: the depletion's change does not depend on the gravity
+  // state under it, but for the geometry gravity changed: its strain reaches rho g D / (C33 / 2)
+  // = 4e-3 at the base (the contacts carry it with half the stiffness): tolerance 5e-3 (the
+  // compaction came out 2.2e-3 apart, the stress change 0.57 % of dp)
+  CHECK(b.steps[1].compaction.values[mid] == Approx(a.steps[1].compaction.values[mid]).epsilon(5e-3));
+  CHECK(b.steps[1].surface_uz.values[mid] == Approx(a.steps[1].surface_uz.values[mid]).epsilon(5e-3));
+  const std::size_t inside = elastic.grid.index(19, mid);
+  CHECK(b.steps[1].szz.data[inside] - b.steps[0].szz.data[inside] ==
+        Approx(a.steps[1].szz.data[inside] - a.steps[0].szz.data[inside]).margin(1e-2 * 5e6));
+  CHECK(b.steps[1].cracks.empty());
+  CHECK(b.steps[1].crack_density.data.size() == elastic.grid.size());
+}
+
+TEST_CASE("weak bonds break around a depleted reservoir: cracks by mode and step, their density on the grid", "[geomech]") {
+  GeomechInputs in = layer_inputs();
+  // a 1000 m wide reservoir in the middle: its corners and edges concentrate the change
+  in.geometry.reservoirs = {Polygon{{{500, kTop}, {1500, kTop}, {1500, kBottom}, {500, kBottom}}}};
+  in.dp = {{0.0}, {-10e6}, {-20e6}};
+  in.sw = {std::nullopt, std::nullopt, std::nullopt};
+  for (auto& m : in.materials) m.strength = strength(5e6, 1e6, 30);
+  const GeomechState st = run_engine("particles", in);
+  REQUIRE(st.steps.size() == 4);
+  // the bonds hold the settled gravity state: nothing breaks without depletion
+  CHECK(st.steps[1].cracks.empty());
+  const auto& c1 = st.steps[2].cracks;
+  const auto& c2 = st.steps[3].cracks;
+  REQUIRE(c1.size() % 6 == 0);
+  REQUIRE(c2.size() >= c1.size());  // cracks stay
+  REQUIRE(c2.size() / 6 > 0);
+  INFO(c1.size() / 6 << " cracks after step 2, " << c2.size() / 6 << " after step 3");
+  double near = 0, total = 0, density = 0, expected = 0;
+  for (std::size_t i = 0; i < c2.size() / 6; ++i) {
+    const double x = c2[6 * i], z = c2[6 * i + 1], mode = c2[6 * i + 3], step = c2[6 * i + 4], length = c2[6 * i + 5];
+    CHECK((mode == 1 || mode == 2));
+    CHECK((step == 2 || step == 3));
+    CHECK(length == Approx(40.0));  // the disks' diameter
+    CHECK(c2[6 * i + 2] > -1.5707963267948966);
+    CHECK(c2[6 * i + 2] <= 1.5707963267948966);
+    // distance to the reservoir's outline
+    const double dx = std::max({500.0 - x, 0.0, x - 1500.0}), dz = std::max({kTop - z, 0.0, z - kBottom});
+    const double inside = (dx == 0 && dz == 0) ? std::min({x - 500, 1500 - x, z - kTop, kBottom - z}) : 0.0;
+    near += std::hypot(dx, dz) + inside < 300 ? 1 : 0;
+    total += 1;
+    if (x >= 0 && x < 2000 + 25 && z >= 0 && z < 1000) expected += length * length / 8;
+  }
+  // the change concentrates at the reservoir: most cracks lie within 300 m of its outline
+  CHECK(near > 0.8 * total);
+  for (double e : st.steps[3].crack_density.data) density += e * in.grid.dx * in.grid.dz;
+  CHECK(density == Approx(expected).epsilon(1e-9));  // (1.88): sum L^2 / (8 A_cell) per cell
+  // the second step breaks more
+  CHECK(c2.size() > c1.size());
 }
