@@ -1023,6 +1023,18 @@ void key_numbers(Context& c) {
 }
 
 // ---------------------------------------------------------------- pictures and report
+// The crack density (1.88) of step k on the reporting grid.
+template <typename Add>
+void render_crack_density(Context& c, std::size_t k, Add add) {
+  render::ImageOptions f;
+  f.title = fmt::format("Crack density (1.88), {}", c.s.schedule[k - 1].name);
+  f.colorbar_label = "crack density (-)";
+  render::field_png(c.file(fmt::format("crack_density_step_{}.png", k)), c.geo->steps[k].crack_density, f);
+  add(fmt::format("crack_density_step_{}.png", k), "Crack density per reporting cell, sum L^2 / (8 A_cell) of the cracks in it "
+                                                   "(penny cracks of the trace length's diameter; docs/geomech.md).");
+}
+
+
 // The failed clusters (tensile yellow, shear red, as thesis Fig 4.15) and their cracks over
 // the mesh, around the failed region; and the crack density on the reporting grid.
 template <typename Add>
@@ -1072,12 +1084,7 @@ void render_cracks(Context& c, const geomech::MeshData& md, std::size_t k, Add a
   render::mesh_png(c.file(name), md.mesh, mk.cluster_failure, o);
   add(name, "Failed clusters (tensile yellow, shear red) and the cracks of their contacts (dark yellow: opened, tensile; "
             "red: sliding, shear), thesis Figs 4.15 and 5.3.");
-  render::ImageOptions f;
-  f.title = fmt::format("Crack density (1.88), {}", c.s.schedule[k - 1].name);
-  f.colorbar_label = "crack density (-)";
-  render::field_png(c.file(fmt::format("crack_density_step_{}.png", k)), st.crack_density, f);
-  add(fmt::format("crack_density_step_{}.png", k), "Crack density per reporting cell, sum L^2 / (8 A_cell) of the cracks in it "
-                                                   "(penny cracks of the trace length's diameter; docs/geomech.md).");
+  render_crack_density(c, k, add);
 }
 
 // The cracks of an engine without a mesh (the particle engine's broken bonds, thesis Figs 2.9,
@@ -1131,12 +1138,7 @@ void render_particle_cracks(Context& c, std::size_t k, Add add) {
   render::mesh_png(c.file(name), canvas, {0.0, 0.0}, o);
   add(name, "Broken bonds of the particle engine (dark yellow: tensile, mode 1; red: shear, mode 2), each drawn across its "
             "contact's normal, one disk diameter long; reservoir outlines grey (thesis Figs 2.9, 2.10).");
-  render::ImageOptions f;
-  f.title = fmt::format("Crack density (1.88), {}", c.s.schedule[k - 1].name);
-  f.colorbar_label = "crack density (-)";
-  render::field_png(c.file(fmt::format("crack_density_step_{}.png", k)), st.crack_density, f);
-  add(fmt::format("crack_density_step_{}.png", k), "Crack density per reporting cell, sum L^2 / (8 A_cell) of the cracks in it "
-                                                   "(penny cracks of the trace length's diameter; docs/geomech.md).");
+  render_crack_density(c, k, add);
 }
 
 // The middle shot's gather of the base and each monitor's difference from it (vz for the
