@@ -240,10 +240,6 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     const double mu = mm.strength.given ? std::tan(0.5 * (mm.strength.friction[0] + mm.strength.friction[1])) : 0.5;
     mat_index[q] = m.add_material({contact_share * k.kn, contact_share * std::max(0.0, k.ks), mu, k.density});
   }
-  BondType cb;
-  cb.kind = BondKind::contact;
-  cb.normal_strength = cb.shear_strength = std::numeric_limits<double>::infinity();
-  const auto bond = m.add_bond_type(cb);
   std::vector<int> compartment(n), material(n);
   for (std::size_t p = 0; p < n; ++p) {
     const PointClass c = classify(g, disks[p].x, disks[p].z);
@@ -301,7 +297,10 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
         });
       }
   } else {
-    m.install_bonds(bond, 1e-9 * R);
+    BondType cb;  // unbreakable: the elastic model
+    cb.kind = BondKind::contact;
+    cb.normal_strength = cb.shear_strength = std::numeric_limits<double>::infinity();
+    m.install_bonds(m.add_bond_type(cb), 1e-9 * R);
   }
   // Depletion: each disk stands for its cell of the packing (2 R by R sqrt3, the hexagonal
   // Voronoi cell's area) and takes the pressure change of the compartment holding its centre,

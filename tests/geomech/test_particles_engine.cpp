@@ -127,8 +127,7 @@ TEST_CASE("with strengths the particle engine settles under gravity first; unbre
   const int mid = elastic.grid.nx / 2;
   // the springs and bonds are linear: the depletion's change does not depend on the gravity
   // state under it, but for the geometry gravity changed: its strain reaches rho g D / (C33 / 2)
-  // = 4e-3 at the base (the contacts carry it with half the stiffness): tolerance 5e-3 (the
-  // compaction came out 2.2e-3 apart, the stress change 0.57 % of dp)
+  // = 4e-3 at the base (the contacts carry it with half the stiffness): tolerance 5e-3
   CHECK(b.steps[1].compaction.values[mid] == Approx(a.steps[1].compaction.values[mid]).epsilon(5e-3));
   CHECK(b.steps[1].surface_uz.values[mid] == Approx(a.steps[1].surface_uz.values[mid]).epsilon(5e-3));
   const std::size_t inside = elastic.grid.index(19, mid);

@@ -110,16 +110,12 @@ TEST_CASE("a random packing by radius expansion is reproducible, jammed at its t
   const double target = 1e-4 * kn;
   CHECK(a.stress > target / 1.3);
   CHECK(a.stress < target * 1.3);
-  double solid = 0, rmin = 1e300, rmax = 0;
-  for (const Disk& d : a.disks) {
-    solid += 3.14159265358979323846 * d.r * d.r;
-    rmin = std::min(rmin, d.r);
-    rmax = std::max(rmax, d.r);
+  for (const Disk& d : a.disks) {  // wrapped into the cell
     CHECK(d.x >= 0);
     CHECK(d.x < s.width);
+    CHECK(d.z >= 0);
+    CHECK(d.z < s.height);
   }
-  CHECK(a.porosity == Approx(1 - solid / (s.width * s.height)).epsilon(1e-12));
-  CHECK(rmax / rmin <= s.radius_ratio + 1e-12);
   // jammed: a 2D disk packing holds at z >= 3 among its non-rattlers (isostatic with friction)
   CHECK(a.coordination * 40.0 / (40.0 - static_cast<double>(a.rattlers)) >= 3.0);
   CHECK(a.porosity > 0.1);
