@@ -78,16 +78,25 @@ add_dependencies(fourd_tests fourd)
 # One CTest test per module tag. (catch_discover_tests registers a test per TEST_CASE, but
 # Catch2 v2 reads commas and brackets in a name as filter syntax, and such tests would then
 # silently run nothing.) The last entry runs whatever carries no module tag.
-foreach(tag core geomech rockphys seismic apps render)
+foreach(tag core rockphys seismic apps render)
   add_test(NAME ${tag} COMMAND fourd_tests "[${tag}]" --warn NoTests)
 endforeach()
+# geomech in two: its validation cases (one test, the suite's longest) beside the rest, so that
+# ctest -j 2 runs them side by side; COST (seconds measured here) starts the longest first on a
+# fresh build, which has no timings of its own yet.
+add_test(NAME geomech COMMAND fourd_tests "[geomech]~[validation]" --warn NoTests)
+add_test(NAME geomech_validation COMMAND fourd_tests "[geomech][validation]" --warn NoTests)
 add_test(NAME untagged COMMAND fourd_tests "~[core]~[geomech]~[rockphys]~[seismic]~[apps]~[render]")
 # ctest -j N runs N of these at once, so each runs on one OpenMP thread: two processes of two
 # threads on two cores spin in each other's barriers (the suite took 3x longer here, and 7x on
 # the CI machine, where geomech passed ctest's default 1500 s limit). Tests of threading set
 # their thread counts themselves. The limit is stated, for machines slower than this one.
-set_tests_properties(core geomech rockphys seismic apps render untagged PROPERTIES
+set_tests_properties(core geomech geomech_validation rockphys seismic apps render untagged PROPERTIES
   ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 3600)
+set_tests_properties(geomech_validation PROPERTIES COST 450)
+set_tests_properties(apps PROPERTIES COST 250)
+set_tests_properties(seismic PROPERTIES COST 150)
+set_tests_properties(geomech PROPERTIES COST 50)
 
 # libFuzzer harnesses (clang only; bench/fuzz.sh configures a separate build with the
 # sanitizer flags and runs them). Not part of the default build or CI.

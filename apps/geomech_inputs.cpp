@@ -52,7 +52,8 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
     std::vector<geomech::Point2> line;
     for (const auto& p : f.points) line.push_back({p[0], p[1]});
     g.faults.push_back(line);
-    in.faults.push_back({f.name, f.friction_angle, f.sliding, f.from_step, f.reduced_friction_angle, f.reduced_from_step});
+    in.faults.push_back({f.name, f.friction_angle, f.sliding, f.from_step, f.reduced_friction_angle, f.reduced_from_step,
+                         f.normal_stiffness, f.shear_stiffness});
   }
   for (const auto& st : s.schedule) {
     in.dp.push_back(st.dp_by_compartment);
@@ -78,6 +79,7 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
   in.seed = s.geomech.seed;
   in.particle_radius = s.geomech.particle_radius;
   in.particle_loading = s.geomech.particle_loading;
+  in.particle_load_increment = s.geomech.particle_load_increment;
   in.mesh.size_background = s.mesh.size_background;
   in.mesh.size_reservoir = s.mesh.size_reservoir;
   in.mesh.growth = s.mesh.growth;

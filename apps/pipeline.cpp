@@ -170,6 +170,37 @@ std::vector<std::string> write_vtu_files(const Context& c, const geomech::MeshDa
   return names;
 }
 
+// The particle engine's disks and contacts per step for ParaView (formats.md).
+std::vector<std::string> write_vtp_files(const Context& c, const geomech::ParticleData& pd) {
+  std::vector<std::string> names;
+  std::vector<geomech::Point2> centres;
+  for (std::size_t p = 0; p < pd.x.size(); ++p) centres.push_back({pd.x[p], pd.z[p]});
+  auto as_double = [](const std::vector<int>& v) { return std::vector<double>(v.begin(), v.end()); };
+  for (std::size_t k = 0; k < pd.steps.size(); ++k) {
+    const geomech::ParticleData::Step& ps = pd.steps[k];
+    std::vector<double> u;
+    u.reserve(2 * ps.ux.size());
+    for (std::size_t p = 0; p < ps.ux.size(); ++p) u.insert(u.end(), {ps.ux[p], ps.uz[p]});
+    names.push_back(fmt::format("particles_step_{}.vtp", k));
+    geomech::write_vtp(c.file(names.back()), centres,
+                       {{"radius", 1, pd.radius},
+                        {"displacement", 2, u},
+                        {"material", 1, as_double(pd.material)},
+                        {"compartment", 1, as_double(pd.compartment)},
+                        {"fault", 1, as_double(pd.fault)}},
+                       {}, {});
+    std::vector<std::array<std::uint32_t, 2>> lines;
+    lines.reserve(ps.i.size());
+    for (std::size_t q = 0; q < ps.i.size(); ++q) lines.push_back({ps.i[q], ps.j[q]});
+    names.push_back(fmt::format("contacts_step_{}.vtp", k));
+    geomech::write_vtp(c.file(names.back()), centres, {{"displacement", 2, u}}, lines,
+                       {{"normal_force", 1, ps.fn},
+                        {"shear_force", 1, ps.fs},
+                        {"bond", 1, std::vector<double>(ps.bond.begin(), ps.bond.end())}});
+  }
+  return names;
+}
+
 std::vector<std::string> run_geomech(Context& c, const std::string& hash) {
   const scene::Scene& s = c.s;
   const geomech::GeomechInputs in = engine_inputs(s);
@@ -227,6 +258,10 @@ std::vector<std::string> run_geomech(Context& c, const std::string& hash) {
   if (c.geo->mesh) {
     write_mesh_data(w, *c.geo->mesh);
     vtu = write_vtu_files(c, *c.geo->mesh);
+  }
+  if (c.geo->particles) {
+    const std::vector<std::string> vtp = write_vtp_files(c, *c.geo->particles);
+    vtu.insert(vtu.end(), vtp.begin(), vtp.end());
   }
   w.commit();
   return vtu;
@@ -1542,8 +1577,12 @@ std::vector<Figure> render_all(Context& c) {
     o.y_label = "z (m)";
     o.invert_y = true;
     render::curves_png(c.file("fault_rsd.png"), cv, o);
-    add("fault_rsd.png", "Relative shear displacement across each fault (the displacement 1.5 mesh sizes either side, along the "
-                         "fault) against depth: how far it slid (docs/geomech.md \"Faults\").");
+    add("fault_rsd.png", c.s.geomech.engine == "particles"
+                             ? "Relative shear displacement across each fault (the mean displacement along the fault of the two "
+                               "lattice lines of disks either side of its band, from step 0) against depth: how far it slid "
+                               "(docs/geomech.md \"Faults of particles\")."
+                             : "Relative shear displacement across each fault (the displacement 1.5 mesh sizes either side, along "
+                               "the fault) against depth: how far it slid (docs/geomech.md \"Faults\").");
   }
   // The analytic failure regimes of the reservoir (thesis §5.2-5.3; `fourd regime`).
   for (const Figure& f : render_regime(regime_report(s), c.dir)) figs.push_back(f);
@@ -1569,7 +1608,7 @@ namespace {
 bool fourd_output_name(const std::string& name) {
   static const std::regex pattern(
       "(geomech|rockphys|seismic|attributes)\\.h5|report\\.html|render\\.hash|"
-      "(zero_offset|timeshift|timestrain|angle_[0-9.]+|shots_(vx|vz|p))_step_[0-9]+\\.sgy|mesh_step_[0-9]+\\.vtu|"
+      "(zero_offset|timeshift|timestrain|angle_[0-9.]+|shots_(vx|vz|p))_step_[0-9]+\\.sgy|mesh_step_[0-9]+\\.vtu|(particles|contacts)_step_[0-9]+\\.vtp|"
       "(vp_base|subsidence|compaction|mesh_quality|mesh_material|regime_tensile|regime_envelope_h|regime_shear|fault_rsd)\\.png|"
       "(dvp|dsigma_zz_eff|mesh_dszz|section|timeshift|timeshift_true|timeshift_trace|timeshift_overburden|"
       "timeshift_masked|timeshift_quality|timestrain|nrms|predictability|avo_crossplot|avo_profiles|timeshift_panels|"
@@ -1645,6 +1684,9 @@ RunResult run_stages(const scene::Scene& s, const RunOptions& opt) {
   Names geo_files{"geomech.h5"};
   if (s.geomech.engine == "mdem")
     for (std::size_t k = 0; k < c.n_steps(); ++k) geo_files.push_back(fmt::format("mesh_step_{}.vtu", k));
+  if (s.geomech.engine == "particles")
+    for (std::size_t k = 0; k < c.n_steps(); ++k)
+      for (const char* what : {"particles", "contacts"}) geo_files.push_back(fmt::format("{}_step_{}.vtp", what, k));
   stage(c, "geomech", hg, geo_files, true, "", [&] { return run_geomech(c, hg); });
   stage(c, "rockphys", hr, {"rockphys.h5"}, true, "", [&] { run_rockphys(c, hr); return Names{}; });
   Names seis_files{"seismic.h5"};

@@ -85,12 +85,14 @@ const KeySpec kSchema[] = {
     {"reservoir", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Material of the reservoir (it overrides layers and units)."},
     {"reservoir", "shape", Type::string, D::dimensionless, "", 0, 0, false, false, "polygon|rectangle|ellipse", "Geometry form; default: from the keys given (polygon, or x_left/x_right/top/bottom)."},
     {"faults[]", "name", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "A fault's name (geomech.h5 /faults/<name>)."},
-    {"faults[]", "points", Type::points, D::length, nullptr, 0, kInf, false, false, "", "The fault's polyline [[x, z], ...] (at least 2 points, inside the section; faults must not cross each other), meshed as mesh edges (engine = mdem)."},
+    {"faults[]", "points", Type::points, D::length, nullptr, 0, kInf, false, false, "", "The fault's polyline [[x, z], ...] (at least 2 points, inside the section; faults must not cross each other), meshed as mesh edges (engine = mdem); particles: the disks whose centres lie within R sqrt3 / 2 of it (one lattice line, thesis §2.6) are the fault's."},
     {"faults[]", "friction_angle", Type::quantity, D::angle, "30 deg", 0, 1.5707963267948966, false, true, "", "Friction angle of the fault's interface contacts (Coulomb, no cohesion)."},
-    {"faults[]", "state", Type::string, D::dimensionless, "sliding", 0, 0, false, false, "sliding|locked", "sliding: the fault's nodes are split and joined by interface contacts with the fault's normal (thesis Fig 4.6, a smooth joint) that slide by Coulomb friction on the fault's effective traction from from_step (before it they stick, elastically); locked: the fault is only mesh edges (the rock continuous)."},
+    {"faults[]", "state", Type::string, D::dimensionless, "sliding", 0, 0, false, false, "sliding|locked", "sliding: the fault's nodes are split and joined by interface contacts with the fault's normal (thesis Fig 4.6, a smooth joint) that slide by Coulomb friction on the fault's effective traction from from_step (before it they stick, elastically); locked: the fault is only mesh edges (the rock continuous). particles: sliding = the band's contacts unbonded, sliding by Coulomb friction from from_step (glued before it); locked = glued by unbreakable bonds (a band of the fault's stiffness)."},
     {"faults[]", "from_step", Type::quantity, D::dimensionless, "1", 1, 100000, false, false, "", "The schedule step (1-based) from which a sliding fault slides (before it: locked, as in the initial state)."},
     {"faults[]", "reduced_friction_angle", Type::quantity, D::angle, "", 0, 1.5707963267948966, false, true, "", "Triggered slip (thesis §2.6): from reduced_from_step the sliding fault's friction angle drops to this value (needs reduced_from_step)."},
     {"faults[]", "reduced_from_step", Type::quantity, D::dimensionless, "", 1, 100000, false, false, "", "The schedule step (1-based, >= from_step, at most the number of steps) from which reduced_friction_angle applies."},
+    {"faults[]", "normal_stiffness", Type::quantity, D::contact_stiffness, "", 0, kInf, true, false, "", "particles: the fault disks' contact normal stiffness kn (thesis Table 2.3: 1 GN/m; default the host rock's, from its E and nu). Not used by mdem."},
+    {"faults[]", "shear_stiffness", Type::quantity, D::contact_stiffness, "", 0, kInf, false, false, "", "particles: the fault disks' contact shear stiffness ks (Table 2.3: 0.5 GN/m; default the host rock's). Not used by mdem."},
     {"reservoir", "polygon", Type::points, D::length, "", 0, kInf, false, false, "", "Vertices [[x, z], ...] of the reservoir; or give the rectangle or ellipse keys instead."},
     {"reservoir", "centre", Type::pair, D::length, "", 0, kInf, false, false, "", "Ellipse form: centre [x, z]."},
     {"reservoir", "semi_axes", Type::pair, D::length, "", 0, kInf, true, false, "", "Ellipse form: semi-axes [a_x, a_z] (> 0); meshed as a polygon whose chords deviate by at most 1 % of the smaller semi-axis."},
@@ -98,9 +100,10 @@ const KeySpec kSchema[] = {
     {"reservoir", "x_right", Type::quantity, D::length, "", 0, kInf, false, false, "", "Rectangle form: right edge."},
     {"reservoir", "top", Type::quantity, D::length, "", 0, kInf, true, false, "", "Rectangle form: top depth (> 0)."},
     {"reservoir", "bottom", Type::quantity, D::length, "", 0, kInf, true, false, "", "Rectangle form: bottom depth."},
-    {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma|geertsma3d|mdem|particles", "Geomechanics engine: geertsma = analytic 2D nucleus of strain in a homogeneous half-plane, (1.70)-(1.79) (a reservoir infinitely long out of the plane); geertsma3d = Geertsma's (1973) 3D nucleus of strain for a disc-shaped reservoir (the rectangular reservoir read as the section through the disc's axis), reported on that section; mdem = modified DEM on a meshed section (thesis ch. 4): layered stiffness, several compartments, finite box; particles = bonded-particle DEM (thesis ch. 2-3): a hexagonal packing of disks depleted by forces on the reservoirs' boundary disks; with strengths settled under gravity first, then parallel bonds that break (no faults yet)."},
+    {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma|geertsma3d|mdem|particles", "Geomechanics engine: geertsma = analytic 2D nucleus of strain in a homogeneous half-plane, (1.70)-(1.79) (a reservoir infinitely long out of the plane); geertsma3d = Geertsma's (1973) 3D nucleus of strain for a disc-shaped reservoir (the rectangular reservoir read as the section through the disc's axis), reported on that section; mdem = modified DEM on a meshed section (thesis ch. 4): layered stiffness, several compartments, finite box; particles = bonded-particle DEM (thesis ch. 2-3): a hexagonal packing of disks depleted by forces on the reservoirs' boundary disks; with strengths or faults settled under gravity first, then parallel bonds that break; faults as lines of disks with their own friction and stiffness (thesis §2.6)."},
     {"geomech", "particle_loading", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|faces|inner", "particles: where the depletion's forces sit at a reservoir's outline: faces = half on each disk of a face between the reservoir's cells and the rock's (the reservoir compacts as the union of its disks' cells; the rock's outer row carries half the outline's load, up to alpha dp / 2 of spurious tension on its bonds); inner = on the reservoir's boundary disks (thesis §2.4.1: the rock's bonds see the right change; the reservoir compacts as if a row of cells thinner); auto = faces without strengths, inner with them (docs/geomech.md)."},
     {"geomech", "particle_radius", Type::quantity, D::length, "", 0, kInf, true, false, "", "particles: the disks' radius (default: the radius that fills the section with about 30,000 disks, the thesis's Table 2.1 model: 20 m for 10 x 4.3 km)."},
+    {"geomech", "particle_load_increment", Type::quantity, D::pressure, "", 0, kInf, true, false, "", "particles with strengths or sliding faults: the largest change of alpha dp one relaxation takes; a schedule step's change is applied in equal increments no larger, each relaxed to equilibrium (quasi-static loading: a bonded packing loaded at once overshoots its static state and breaks bonds the static path would not). Default: half the smallest positive strength (the low ends of the materials' tensile_strength and cohesion); 5 MPa for sliding faults in unbreakable rock."},
     {"geomech", "E", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Drained Young's modulus of materials that give none (required unless every material has E)."},
     {"geomech", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio of materials that give none (required unless every material has nu)."},
     {"geomech", "static_moduli", Type::string, D::dimensionless, "given", 0, 0, false, false, "given|horsrud", "Default of materials.*.static_moduli: given (E, nu from the materials or here) or horsrud (E from Vp, Horsrud 2001)."},
@@ -633,6 +636,8 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     f.friction_angle = num(v, "friction_angle");
     f.sliding = v.at("state").text == "sliding";
     f.from_step = static_cast<int>(num(v, "from_step"));
+    if (has(v, "normal_stiffness")) f.normal_stiffness = num(v, "normal_stiffness");
+    if (has(v, "shear_stiffness")) f.shear_stiffness = num(v, "shear_stiffness");
     if (has(v, "reduced_friction_angle") != has(v, "reduced_from_step")) {
       r.problem(entry_line, prefix + (has(v, "reduced_friction_angle") ? ".reduced_from_step" : ".reduced_friction_angle"),
                 "is missing: a friction trigger needs both reduced_friction_angle and reduced_from_step");
@@ -788,9 +793,10 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     }
     sc.geomech.bottom = v.at("bottom").text;
     sc.geomech.solver = v.at("solver").text;
-    if (!sc.faults.empty() && sc.geomech.engine != "mdem")
+    if (!sc.faults.empty() && sc.geomech.engine != "mdem" && sc.geomech.engine != "particles")
       r.problem(has(v, "engine") ? v.at("engine").line : 0, "geomech.engine",
-                fmt::format("= \"{}\" with [[faults]]: faults need the modified DEM (engine = \"mdem\")", sc.geomech.engine));
+                fmt::format("= \"{}\" with [[faults]]: faults need the modified DEM (engine = \"mdem\") or the particles",
+                            sc.geomech.engine));
     bool sliding = false;
     for (const Fault& f : sc.faults) sliding = sliding || f.sliding;
     if (sliding && sc.geomech.engine == "mdem" && sc.geomech.solver == "fem")
@@ -808,6 +814,7 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     sc.geomech.tolerance = num(v, "tolerance");
     sc.geomech.max_cycles = num(v, "max_cycles");
     if (has(v, "particle_radius")) sc.geomech.particle_radius = num(v, "particle_radius");
+    if (has(v, "particle_load_increment")) sc.geomech.particle_load_increment = num(v, "particle_load_increment");
     sc.geomech.particle_loading = v.at("particle_loading").text;
     // Static moduli: each material's source (given, or Horsrud 2001 from its Vp).
     sc.geomech.static_moduli = v.at("static_moduli").text;
@@ -1186,7 +1193,7 @@ std::string reference_markdown() {
       "`fourd scene check FILE` lists every problem at once. This page is generated by\n"
       "`fourd scene doc` from the schema in `apps/scene.cpp`.\n\n"
       "Units accepted per dimension:\n\n";
-  for (D d : {D::length, D::time, D::frequency, D::pressure, D::density, D::velocity, D::pressure_gradient})
+  for (D d : {D::length, D::time, D::frequency, D::pressure, D::density, D::velocity, D::pressure_gradient, D::contact_stiffness})
     out += fmt::format("- {} (SI {}): {}\n", dimension_name(d), si_unit(d), accepted_units(d));
   out += schema::markdown_tables(std::begin(kSchema), std::end(kSchema));
   out +=
@@ -1242,11 +1249,11 @@ std::string geomech_inputs(const Scene& s) {
                      g.solver, g.explicit_start, g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
                      s.mesh.growth, s.mesh.min_angle, s.mesh.max_triangles);
   if (g.engine == "particles")
-    t += fmt::format("particles {} {:.17g} {} {:.17g} {:.17g}|", g.bottom, g.particle_radius, g.particle_loading, g.tolerance,
-                     g.max_cycles) + strength_inputs(s);
+    t += fmt::format("particles {} {:.17g} {} {:.17g} {:.17g} {:.17g}|", g.bottom, g.particle_radius, g.particle_loading, g.tolerance,
+                     g.max_cycles, g.particle_load_increment) + strength_inputs(s);
   for (const auto& f : s.faults)
-    t += fmt::format("fault {} {:.17g} {} {} {:.17g} {}{}|", f.name, f.friction_angle, f.sliding, f.from_step, f.reduced_friction_angle,
-                     f.reduced_from_step, points_text(f.points));
+    t += fmt::format("fault {} {:.17g} {} {} {:.17g} {} {:.17g} {:.17g}{}|", f.name, f.friction_angle, f.sliding, f.from_step,
+                     f.reduced_friction_angle, f.reduced_from_step, f.normal_stiffness, f.shear_stiffness, points_text(f.points));
   if (g.engine == "mdem") {
     t += strength_inputs(s) + fmt::format("failure {:.17g} {} {:.17g} {:.17g}|", g.failure_round_fraction, g.max_failure_rounds,
                                                 g.failure_round_radius, g.failure_round_tolerance);

@@ -71,6 +71,7 @@ struct Fault {
   int from_step = 1;
   double reduced_friction_angle = 0;  // rad, from reduced_from_step (0: no trigger)
   int reduced_from_step = 0;
+  double normal_stiffness = 0, shear_stiffness = -1;  // N/m, particles (0 / -1: the host's)
 };
 
 // A reservoir compartment. The ellipse form is stored as its polygon (geomech::ellipse_polygon).
@@ -104,6 +105,7 @@ struct Geomech {
   double max_cycles = 2e6;
   double particle_radius = 0;  // m; 0: the engine's default (particles)
   std::string particle_loading = "auto";
+  double particle_load_increment = 0;  // Pa; 0: the engine's default (particles with strengths)
 };
 
 struct Mesh {

@@ -41,6 +41,8 @@ const UnitDef kUnits[] = {
     {"deg", Dimension::angle, kPi / 180.0, 0}, {"rad", Dimension::angle, 1.0, 0},
     {"m^2", Dimension::permeability, 1.0, 0}, {"D", Dimension::permeability, 9.869233e-13, 0},
     {"mD", Dimension::permeability, 9.869233e-16, 0},
+    {"N/m", Dimension::contact_stiffness, 1.0, 0}, {"kN/m", Dimension::contact_stiffness, 1e3, 0},
+    {"MN/m", Dimension::contact_stiffness, 1e6, 0}, {"GN/m", Dimension::contact_stiffness, 1e9, 0},
 };
 
 }  // namespace
@@ -58,6 +60,7 @@ const char* dimension_name(Dimension d) {
     case Dimension::temperature: return "temperature";
     case Dimension::angle: return "angle";
     case Dimension::permeability: return "permeability";
+    case Dimension::contact_stiffness: return "contact stiffness";
   }
   return "?";
 }
@@ -75,6 +78,7 @@ const char* si_unit(Dimension d) {
     case Dimension::temperature: return "K";
     case Dimension::angle: return "rad";
     case Dimension::permeability: return "m^2";
+    case Dimension::contact_stiffness: return "N/m";
   }
   return "?";
 }

@@ -16,7 +16,8 @@ enum class Dimension {
   pressure_gradient,  // Pa/m
   temperature,  // K
   angle,        // rad (scene values in degrees)
-  permeability  // m^2
+  permeability, // m^2
+  contact_stiffness  // N/m: a 2D DEM contact's force per metre of thickness per metre of overlap
 };
 
 const char* dimension_name(Dimension d);

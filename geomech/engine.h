@@ -68,6 +68,9 @@ struct GeomechInputs {
     int from_step = 1;
     double reduced_friction = 0;
     int reduced_from_step = 0;
+    // Particle engine only: the fault disks' contact stiffnesses, N/m (thesis Table 2.3: 1 and
+    // 0.5 GN/m); kn 0 and ks < 0: the host rock's (its E, nu by (3.15)-(3.17)).
+    double kn = 0, ks = -1;
   };
   std::vector<FaultProperties> faults;
   // Progressive failure (materials with a strength): the rounds rule and the draws' seed.
@@ -83,6 +86,13 @@ struct GeomechInputs {
   // share of the outline's load, a reservoir compacts as if a row of cells thinner), "auto"
   // (faces without strengths, inner with them).
   std::string particle_loading = "auto";
+  // With strengths or sliding faults: the largest change of alpha dp (Pa) one relaxation takes; a schedule step's
+  // change is applied in equal increments no larger, each relaxed (quasi-static loading: a
+  // bonded packing loaded at once overshoots its static state and breaks bonds the static
+  // path would not). 0: half the smallest strength (the low ends of the materials' tensile and
+  // cohesion ranges; 5 MPa for sliding faults in unbreakable rock). Without strengths or
+  // sliding faults a step is one relaxation (the model is linear).
+  double particle_load_increment = 0;
 };
 
 using Progress = std::function<void(long, long)>;

@@ -208,6 +208,8 @@ Model Model::replicate(long n_x, long n_z) const {
     out.pfs_[k] = pfs_[c];
     out.pbond_[k] = pbond_[c];
     out.ptype_[k] = ptype_[c];
+    out.pstn_[k] = pstn_[c];
+    out.psts_[k] = psts_[c];
     out.pbn_[k] = pbn_[c];
     out.pbs_[k] = pbs_[c];
     out.pbm_[k] = swapped ? -pbm_[c] : pbm_[c];
@@ -246,6 +248,15 @@ void Model::finish_setup() {
 
 long Model::install_bonds(std::uint16_t type, double tolerance) {
   return install_bonds(type, tolerance, [](std::uint32_t, std::uint32_t) { return true; });
+}
+
+void Model::set_bond_strengths(std::size_t k, double normal, double shear) {
+  if (k >= pi_.size() || pbond_[k] == 0)
+    throw InputError(fmt::format("particles: set_bond_strengths: pair {} has no intact bond", k));
+  if (!(normal >= 0 && shear >= 0))
+    throw InputError(fmt::format("particles: bond strengths ({:g}, {:g}) of pair {}: must be >= 0", normal, shear, k));
+  pstn_[k] = normal;
+  psts_[k] = shear;
 }
 
 // The contact list: every pair closer than R_i + R_j + skin by cell lists (cell side
@@ -367,9 +378,9 @@ void Model::rebuild() {
   std::vector<std::uint32_t> ni, nj;
   std::vector<std::uint8_t> nbond;
   std::vector<std::uint16_t> ntype;
-  std::vector<double> nfs, nbn, nbs, nbm, nfx, nfz, nmi, nmj;
+  std::vector<double> nfs, nbn, nbs, nbm, nfx, nfz, nmi, nmj, nstn, nsts;
   const std::size_t cap = fresh.size() + n_old;
-  for (auto* v : {&nfs, &nbn, &nbs, &nbm, &nfx, &nfz, &nmi, &nmj}) v->reserve(cap);
+  for (auto* v : {&nfs, &nbn, &nbs, &nbm, &nfx, &nfz, &nmi, &nmj, &nstn, &nsts}) v->reserve(cap);
   const bool have_results = pfx_.size() == n_old;
   ni.reserve(cap);
   nj.reserve(cap);
@@ -382,6 +393,8 @@ void Model::rebuild() {
     nfs.push_back(has ? pfs_[old] : 0.0);
     nbond.push_back(has ? pbond_[old] : 0);
     ntype.push_back(has ? ptype_[old] : 0);
+    nstn.push_back(has ? pstn_[old] : 0.0);
+    nsts.push_back(has ? psts_[old] : 0.0);
     nbn.push_back(has ? pbn_[old] : 0.0);
     nbs.push_back(has ? pbs_[old] : 0.0);
     nbm.push_back(has ? pbm_[old] : 0.0);
@@ -410,6 +423,8 @@ void Model::rebuild() {
   pfs_ = std::move(nfs);
   pbond_ = std::move(nbond);
   ptype_ = std::move(ntype);
+  pstn_ = std::move(nstn);
+  psts_ = std::move(nsts);
   pbn_ = std::move(nbn);
   pbs_ = std::move(nbs);
   pbm_ = std::move(nbm);
@@ -679,6 +694,7 @@ void Model::cycle_impl(long n_cycles) {
     const std::uint32_t* PJ = pj_.data();
     const double *X = x_.data(), *Z = z_.data(), *R = r_.data(), *VX = vx_.data(), *VZ = vz_.data(), *W = w_.data();
     double *FS = pfs_.data(), *BN = pbn_.data(), *BS = pbs_.data(), *BM = pbm_.data();
+    const double *STN = pstn_.data(), *STS = psts_.data();
     double *FX = pfx_.data(), *FZ = pfz_.data(), *MI = pmi_.data(), *MJ = pmj_.data();
     const double *OX = pox_.data(), *OZ = poz_.data();
     std::uint8_t* BOND = pbond_.data();
@@ -719,8 +735,7 @@ void Model::cycle_impl(long n_cycles) {
         const double fs_old = FS[k];
         fs = fs_old - ks * vs * dt;
         if (bond == contact_bond) {
-          const BondType& bt = bond_types_[ptype_[k]];
-          const bool tension = -fn >= bt.normal_strength, shear = !tension && std::fabs(fs) >= bt.shear_strength;
+          const bool tension = -fn >= STN[k], shear = !tension && std::fabs(fs) >= STS[k];
           if (tension || shear) {
             BOND[k] = 0;
             const double e0 = fn * fn / (2.0 * kn) + (ks > 0 ? fs * fs / (2.0 * ks) : 0.0);
@@ -754,7 +769,7 @@ void Model::cycle_impl(long n_cycles) {
         bs = BS[k] - bt.ks * A * vs * dt;
         bm = BM[k] - bt.kn * I * (W[j] - W[i]) * dt;
         const double sigma = -bn / A + std::fabs(bm) * rb / I, tau = std::fabs(bs) / A;
-        const bool tension = sigma >= bt.tensile_strength, shear = !tension && tau >= bt.shear_strength_pb;
+        const bool tension = sigma >= STN[k], shear = !tension && tau >= STS[k];
         if (tension || shear) {
           if (Track)
             e_break += (bt.kn > 0 ? bn * bn / (2.0 * bt.kn * A) + bm * bm / (2.0 * bt.kn * I) : 0.0) +

@@ -205,6 +205,21 @@ class Model {
   template <class Accept>
   long install_bonds(std::uint16_t type, double tolerance, Accept accept);
   long install_bonds(std::uint16_t type, double tolerance = 1e-9);
+  // Removes the intact bonds of the pairs (i, j) for which accept(i, j) is true, without
+  // counting them as broken (e.g. a locked fault that starts to slide): the contact springs
+  // stay, as unbonded contacts (no tension, friction slip). Returns the number removed. The
+  // bonds' strain energy leaves the energy bookkeeping uncounted (call it between tracked runs).
+  template <class Accept>
+  long remove_bonds(Accept accept);
+  // Sets pair k's bond strengths, replacing its type's (e.g. a draw per bond between a range's
+  // low and high, Potyondy & Cundall 2004 §2.3): a contact bond's normal and shear strength
+  // (N/m), a parallel bond's tensile and shear strength (Pa); >= 0. Throws InputError for a
+  // pair without an intact bond or a negative strength.
+  void set_bond_strengths(std::size_t k, double normal, double shear);
+  // Pair k's bond strengths (as set_bond_strengths; 0 for a pair without an intact bond).
+  std::array<double, 2> bond_strengths(std::size_t k) const {
+    return pbond_[k] != 0 ? std::array<double, 2>{pstn_[k], psts_[k]} : std::array<double, 2>{0.0, 0.0};
+  }
 
   // Advances n cycles. Throws NumericalError (cycle, disk, position, the largest stable dt)
   // when a disk's velocity becomes non-finite.
@@ -323,6 +338,9 @@ class Model {
   std::vector<double> pfs_;                          // contact spring shear force
   std::vector<std::uint8_t> pbond_;                  // BondKind of the intact bond
   std::vector<std::uint16_t> ptype_;                 // its bond type
+  // the intact bond's strengths: contact bond N/m (normal, shear), parallel bond Pa (tensile,
+  // shear); the type's at installation, or set_bond_strengths()'s
+  std::vector<double> pstn_, psts_;
   std::vector<double> pbn_, pbs_, pbm_;              // parallel bond force, shear, moment
   std::vector<double> pfx_, pfz_, pmi_, pmj_;        // results: force on j, moments on i and j
   std::vector<double> pox_, poz_;                    // periodic image shifts of x_j - x_i (empty if not periodic)
@@ -354,7 +372,23 @@ long Model::install_bonds(std::uint16_t type, double tolerance, Accept accept) {
     if (gap > tolerance || !accept(i, j)) continue;
     pbond_[k] = static_cast<std::uint8_t>(bond_types_.at(type).kind);
     ptype_[k] = type;
+    const BondType& bt = bond_types_[type];
+    pstn_[k] = bt.kind == BondKind::contact ? bt.normal_strength : bt.tensile_strength;
+    psts_[k] = bt.kind == BondKind::contact ? bt.shear_strength : bt.shear_strength_pb;
     pbn_[k] = pbs_[k] = pbm_[k] = 0;
+    ++n;
+  }
+  return n;
+}
+
+template <class Accept>
+long Model::remove_bonds(Accept accept) {
+  long n = 0;
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    if (pbond_[k] == 0 || !accept(pi_[k], pj_[k])) continue;
+    pbond_[k] = 0;
+    pbn_[k] = pbs_[k] = pbm_[k] = 0;
+    pstn_[k] = psts_[k] = 0;
     ++n;
   }
   return n;

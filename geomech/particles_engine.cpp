@@ -13,10 +13,12 @@
 //    lambda <= mu, nu <= 1/4 (the packing's limit Vp/Vs <= sqrt3); the disks' density is the
 //    bulk density over (1 - the packing's porosity (3.19)). A contact between two materials
 //    takes the harmonic means (particles.h);
-//  - without strengths every touching pair joined by an unbreakable contact bond (linear
-//    elastic); with strengths the unbonded packing settles under gravity first, then parallel
+//  - without strengths or faults every touching pair joined by an unbreakable contact bond
+//    (linear elastic, stress-free); with faults (below) the unbonded packing settles under
+//    gravity first and is then so joined; with strengths it settles first, then parallel
 //    bonds are installed stress-free, the stiffness split half and half between contacts and
-//    bonds, which break at the materials' tensile strength and cohesion (see the code);
+//    bonds, which break at a tensile strength and a shear strength (the cohesion) drawn per bond
+//    between the materials' [low, high] ranges (seeded with geomech.seed);
 //  - the sides are rollers (each row's end disks held in x), the bottom row is fixed (or a
 //    roller, `bottom`), the top free;
 //  - depletion (§2.4.1, after Gambolati et al. 2001): a pore-pressure change dp in a
@@ -27,9 +29,13 @@
 //    faces) or each disk its own pressure's share (inner: on the reservoir's boundary disks);
 //  - per step the model relaxes from the previous one (density scaling, local damping 0.7) to
 //    the unbalanced-force ratio relax.tolerance.
-// Without strengths the DEM carries the change of effective stress from a stress-free start (a
-// linear elastic model: the change does not depend on the initial state); with them the change
-// is measured from the settled gravity state. The reported total stress is the
+//  - faults (thesis §2.6): the disks within R sqrt3 / 2 of the polyline, with the fault's
+//    friction and stiffness, unbonded while it slides (see the code);
+//  - with strengths or sliding faults (path-dependent) each step's load in increments of at
+//    most particle_load_increment, each relaxed.
+// Without strengths or faults the DEM carries the change of effective stress from a
+// stress-free start (a linear elastic model: the change does not depend on the initial state);
+// with them the change is measured from the settled gravity state. The reported total stress is the
 // geostatic state (geomech/geostatic.h, as the other engines') plus that change plus alpha dp;
 // syy adds nu (change of sxx' + szz') + alpha dp (plane strain).
 // Onto the reporting grid, per node, with the weight w(r) = (1 - r^2 / rho^2)^3 within rho =
@@ -50,6 +56,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "core/error.h"
 #include "geomech/engine.h"
@@ -65,6 +72,10 @@ namespace {
 
 constexpr double kSqrt3 = 1.7320508075688772;
 constexpr double kPi = 3.14159265358979323846;
+// The default load increment of sliding faults in unbreakable rock, Pa (engine.h
+// particle_load_increment): particles.fault_fig_2_14's peak slip came out the same within 1 %
+// with one relaxation per 20 MPa step and with 5 MPa increments (0.207 and 0.206 m).
+constexpr double kFaultIncrement = 5e6;
 
 double disk_radius(const GeomechInputs& in) {
   if (in.particle_radius > 0) return in.particle_radius;
@@ -163,6 +174,17 @@ bool fit_at(const Bins& bins, const std::vector<double>& X, const std::vector<do
   return true;
 }
 
+double distance_to_polyline(const std::vector<Point2>& line, double x, double z) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s + 1 < line.size(); ++s) {
+    const double ax = line[s][0], az = line[s][1], bx = line[s + 1][0] - ax, bz = line[s + 1][1] - az;
+    const double l2 = bx * bx + bz * bz;
+    const double t = l2 > 0 ? std::clamp(((x - ax) * bx + (z - az) * bz) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(x - ax - t * bx, z - az - t * bz));
+  }
+  return best;
+}
+
 }  // namespace
 
 void check_particles_inputs(const GeomechInputs& in) {
@@ -180,9 +202,29 @@ void check_particles_inputs(const GeomechInputs& in) {
   }
   if (in.particle_loading != "auto" && in.particle_loading != "faces" && in.particle_loading != "inner")
     throw InputError(fmt::format("geomech.particle_loading = \"{}\": allowed auto, faces, inner", in.particle_loading));
-  if (!in.geometry.faults.empty())
-    throw InputError("[[faults]] with engine = \"particles\": faults as particle properties are not implemented yet; use "
-                     "engine = \"mdem\"");
+  if (!(in.particle_load_increment >= 0) || !std::isfinite(in.particle_load_increment))
+    throw InputError(fmt::format("geomech.particle_load_increment = {:g} Pa: must be >= 0 and finite", in.particle_load_increment));
+  if (in.faults.size() != in.geometry.faults.size())
+    throw InputError(fmt::format("particles engine: {} fault properties for {} fault polylines", in.faults.size(),
+                                 in.geometry.faults.size()));
+  for (std::size_t f = 0; f < in.faults.size(); ++f) {
+    const GeomechInputs::FaultProperties& fp = in.faults[f];
+    if (in.geometry.faults[f].size() < 2)
+      throw InputError(fmt::format("faults.{}.points: {} point(s): a fault needs at least 2", fp.name, in.geometry.faults[f].size()));
+    if (!(fp.kn >= 0) || !std::isfinite(fp.kn))
+      throw InputError(fmt::format("faults.{}.normal_stiffness = {:g} N/m: must be > 0 (0: the host's)", fp.name, fp.kn));
+    if (fp.from_step < 1)
+      throw InputError(fmt::format("faults.{}.from_step = {}: must be >= 1", fp.name, fp.from_step));
+    if (fp.reduced_from_step != 0 &&
+        (fp.reduced_from_step < fp.from_step || fp.reduced_from_step > static_cast<int>(in.dp.size())))
+      throw InputError(fmt::format("faults.{}.reduced_from_step = {}: allowed from_step ({}) to the number of steps ({})",
+                                   fp.name, fp.reduced_from_step, fp.from_step, in.dp.size()));
+    if (!std::isfinite(fp.ks))
+      throw InputError(fmt::format("faults.{}.shear_stiffness = {:g} N/m: must be >= 0", fp.name, fp.ks));
+    if (!(fp.friction >= 0 && fp.friction < kPi / 2) || (fp.reduced_from_step > 0 && !(fp.reduced_friction >= 0 && fp.reduced_friction < kPi / 2)))
+      throw InputError(fmt::format("faults.{}.friction_angle = {:g} rad (reduced {:g}): allowed [0, pi/2)", fp.name, fp.friction,
+                                   fp.reduced_friction));
+  }
   for (std::size_t k = 0; k < in.dp.size(); ++k) {
     if (in.dp[k].size() != in.geometry.reservoirs.size())
       throw InputError(fmt::format("particles engine: schedule step {} has {} dp values for {} compartments", k + 1,
@@ -245,8 +287,47 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     const PointClass c = classify(g, disks[p].x, disks[p].z);
     compartment[p] = c.compartment;
     material[p] = c.material;
-    m.add_disk(disks[p].x, disks[p].z, R, mat_index[static_cast<std::size_t>(c.material)]);
   }
+  // Faults (thesis §2.6, Table 2.3): the disks whose centres lie within R sqrt3 / 2 of the
+  // polyline (half the spacing of the hexagonal lattice's lines: one line of disks for a fault
+  // along one, at 0 or +-60 deg) take the fault's properties: their contacts' friction
+  // tan(friction angle) (a contact takes the smaller of its two disks'), their stiffness the
+  // fault's kn, ks (or the host's), unbonded while the fault slides.
+  const double band = 0.5 * kSqrt3 * R * (1 + 1e-9);
+  std::vector<int> fault_of(n, -1);
+  for (std::size_t f = 0; f < g.faults.size(); ++f) {
+    long count = 0;
+    for (std::size_t p = 0; p < n; ++p)
+      if (fault_of[p] < 0 && distance_to_polyline(g.faults[f], disks[p].x, disks[p].z) < band) {
+        fault_of[p] = static_cast<int>(f);
+        ++count;
+      }
+    if (count == 0)
+      throw InputError(fmt::format("[[faults]] {}: no disk's centre lies within {:g} m of it (particle radius {:g} m): "
+                                   "lengthen the fault or use smaller disks",
+                                   in.faults[f].name, band, R));
+  }
+  // per fault and host material, the fault disks' material
+  std::vector<std::vector<std::uint16_t>> fault_mat(g.faults.size(), std::vector<std::uint16_t>(in.materials.size()));
+  auto fault_material = [&](std::size_t f, std::size_t q, double friction) {
+    const GeomechInputs::FaultProperties& fp = in.faults[f];
+    const Stiffness& k = stiffness[q];
+    return DiskMaterial{fp.kn > 0 ? fp.kn : k.kn, fp.ks >= 0 ? fp.ks : std::max(0.0, k.ks), std::tan(friction), k.density};
+  };
+  for (std::size_t f = 0; f < g.faults.size(); ++f)
+    for (std::size_t q = 0; q < in.materials.size(); ++q)
+      fault_mat[f][q] = m.add_material(fault_material(f, q, in.faults[f].friction));
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::size_t q = static_cast<std::size_t>(material[p]);
+    m.add_disk(disks[p].x, disks[p].z, R, fault_of[p] >= 0 ? fault_mat[static_cast<std::size_t>(fault_of[p])][q] : mat_index[q]);
+  }
+  auto on_fault = [&](std::uint32_t i, std::uint32_t j) { return fault_of[i] >= 0 || fault_of[j] >= 0; };
+  auto fault_of_pair = [&](std::uint32_t i, std::uint32_t j) { return fault_of[i] >= 0 ? fault_of[i] : fault_of[j]; };
+  // A fault locked at the start (state locked, or sliding from a later step) is glued: its
+  // disks' contacts get an unbreakable contact bond, removed when it starts to slide.
+  auto locked_at = [&](std::size_t f, std::size_t step) {
+    return !in.faults[f].sliding || static_cast<std::size_t>(in.faults[f].from_step) > step;
+  };
   Options o;
   o.dt = 1;
   m.set_options(o);
@@ -257,8 +338,19 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     if (disks[p].row == static_cast<int>(nrow) - 1)
       m.fixity()[p] |= in.bottom == Bottom::fixed ? (fix_x | fix_z) : fix_z;
   }
-  if (failing) {
-    // Gravity first, unbonded, under the box's rollers (thesis §2.4.1: "after packing,
+  BondType glue;  // unbreakable: the elastic model's bonds, and a locked fault's
+  glue.kind = BondKind::contact;
+  glue.normal_strength = glue.shear_strength = std::numeric_limits<double>::infinity();
+  const std::uint16_t glue_type = m.add_bond_type(glue);
+  const bool settled = failing || !g.faults.empty();
+  if (settled) {
+    // a fault locked for good is glued from the start; one that slides (from step 1 or later)
+    // slides under gravity too, so that step 0 is its equilibrium (the slip under gravity is not
+    // reported) and a later start releases only the depletion's shear
+    m.install_bonds(glue_type, 1e-9 * R, [&](std::uint32_t i, std::uint32_t j) {
+      return on_fault(i, j) && !in.faults[static_cast<std::size_t>(fault_of_pair(i, j))].sliding;
+    });
+    // Gravity first, unbonded (but for locked faults), under the box's rollers (thesis §2.4.1: "after packing,
     // gravitational force is added under zero lateral strain ... finally, [the] bonds are
     // inserted"): the bonds' strengths then see the section's own stress.
     Options q = m.options();
@@ -273,34 +365,55 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     std::fill(m.vx().begin(), m.vx().end(), 0.0);
     std::fill(m.vz().begin(), m.vz().end(), 0.0);
     std::fill(m.w().begin(), m.w().end(), 0.0);
+    // sliding faults that start later are glued in the settled state until from_step
+    m.install_bonds(glue_type, 1e-9 * R, [&](std::uint32_t i, std::uint32_t j) {
+      if (!on_fault(i, j)) return false;
+      const auto& fp = in.faults[static_cast<std::size_t>(fault_of_pair(i, j))];
+      return fp.sliding && fp.from_step > 1;
+    });
+  }
+  if (settled && !failing) {
+    // elastic rock beside the faults: every touching pair off a fault glued in the settled state
+    m.install_bonds(glue_type, 1e-9 * R, [&](std::uint32_t i, std::uint32_t j) { return !on_fault(i, j); });
+  } else if (failing) {
     // A parallel bond per pair of materials (radius R, area A = 2 R, the other half of the
-    // pair's harmonic-mean kn and ks as kn_b A, ks_b A): tensile strength the smaller tensile
-    // strength of the two (the mean of each range), shear strength the smaller cohesion; a
-    // material without a strength does not break.
+    // pair's harmonic-mean kn and ks as kn_b A, ks_b A). Strengths per bond (Potyondy & Cundall
+    // 2004 §2.3 draw them per bond; here uniform, as the mdem engine's per cluster): tensile
+    // strength and shear strength (the cohesion) each drawn between its range's low and high
+    // for each of the two disks' materials, the smaller kept; a material without a strength
+    // does not break. Two draws per bond in the contact list's (i, j) order from a 64-bit
+    // Mersenne twister seeded with geomech.seed: the same scene gives the same bonds.
     const double inf = std::numeric_limits<double>::infinity();
     const std::size_t nm = in.materials.size();
     auto harmonic = [](double a, double b) { return a > 0 && b > 0 ? 2 * a * b / (a + b) : 0.0; };
     for (std::size_t a = 0; a < nm; ++a)
       for (std::size_t b = 0; b < nm; ++b) {
-        auto mean = [](const double r[2]) { return 0.5 * (r[0] + r[1]); };
-        const StrengthRange &sa = in.materials[a].strength, &sb = in.materials[b].strength;
         BondType t;
         t.kind = BondKind::parallel;
         t.radius_factor = 1;
         t.kn = 0.5 * harmonic(stiffness[a].kn, stiffness[b].kn) / (2 * R);
         t.ks = 0.5 * harmonic(std::max(0.0, stiffness[a].ks), std::max(0.0, stiffness[b].ks)) / (2 * R);
-        t.tensile_strength = std::min(sa.given ? mean(sa.tensile) : inf, sb.given ? mean(sb.tensile) : inf);
-        t.shear_strength_pb = std::min(sa.given ? mean(sa.cohesion) : inf, sb.given ? mean(sb.cohesion) : inf);
+        t.tensile_strength = t.shear_strength_pb = inf;  // replaced per bond below
         const std::uint16_t type = m.add_bond_type(t);
         m.install_bonds(type, 1e-9 * R, [&](std::uint32_t i, std::uint32_t j) {
-          return static_cast<std::size_t>(material[i]) == a && static_cast<std::size_t>(material[j]) == b;
+          return !on_fault(i, j) && static_cast<std::size_t>(material[i]) == a && static_cast<std::size_t>(material[j]) == b;
         });
       }
+    std::mt19937_64 gen(in.seed);
+    auto unit = [&gen] { return static_cast<double>(gen() >> 11) * (1.0 / 9007199254740992.0); };
+    for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+      const Model::PairView v = m.pair(k);
+      if (v.bond != BondKind::parallel) continue;
+      const double ut = unit(), us = unit();
+      auto draw = [](const double r[2], double u) { return r[0] + u * (r[1] - r[0]); };
+      const StrengthRange &si = in.materials[static_cast<std::size_t>(material[v.i])].strength,
+                          &sj = in.materials[static_cast<std::size_t>(material[v.j])].strength;
+      const double tensile = std::min(si.given ? draw(si.tensile, ut) : inf, sj.given ? draw(sj.tensile, ut) : inf);
+      const double shear = std::min(si.given ? draw(si.cohesion, us) : inf, sj.given ? draw(sj.cohesion, us) : inf);
+      m.set_bond_strengths(k, tensile, shear);
+    }
   } else {
-    BondType cb;  // unbreakable: the elastic model
-    cb.kind = BondKind::contact;
-    cb.normal_strength = cb.shear_strength = std::numeric_limits<double>::infinity();
-    m.install_bonds(m.add_bond_type(cb), 1e-9 * R);
+    m.install_bonds(glue_type, 1e-9 * R);  // the elastic model, stress-free
   }
   // Depletion: each disk stands for its cell of the packing (2 R by R sqrt3, the hexagonal
   // Voronoi cell's area) and takes the pressure change of the compartment holding its centre,
@@ -330,7 +443,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
   std::vector<Face> faces;
   for (std::size_t k = 0; k < m.n_pairs(); ++k) {
     const Model::PairView v = m.pair(k);
-    if (v.bond != BondKind::none && compartment[v.i] != compartment[v.j]) faces.push_back({v.i, v.j, v.nx, v.nz});
+    if ((v.bond != BondKind::none || v.touching) && compartment[v.i] != compartment[v.j]) faces.push_back({v.i, v.j, v.nx, v.nz});
   }
   const std::vector<double> x_ref = m.x(), z_ref = m.z();
   std::vector<std::vector<double>> ux_steps{std::vector<double>(n, 0.0)}, uz_steps{std::vector<double>(n, 0.0)};
@@ -366,31 +479,102 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     }
     return out;
   };
+  // For ParaView (state.h ParticleData): the disks, and per step their displacements and contacts.
+  ParticleData particle_data;
+  particle_data.x = x_ref;
+  particle_data.z = z_ref;
+  particle_data.radius = m.radius();
+  particle_data.material = material;
+  particle_data.compartment = compartment;
+  particle_data.fault = fault_of;
+  auto record_particles = [&] {
+    ParticleData::Step ps;
+    ps.ux.resize(n);
+    ps.uz.resize(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      ps.ux[p] = m.x()[p] - x_ref[p];
+      ps.uz[p] = m.z()[p] - z_ref[p];
+    }
+    for (std::size_t k = 0; k < m.n_pairs(); ++k) {
+      const Model::PairView v = m.pair(k);
+      if (!v.touching) continue;
+      ps.i.push_back(v.i);
+      ps.j.push_back(v.j);
+      ps.fn.push_back(v.fn + v.fn_bond);
+      ps.fs.push_back(v.fs + v.fs_bond);
+      ps.bond.push_back(static_cast<std::uint8_t>(v.bond));
+    }
+    particle_data.steps.push_back(std::move(ps));
+  };
+  record_particles();
   // step 0: the settled state (stress-free without gravity); the changes are measured from it
-  contact_steps.push_back(failing ? record_contacts(std::vector<double>(n, 0.0)) : std::vector<ContactRecord>{});
+  contact_steps.push_back(settled ? record_contacts(std::vector<double>(n, 0.0)) : std::vector<ContactRecord>{});
   std::vector<long> step_end_cycle{m.cycles_done()};
+  // Quasi-static loading with strengths: each step's change of alpha dp in increments of at
+  // most `increment` (engine.h particle_load_increment), each relaxed.
+  bool sliding_faults = false;
+  for (const auto& fp : in.faults) sliding_faults = sliding_faults || fp.sliding;
+  const bool path_dependent = failing || sliding_faults;
+  double increment = in.particle_load_increment;
+  // The increments before a step's last are relaxed to an unbalanced-force ratio of 1e-4 (or
+  // the step's tolerance if looser), the last to the step's: on the Table 2.1 model with 5 MPa
+  // bonds (particles.cracks_figs_2_9_2_10) 1e-4 gave crack counts within 4 % of 1e-5's at a
+  // third of the cycles; 1e-3 gave 15 % more cracks (the overshoot again).
+  constexpr double kIntermediateTolerance = 1e-4;
+  if (path_dependent && !(increment > 0)) {
+    // half the smallest positive strength (a strength of 0 breaks its bonds at once), or
+    // kFaultIncrement for sliding faults in unbreakable rock
+    increment = std::numeric_limits<double>::infinity();
+    for (const auto& mm : in.materials)
+      if (mm.strength.given)
+        for (double low : {mm.strength.tensile[0], mm.strength.cohesion[0]})
+          if (low > 0) increment = std::min(increment, 0.5 * low);
+    if (!std::isfinite(increment)) increment = kFaultIncrement;
+  }
+  std::vector<double> alpha_dp_previous(n, 0.0);
   for (std::size_t k = 0; k < in.dp.size(); ++k) {
     std::vector<double> alpha_dp(n, 0.0);
+    double change = 0;
     for (std::size_t p = 0; p < n; ++p) {
       const int c = compartment[p];
       const double d = c >= 0 ? in.dp[k][static_cast<std::size_t>(c)] : 0.0;
       alpha_dp[p] = in.materials[static_cast<std::size_t>(material[p])].biot * d;
+      change = std::max(change, std::abs(alpha_dp[p] - alpha_dp_previous[p]));
     }
-    std::fill(m.fx_external().begin(), m.fx_external().end(), 0.0);
-    std::fill(m.fz_external().begin(), m.fz_external().end(), 0.0);
-    for (const Face& f : faces) {
-      const auto [li, lj] = face_loads(alpha_dp[f.i], alpha_dp[f.j]);
-      m.fx_external()[f.i] += li * f.nx;
-      m.fz_external()[f.i] += li * f.nz;
-      m.fx_external()[f.j] += lj * f.nx;
-      m.fz_external()[f.j] += lj * f.nz;
+    // faults that start to slide at this step (1-based k + 1) lose their glue; triggers lower
+    // the friction (thesis §2.6: slip triggered by reducing the fault's friction)
+    for (std::size_t f = 0; f < g.faults.size(); ++f) {
+      const GeomechInputs::FaultProperties& fp = in.faults[f];
+      if (locked_at(f, k) && !locked_at(f, k + 1))
+        m.remove_bonds([&](std::uint32_t i, std::uint32_t j) { return on_fault(i, j) && fault_of_pair(i, j) == static_cast<int>(f); });
+      if (fp.sliding && fp.reduced_from_step == static_cast<int>(k + 1))
+        for (std::size_t q = 0; q < in.materials.size(); ++q) m.set_material(fault_mat[f][q], fault_material(f, q, fp.reduced_friction));
     }
-    try {
-      settle_statically(m, in.relax.tolerance, in.relax.max_cycles);
-    } catch (const NumericalError& e) {
-      throw NumericalError(fmt::format("particles engine: schedule step {}: {}: raise geomech.max_cycles or the tolerance", k + 1,
-                                       e.what()));
+    const long n_sub =
+        path_dependent && increment > 0 && std::isfinite(increment) ? std::max(1L, static_cast<long>(std::ceil(change / increment - 1e-9))) : 1;
+    for (long sub = 1; sub <= n_sub; ++sub) {
+      const double w = static_cast<double>(sub) / static_cast<double>(n_sub);
+      std::fill(m.fx_external().begin(), m.fx_external().end(), 0.0);
+      std::fill(m.fz_external().begin(), m.fz_external().end(), 0.0);
+      for (const Face& f : faces) {
+        const double ai = alpha_dp_previous[f.i] + w * (alpha_dp[f.i] - alpha_dp_previous[f.i]);
+        const double aj = alpha_dp_previous[f.j] + w * (alpha_dp[f.j] - alpha_dp_previous[f.j]);
+        const auto [li, lj] = face_loads(ai, aj);
+        m.fx_external()[f.i] += li * f.nx;
+        m.fz_external()[f.i] += li * f.nz;
+        m.fx_external()[f.j] += lj * f.nx;
+        m.fz_external()[f.j] += lj * f.nz;
+      }
+      try {
+        const double tol = sub < n_sub ? std::max(in.relax.tolerance, kIntermediateTolerance) : in.relax.tolerance;
+        settle_statically(m, tol, in.relax.max_cycles);
+      } catch (const NumericalError& e) {
+        throw NumericalError(fmt::format("particles engine: schedule step {}{}: {}: raise geomech.max_cycles or the tolerance",
+                                         k + 1, n_sub > 1 ? fmt::format(", load increment {} of {}", sub, n_sub) : "",
+                                         e.what()));
+      }
     }
+    alpha_dp_previous = alpha_dp;
     std::vector<double> ux(n), uz(n);
     for (std::size_t p = 0; p < n; ++p) {
       ux[p] = m.x()[p] - x_ref[p];
@@ -399,6 +583,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     ux_steps.push_back(std::move(ux));
     uz_steps.push_back(std::move(uz));
     contact_steps.push_back(record_contacts(alpha_dp));
+    record_particles();
     step_end_cycle.push_back(m.cycles_done());
     tick();
   }
@@ -489,7 +674,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
   };
   // the settled state's (zero without gravity): the changes are measured from it
   std::vector<std::array<double, 3>> stress0(grid.size(), {0.0, 0.0, 0.0});
-  if (failing)
+  if (settled)
 #pragma omp parallel for schedule(static)
     for (std::size_t q = 0; q < grid.size(); ++q) stress0[q] = node_stress(contact_steps[0], contact_bins_of[0], q);
   // cracks: the broken bonds, each with the schedule step it broke in
@@ -579,6 +764,62 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     }
     st.steps.push_back(std::move(s));
   }
+  // Relative shear displacement along each fault (state.h FaultProfile; thesis Fig 2.14): at
+  // points every disk diameter along the polyline, the mean displacement along t (the unit
+  // vector from the fault's first point to its last) of the disks beside the fault band on its
+  // + side (n = (-t_z, t_x) of the segment) less that on its - side: the two lattice lines next
+  // to the band (band <= |distance| < band + 2 R sqrt3) within a disk diameter along the
+  // fault; from the step-0 state. It includes the elastic shear of the band and of one lattice
+  // line either side (a locked fault's RSD is that alone).
+  const Bins side_bins = make_bins(x_ref, z_ref, 0, 0, g.width, g.depth, 4 * R);
+  for (std::size_t f = 0; f < g.faults.size(); ++f) {
+    const std::vector<Point2>& line = g.faults[f];
+    const double Lx = line.back()[0] - line.front()[0], Lz = line.back()[1] - line.front()[1], L = std::hypot(Lx, Lz);
+    const double tx = L > 0 ? Lx / L : 1.0, tz = L > 0 ? Lz / L : 0.0;
+    FaultProfile prof;
+    prof.name = in.faults[f].name;
+    std::vector<std::vector<std::uint32_t>> plus, minus;
+    for (std::size_t sgi = 0; sgi + 1 < line.size(); ++sgi) {
+      const double ax = line[sgi][0], az = line[sgi][1], bx = line[sgi + 1][0] - ax, bz = line[sgi + 1][1] - az;
+      const double len = std::hypot(bx, bz);
+      if (!(len > 0)) continue;
+      const double sx = bx / len, sz = bz / len, nx = -sz, nz = sx;
+      const long pieces = std::max(1L, static_cast<long>(std::lround(len / (2 * R))));
+      for (long q = 0; q < pieces; ++q) {
+        const double a = (static_cast<double>(q) + 0.5) / static_cast<double>(pieces);
+        const double px = ax + a * bx, pz = az + a * bz;
+        std::vector<std::uint32_t> pl, mi;
+        side_bins.around(px, pz, band + 2 * kSqrt3 * R + 2 * R, [&](std::uint32_t p) {
+          if (fault_of[p] >= 0) return;
+          const double dx = x_ref[p] - px, dz = z_ref[p] - pz;
+          const double along = dx * sx + dz * sz, across = dx * nx + dz * nz;
+          if (std::abs(along) > 2 * R || std::abs(across) < band || std::abs(across) >= band + 2 * kSqrt3 * R) return;
+          // the side by the fault's n = (-t_z, t_x) (FaultProfile), also where a segment turns
+          const bool plus_side = (across > 0) == (nx * -tz + nz * tx >= 0);
+          (plus_side ? pl : mi).push_back(p);
+        });
+        if (pl.empty() || mi.empty()) continue;  // at the section's edge
+        prof.x.push_back(px);
+        prof.z.push_back(pz);
+        plus.push_back(std::move(pl));
+        minus.push_back(std::move(mi));
+      }
+    }
+    for (std::size_t k = 0; k < ux_steps.size(); ++k) {
+      std::vector<double> r(prof.x.size(), 0.0);
+      for (std::size_t q = 0; q < prof.x.size(); ++q) {
+        auto mean = [&](const std::vector<std::uint32_t>& set) {
+          double sum = 0;
+          for (std::uint32_t p : set) sum += ux_steps[k][p] * tx + uz_steps[k][p] * tz;
+          return sum / static_cast<double>(set.size());
+        };
+        r[q] = mean(plus[q]) - mean(minus[q]);
+      }
+      prof.rsd.push_back(std::move(r));
+    }
+    st.faults.push_back(std::move(prof));
+  }
+  st.particles = std::move(particle_data);
   tick();
   return st;
 }

@@ -84,6 +84,24 @@ struct FaultProfile {
   std::vector<std::vector<double>> rsd;   // [step][point], m
 };
 
+// The particle engine's disks and contacts per step, for ParaView (particles_step_<k>.vtp,
+// contacts_step_<k>.vtp): the disks' positions at step 0 (the settled state), radii,
+// materials (indices of the scene's materials), compartments (-1 outside) and faults (-1
+// none); per step their displacements from step 0 and the touching or bonded contacts with the
+// normal (compression +) and shear force of spring and bond together (N/m) and the intact
+// bond's kind (0 none, 1 contact bond, 2 parallel bond).
+struct ParticleData {
+  std::vector<double> x, z, radius;
+  std::vector<int> material, compartment, fault;
+  struct Step {
+    std::vector<double> ux, uz;
+    std::vector<std::uint32_t> i, j;
+    std::vector<double> fn, fs;
+    std::vector<std::uint8_t> bond;
+  };
+  std::vector<Step> steps;
+};
+
 struct GeomechState {
   Grid2D grid;                       // reporting grid (depth)
   std::vector<std::uint8_t> region;  // Region per node, row-major like the fields
@@ -92,6 +110,7 @@ struct GeomechState {
   std::vector<StepState> steps;      // steps[0] is the initial state (zero change)
   std::optional<MeshData> mesh;      // mesh-based engines only
   std::vector<FaultProfile> faults;  // mesh-based engines with faults
+  std::optional<ParticleData> particles;  // the particle engine only
 };
 
 }  // namespace fourd::geomech

@@ -308,6 +308,199 @@ Result particles_depletion_table_2_1() {
   return res;
 }
 
+// Thesis §2.5, Figs 2.9-2.10: the Table 2.1 model with parallel bonds of 5 MPa (tensile and
+// shear), inserted after gravity, depleted by 60 MPa and then 100 MPa. The thesis gives the
+// pattern in words, and these are its claims, measured on the broken bonds:
+//  - "while bonds fail largely in shear within the reservoir, tensile bond failures dominate
+//    outside" (60 MPa outside; 100 MPa inside, where at 60 MPa only a few break);
+//  - "bond breakage also in the surrounding material, in particular near the reservoir edges";
+//  - "the fracture propagation follows the contour of zero horizontal stress" of Fig 1.11 (the
+//    elastic change): a tensile crack outside lies where Geertsma's change of stress has a
+//    tensile principal value (the bonds carry only the change since they were installed);
+//  - after 100 MPa "the number of cracks inside and outside the reservoir increase
+//    significantly".
+// 50 m disks (4,800; 40 m disks give the same fractions, docs/validation.md)
+// and load increments of 5 MPa (the strength; 2.5 MPa changed the counts by 3-7 % at 40 m)
+// keep the case near a minute. Bonds on the outline (the contact point within R / 2 of it) are
+// counted apart: they join the reservoir's disks to the rock's.
+Result particles_cracks_figs_2_9_2_10() {
+  Result res;
+  const double radius = 50;
+  GeomechInputs in = table_2_1(10000, 4300, 50);
+  const double f = std::sqrt(3.0) / 4, kn = 24e9, ks = 12e9;
+  const double lambda = f * (kn - ks), mu = f * (kn + ks);
+  const double nu = lambda / (2 * (lambda + mu)), E = 2 * mu * (1 + nu);
+  for (auto& m : in.materials) {
+    m.E = E;
+    m.nu = nu;
+    m.strength.given = true;
+    for (int i = 0; i < 2; ++i) {
+      m.strength.tensile[i] = m.strength.cohesion[i] = 5e6;
+      m.strength.friction[i] = 30 * 3.14159265358979323846 / 180;  // contact friction tan 30 deg (Table 2.1 gives none)
+    }
+  }
+  in.dp = {{-60e6}, {-100e6}};
+  in.sw = {std::nullopt, std::nullopt};
+  in.particle_radius = radius;
+  in.particle_load_increment = 5e6;
+  in.relax.tolerance = 1e-5;
+  const GeomechState st = run_engine("particles", in);
+  const GeertsmaEngine elastic(ElasticHalfPlane{E, nu, 1.0}, in.geometry.reservoirs[0]);
+  const double xl = 3000, xr = 7000, top = 2000, bottom = 2500;
+  struct Count {
+    long inside_tensile = 0, inside_shear = 0, outline = 0, outside_tensile = 0, outside_shear = 0;
+    long near_edges = 0, tensile_where_elastic_tension = 0;
+    double shallowest = 1e30;
+  };
+  std::vector<Count> counts;
+  for (std::size_t k = 1; k < st.steps.size(); ++k) {
+    Count c;
+    const auto& cr = st.steps[k].cracks;
+    for (std::size_t i = 0; i + 5 < cr.size(); i += 6) {
+      const double x = cr[i], z = cr[i + 1];
+      const bool tensile = cr[i + 3] == 1;
+      // signed distance to the rectangle's outline (negative inside)
+      const double dx = std::max(xl - x, x - xr), dz = std::max(top - z, z - bottom);
+      const double dist = (dx > 0 || dz > 0) ? std::hypot(std::max(dx, 0.0), std::max(dz, 0.0)) : std::max(dx, dz);
+      if (std::abs(dist) < 0.5 * radius) {
+        ++c.outline;
+      } else if (dist < 0) {
+        ++(tensile ? c.inside_tensile : c.inside_shear);
+      } else {
+        ++(tensile ? c.outside_tensile : c.outside_shear);
+        c.shallowest = std::min(c.shallowest, z);
+        // near an edge: within 600 m (1.2 reservoir thicknesses) of a side face
+        const double ex = std::min(std::abs(x - xl), std::abs(x - xr)), ez = std::max({top - z, 0.0, z - bottom});
+        if (std::hypot(ex, ez) < 600) ++c.near_edges;
+        if (tensile) {
+          const ReservoirResponse r = elastic.at(x, z, in.dp[k - 1][0]);
+          const double smin = 0.5 * (r.dsxx + r.dszz) - std::hypot(0.5 * (r.dsxx - r.dszz), r.dsxz);
+          if (smin < 0) ++c.tensile_where_elastic_tension;
+        }
+      }
+    }
+    counts.push_back(c);
+  }
+  Table t{"Broken bonds of the Table 2.1 model (5 MPa bonds, 50 m disks)",
+          {"dp (MPa)", "inside: tensile", "inside: shear", "on the outline", "outside: tensile", "outside: shear",
+           "outside within 600 m of an edge", "shallowest outside (m)"},
+          {}};
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    const Count& c = counts[k];
+    t.rows.push_back({fmt::format("{:g}", -in.dp[k][0] / 1e6), std::to_string(c.inside_tensile), std::to_string(c.inside_shear),
+                      std::to_string(c.outline), std::to_string(c.outside_tensile), std::to_string(c.outside_shear),
+                      std::to_string(c.near_edges), c.shallowest < 1e29 ? fmt::format("{:.0f}", c.shallowest) : "-"});
+  }
+  res.tables.push_back(t);
+  const Count &a = counts[0], &b = counts[1];
+  // no cracks to count: NaN, which fails the figure
+  auto frac = [](long n, long d) { return d > 0 ? static_cast<double>(n) / static_cast<double>(d) : std::nan(""); };
+  const long out_a = a.outside_tensile + a.outside_shear, in_b = b.inside_tensile + b.inside_shear;
+  // Tolerances are the thesis's words read as fractions: "dominate" and "largely" as at least
+  // 3 in 4 (at most 1/4 the other way); "in particular near the edges" as most (at least 1/2);
+  // "follows the zero contour" as at least 9 in 10 (what a crack pattern not guided by the
+  // elastic change would rarely give: the tension lobes cover a fraction of the section).
+  res.figures.push_back({"60 MPa, outside: fraction of shear cracks (tensile dominate)",
+                         frac(a.outside_shear, out_a), 0, 0.25, Compare::at_most, "1"});
+  res.figures.push_back({"100 MPa, inside: fraction of tensile cracks (shear dominate)",
+                         frac(b.inside_tensile, in_b), 0, 0.25, Compare::at_most, "1"});
+  res.figures.push_back({"60 MPa, outside: fraction away from the edges (more than 600 m)",
+                         1 - frac(a.near_edges, out_a), 0, 0.5, Compare::at_most, "1"});
+  res.figures.push_back({"60 MPa: tensile cracks outside where the elastic change has no tension",
+                         1 - frac(a.tensile_where_elastic_tension, a.outside_tensile), 0, 0.1, Compare::at_most, "1"});
+  res.figures.push_back({"100 MPa: tensile cracks outside where the elastic change has no tension",
+                         1 - frac(b.tensile_where_elastic_tension, b.outside_tensile), 0, 0.1, Compare::at_most, "1"});
+  // "increase significantly": at least twice as many, inside and outside (the reciprocal is
+  // the figure: at most 1/2)
+  res.figures.push_back({"cracks outside, 60 MPa over 100 MPa", frac(out_a, b.outside_tensile + b.outside_shear), 0, 0.5,
+                         Compare::at_most, "1"});
+  res.figures.push_back({"cracks inside, 60 MPa over 100 MPa",
+                         frac(a.inside_tensile + a.inside_shear, in_b), 0, 0.5, Compare::at_most, "1"});
+  res.notes.push_back(fmt::format("{} disks of {:g} m; the shallowest crack outside after 100 MPa at {:.0f} m (the thesis's "
+                                  "Fig 2.10 shows cracks reaching the surface: see docs/validation.md)",
+                                  static_cast<long>(std::floor((10000 - radius) / (2 * radius))) *
+                                      (static_cast<long>(std::floor((4300 - 2 * radius) / (radius * std::sqrt(3.0)))) + 1),
+                                  radius, b.shallowest));
+  return res;
+}
+
+// Thesis §2.6.1, Figs 2.13-2.14: a normal fault to the right of a depleting reservoir. The
+// Table 2.1 section with a 2500 m x 500 m reservoir at 2000 m, a 1480 m fault dipping 60 deg away
+// from it (the reservoir in its foot wall, Table 2.3: fault disks kn 1 GN/m, ks 0.5 GN/m,
+// friction 0.3), depleted by 20 and 40 MPa; elastic rock (unbreakable bonds) so that the fault
+// alone slides. The thesis's words: "the hanging wall moves downward", "the deformation of the
+// lower boundary increases the amount of slip, while the deformation of the upper boundary of
+// the reservoir decreases the slip", and Fig 2.14 grows from 20 to 40 MPa. The same fault
+// locked (its disks glued) gives the band's elastic shear, against which the slip is measured.
+Result particles_fault_fig_2_14() {
+  Result res;
+  const double radius = 50;
+  GeomechInputs in = table_2_1(10000, 4300, 50);
+  const double f = std::sqrt(3.0) / 4, kn = 24e9, ks = 12e9;
+  const double lambda = f * (kn - ks), mu = f * (kn + ks);
+  const double nu = lambda / (2 * (lambda + mu)), E = 2 * mu * (1 + nu);
+  for (auto& m : in.materials) {
+    m.E = E;
+    m.nu = nu;
+  }
+  in.geometry.reservoirs = {rect(3750, 6250, 2000, 2500)};
+  // 1480 m at 60 deg, centred at 2250 m depth 500 m right of the reservoir; first point the top
+  const double c60 = 0.5 * 1480 * 0.5, s60 = 0.5 * 1480 * std::sqrt(3.0) / 2;
+  in.geometry.faults = {{{6750 - c60, 2250 - s60}, {6750 + c60, 2250 + s60}}};
+  GeomechInputs::FaultProperties fp;
+  fp.name = "fault";
+  fp.friction = std::atan(0.3);
+  fp.kn = 1e9;
+  fp.ks = 0.5e9;
+  in.faults = {fp};
+  in.dp = {{-20e6}, {-40e6}};
+  in.sw = {std::nullopt, std::nullopt};
+  in.particle_radius = radius;
+  in.relax.tolerance = 1e-5;
+  const GeomechState sliding = run_engine("particles", in);
+  in.faults[0].sliding = false;
+  const GeomechState locked = run_engine("particles", in);
+  // t runs down-dip (first point the top); + side n = (-t_z, t_x) is the foot wall: the normal
+  // slip (hanging wall down-dip against the foot wall) is -RSD.
+  const FaultProfile &ps = sliding.faults.at(0), &pl = locked.faults.at(0);
+  auto peak = [](const std::vector<double>& r, std::size_t* at = nullptr) {
+    double m = 0;
+    for (std::size_t q = 0; q < r.size(); ++q)
+      if (-r[q] > m) {
+        m = -r[q];
+        if (at) *at = q;
+      }
+    return m;
+  };
+  std::size_t at = 0;
+  const double s20 = peak(ps.rsd[1]), s40 = peak(ps.rsd[2], &at);
+  double locked_max = 0, top_slip = -ps.rsd[2].front();
+  for (double r : pl.rsd[2]) locked_max = std::max(locked_max, std::abs(r));
+  Table t{"Normal slip along the fault (hanging wall down-dip against the foot wall), m", {"z (m)", "20 MPa", "40 MPa", "locked, 40 MPa"}, {}};
+  for (std::size_t q = 0; q < ps.z.size(); ++q)
+    t.rows.push_back({fmt::format("{:.0f}", ps.z[q]), fmt::format("{:.4f}", -ps.rsd[1][q]), fmt::format("{:.4f}", -ps.rsd[2][q]),
+                      fmt::format("{:.4f}", -pl.rsd[2][q])});
+  res.tables.push_back(t);
+  // "the hanging wall moves downward": the peak normal slip is positive, at least 1 cm (the
+  // locked band's whole shear is a few cm)
+  res.figures.push_back({"40 MPa: 1 cm over the peak normal slip (the hanging wall moves down)", s40 > 0 ? 0.01 / s40 : 1e9, 0, 1,
+                         Compare::at_most, "1"});
+  // grows with depletion: at least 1.5 times from 20 to 40 MPa (a fault at the Coulomb limit
+  // grows at least in proportion; 1.5 leaves room for a threshold)
+  res.figures.push_back({"peak slip, 20 MPa over 40 MPa", s20 / s40, 0, 1 / 1.5, Compare::at_most, "1"});
+  // the upper boundary decreases the slip, the lower increases it: at the fault's top (above the
+  // reservoir) less than half the peak, and the peak at or below the reservoir's top
+  res.figures.push_back({"40 MPa: slip at the fault's top over the peak", top_slip / s40, 0, 0.5, Compare::at_most, "1"});
+  res.figures.push_back({"40 MPa: reservoir top (2000 m) less the depth of the peak slip", 2000 - ps.z[at], 0, 0, Compare::at_most, "m"});
+  // sliding, not the band's elastic shear: the locked fault's largest |RSD| at most half the
+  // sliding one's peak
+  res.figures.push_back({"40 MPa: locked fault's largest |RSD| over the sliding peak", locked_max / s40, 0, 0.5, Compare::at_most, "1"});
+  res.notes.push_back(fmt::format("peak normal slip {:.3f} m at 20 MPa, {:.3f} m at 40 MPa (z = {:.0f} m); locked {:.3f} m; {} "
+                                  "sample points every {:g} m",
+                                  s20, s40, ps.z[at], locked_max, ps.z.size(), 2 * radius));
+  return res;
+}
+
 // Case b, second half: the ordinary boundaries. A nucleus of strain's displacement decays as
 // 1 / r in 2D, so rollers (ux = 0) at distance W / 2 and a fixed bottom (u = 0) at depth D
 // remove a boundary field of order 1 / L, and the subsidence deficit against the half-plane
@@ -1357,6 +1550,14 @@ std::vector<validation::Case> validation_cases() {
       {"particles.depletion_table_2_1", "thesis §2.4.1: the Table 2.1 depletion (10 MPa) by the particle engine (31,250 disks "
                                         "of 20 m) against the FEM on the same box and Geertsma's half-plane",
        particles_depletion_table_2_1},
+      {"particles.cracks_figs_2_9_2_10", "thesis §2.5, Figs 2.9-2.10: bond breakage of the Table 2.1 model (5 MPa bonds) "
+                                         "after 60 and 100 MPa of depletion: shear inside, tension outside near the edges, "
+                                         "where the elastic change is tensile",
+       particles_cracks_figs_2_9_2_10},
+      {"particles.fault_fig_2_14", "thesis §2.6.1, Figs 2.13-2.14: a Table 2.3 normal fault beside a depleting reservoir "
+                                   "(20, 40 MPa): the hanging wall slides down, more with depletion and below the reservoir's "
+                                   "top, beyond the locked fault's elastic shear",
+       particles_fault_fig_2_14},
   };
 }
 

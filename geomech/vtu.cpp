@@ -253,4 +253,76 @@ void write_vtu(const std::string& path, const TriMesh& mesh,
   write_atomically(path, out);
 }
 
+void write_vtp(const std::string& path, const std::vector<Point2>& points,
+               const std::vector<VtuField>& point_fields,
+               const std::vector<std::array<std::uint32_t, 2>>& lines,
+               const std::vector<VtuField>& cell_fields) {
+  for (std::size_t n = 0; n < points.size(); ++n)
+    if (!std::isfinite(points[n][0]) || !std::isfinite(points[n][1]))
+      throw InputError(fmt::format("cannot write {}: point {} is at ({}, {}); coordinates must be finite", path, n,
+                                   points[n][0], points[n][1]));
+  for (std::size_t l = 0; l < lines.size(); ++l)
+    for (std::uint32_t e : lines[l])
+      if (e >= points.size())
+        throw InputError(fmt::format("cannot write {}: line {} ends at point {}; there are {} points", path, l, e,
+                                     points.size()));
+  if (lines.empty() && !cell_fields.empty())
+    throw InputError(fmt::format("cannot write {}: cell fields need lines (the vertices carry point fields only)", path));
+  std::set<std::string> names;
+  check_fields(path, point_fields, "point_fields", points.size(), "point", names);
+  check_fields(path, cell_fields, "cell_fields", lines.size(), "line", names);
+
+  const bool as_vertices = lines.empty();
+  Buffer out;
+  put(out, "<?xml version=\"1.0\"?>\n");
+  put(out, "<!-- FourD particles: points are (x, -z, 0) m (z down in FourD, y up here); vectors "
+      "(ux, uz) are written as (ux, -uz, 0) -->\n");
+  put(out, "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
+  put(out, "  <PolyData>\n");
+  put(out, "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" "
+      "NumberOfPolys=\"0\">\n",
+      points.size(), as_vertices ? points.size() : 0, lines.size());
+  put(out, "      <PointData>\n");
+  for (const VtuField& field : point_fields) put_field(out, field);
+  put(out, "      </PointData>\n");
+  put(out, "      <CellData>\n");
+  for (const VtuField& field : cell_fields) put_field(out, field);
+  put(out, "      </CellData>\n");
+  std::vector<double> xyz;
+  xyz.reserve(3 * points.size());
+  for (const Point2& p : points) {
+    xyz.push_back(p[0]);
+    xyz.push_back(-p[1] + 0.0);
+    xyz.push_back(0.0);
+  }
+  put(out, "      <Points>\n");
+  put(out, "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">");
+  put_values(out, xyz);
+  put(out, "</DataArray>\n");
+  put(out, "      </Points>\n");
+  std::vector<long long> connectivity, offsets;
+  if (as_vertices) {
+    for (std::size_t n = 0; n < points.size(); ++n) {
+      connectivity.push_back(static_cast<long long>(n));
+      offsets.push_back(static_cast<long long>(n + 1));
+    }
+  } else {
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+      connectivity.push_back(lines[l][0]);
+      connectivity.push_back(lines[l][1]);
+      offsets.push_back(static_cast<long long>(2 * (l + 1)));
+    }
+  }
+  if (as_vertices) put(out, "      <Verts>\n");
+  else put(out, "      <Lines>\n");
+  put_int_array(out, "Int64", "connectivity", connectivity);
+  put_int_array(out, "Int64", "offsets", offsets);
+  if (as_vertices) put(out, "      </Verts>\n");
+  else put(out, "      </Lines>\n");
+  put(out, "    </Piece>\n");
+  put(out, "  </PolyData>\n");
+  put(out, "</VTKFile>\n");
+  write_atomically(path, out);
+}
+
 }  // namespace fourd::geomech

@@ -22,6 +22,8 @@
 //
 // Every file has the Int32 cell arrays "material" and "compartment" from the mesh (their
 // names are therefore reserved), then the caller's cell fields.
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,17 @@ struct VtuField {
 // O(n_nodes + n_triangles + values).
 void write_vtu(const std::string& path, const TriMesh& mesh,
                const std::vector<VtuField>& point_fields,
+               const std::vector<VtuField>& cell_fields);
+
+// Points, or lines between them, as a VTK XML PolyData (.vtp, ASCII), in the same axes and
+// with the same field conventions as write_vtu: e.g. a particle model's disks (each point a
+// vertex cell, `lines` empty) or its contacts (a line from disk i's centre to disk j's per
+// contact; then the cells are the lines and `cell_fields` has one value per line). Throws
+// InputError as write_vtu does: fields of the wrong size, a name empty or repeated, non-finite
+// values, a line's end that is not a point, cell fields without lines.
+void write_vtp(const std::string& path, const std::vector<Point2>& points,
+               const std::vector<VtuField>& point_fields,
+               const std::vector<std::array<std::uint32_t, 2>>& lines,
                const std::vector<VtuField>& cell_fields);
 
 }  // namespace fourd::geomech

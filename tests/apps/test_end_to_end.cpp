@@ -849,3 +849,31 @@ TEST_CASE("the Table 2.1 particle scene runs end to end: compaction and subsiden
   CHECK(std::fabs(at(szz1, 5000, 1000) - at(szz0, 5000, 1000)) < 1e6);
   CHECK(r.numbers.centre_below_true != 0.0);
 }
+
+TEST_CASE("a fault of particles in the Table 2.1 particle scene writes its RSD to geomech.h5: normal slip beside the depleted "
+          "reservoir",
+          "[apps][e2e]") {
+  const auto dir = test::temp_dir("e2e_particles_fault");
+  std::ifstream in(std::string(FOURD_SOURCE_DIR) + "/data/scenes/table21_particles.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = test::replace_once(text, "particle_radius = \"20 m\"", "particle_radius = \"90 m\"");
+  text = test::replace_once(text, "method = \"fd\"", "method = \"convolution\"");
+  // a Table 2.3 fault dipping 60 deg away from the reservoir's right edge (x = 7 km), the
+  // reservoir in its foot wall (thesis Fig 2.13)
+  text += "\n[[faults]]\nname = \"east\"\npoints = [[7200, 1609], [7940, 2891]]\nfriction_angle = \"16.7 deg\"\n"
+          "normal_stiffness = \"1 GN/m\"\nshear_stiffness = \"0.5 GN/m\"\n\n[outputs]\npng = false\nreport = false\n";
+  apps::RunOptions opt;
+  opt.verbose = false;
+  opt.out_dir = dir.string();
+  apps::run_scene(scene::load(test::write_file(dir / "s.toml", text)), opt);
+  const std::string g = (dir / "geomech.h5").string();
+  std::size_t rows = 0, cols = 0;
+  const std::vector<double> rsd = read_array(g, "/faults/east/rsd", &rows, &cols);
+  const std::vector<double> z = read_array(g, "/faults/east/z");
+  REQUIRE(rows == 2);
+  REQUIRE(cols == z.size());
+  CHECK(cols >= 7);  // every disk diameter (180 m) along 1480 m
+  double normal = 0;
+  for (std::size_t q = 0; q < cols; ++q) normal = std::max(normal, -rsd[cols + q]);  // t down-dip, + side the foot wall
+  CHECK(normal > 0.005);  // the hanging wall slides down beside 0.13 m of compaction
+}

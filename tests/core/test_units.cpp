@@ -13,6 +13,8 @@ TEST_CASE("quantities with units convert to SI once", "[core][units]") {
   CHECK(parse_quantity("4.3 km", Dimension::length) == 4300.0);
   CHECK(parse_quantity("2 ms", Dimension::time) == Approx(0.002));
   CHECK(parse_quantity("1 mD", Dimension::permeability) == Approx(9.869233e-16));
+  CHECK(parse_quantity("24 GN/m", Dimension::contact_stiffness) == Approx(24e9));
+  CHECK_THROWS_AS(parse_quantity("24 GPa", Dimension::contact_stiffness), InputError);
   CHECK(parse_quantity("60 degC", Dimension::temperature) == Approx(333.15));
   CHECK(parse_quantity("2.1 g/cm^3", Dimension::density) == Approx(2100.0));
   CHECK(parse_quantity("1500", Dimension::velocity) == 1500.0);  // bare number is SI

@@ -271,6 +271,34 @@ TEST_CASE("a parallel bond breaks when -Fn/A + |M| R/I reaches its tensile stren
   CHECK(static_cast<double>(cycles) * 1e-3 * o.dt == Approx(1e-3).margin(2e-7));  // rotation at break, R = 1
 }
 
+TEST_CASE("a parallel bond's own strengths replace its type's: half the tensile strength breaks at half the stretch", "[geomech]") {
+  BondType pb;
+  pb.kind = BondKind::parallel;
+  pb.kn = 1e9;
+  pb.ks = 5e8;
+  pb.tensile_strength = 1e6;
+  pb.shear_strength_pb = 1e7;
+  Model m = two_held_bonded_disks(pb);
+  REQUIRE(m.n_pairs() == 1);
+  CHECK(m.bond_strengths(0)[0] == 1e6);
+  CHECK(m.bond_strengths(0)[1] == 1e7);
+  m.set_bond_strengths(0, 0.5e6, 1e7);
+  m.vx()[1] = 1e-3;
+  double stretch_at_break = 0;
+  for (int c = 0; c < 40000 && m.n_bonds() == 1; ++c) {
+    m.cycle(1);
+    stretch_at_break = m.x()[1] - 2.0;
+  }
+  REQUIRE(m.broken_bonds().size() == 1);
+  CHECK(m.broken_bonds()[0].mode == 1);
+  CHECK(stretch_at_break == Approx(0.5e-3).margin(2e-7));
+  CHECK(m.bond_strengths(0)[0] == 0.0);  // broken: no bond, no strength
+  CHECK_THROWS_AS(m.set_bond_strengths(0, 1e6, 1e6), InputError);  // no intact bond left
+  Model n = two_held_bonded_disks(pb);
+  CHECK_THROWS_AS(n.set_bond_strengths(0, -1, 1e6), InputError);
+  CHECK_THROWS_AS(n.set_bond_strengths(5, 1e6, 1e6), InputError);
+}
+
 TEST_CASE("a disk pushed sideways on a fixed one sticks below mu N with the shear stretch T / ks and slides above it", "[geomech]") {
   for (double t_over_mu_n : {0.5, 1.5}) {
     Model m;

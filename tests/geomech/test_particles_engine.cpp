@@ -91,7 +91,17 @@ TEST_CASE("the particle engine refuses what it cannot model, naming the key", "[
   CHECK_THROWS_WITH(run_engine("particles", in), Catch::Contains("materials.sand.nu = 0.3") && Catch::Contains("0.25"));
   in = layer_inputs();
   in.geometry.faults = {{{100, 100}, {200, 800}}};
-  CHECK_THROWS_WITH(check_engine_inputs("particles", in), Catch::Contains("faults"));
+  in.faults = {GeomechInputs::FaultProperties{}};
+  in.faults[0].name = "f1";
+  in.faults[0].kn = -1;
+  CHECK_THROWS_WITH(check_engine_inputs("particles", in), Catch::Contains("faults.f1.normal_stiffness = -1"));
+  in.faults[0].kn = 0;
+  // shorter than a disk, at the centroid of three touching disks (2 R / sqrt3 from each centre)
+  in.geometry.faults = {{{40, 20 + 20 / 1.7320508075688772}, {40.1, 20 + 20 / 1.7320508075688772}}};
+  CHECK_THROWS_WITH(run_engine("particles", in), Catch::Contains("[[faults]] f1: no disk"));
+  in = layer_inputs();
+  in.particle_load_increment = -1;
+  CHECK_THROWS_WITH(check_engine_inputs("particles", in), Catch::Contains("geomech.particle_load_increment = -1"));
   in = layer_inputs();
   in.particle_radius = 0.1;
   CHECK_THROWS_WITH(check_engine_inputs("particles", in), Catch::Contains("geomech.particle_radius = 0.1 m"));
@@ -144,6 +154,7 @@ TEST_CASE("weak bonds break around a depleted reservoir: cracks by mode and step
   in.dp = {{0.0}, {-10e6}, {-20e6}};
   in.sw = {std::nullopt, std::nullopt, std::nullopt};
   for (auto& m : in.materials) m.strength = strength(5e6, 1e6, 30);
+  in.particle_load_increment = 5e6;  // two increments a step (the default, 0.5 MPa, is 20)
   const GeomechState st = run_engine("particles", in);
   REQUIRE(st.steps.size() == 4);
   // the bonds hold the settled gravity state: nothing breaks without depletion
@@ -175,4 +186,88 @@ TEST_CASE("weak bonds break around a depleted reservoir: cracks by mode and step
   CHECK(density == Approx(expected).epsilon(1e-9));  // (1.88): sum L^2 / (8 A_cell) per cell
   // the second step breaks more
   CHECK(c2.size() > c1.size());
+}
+
+TEST_CASE("bond strengths drawn per bond between low and high break between the uniform low and uniform high, the same for "
+          "the same seed",
+          "[geomech]") {
+  GeomechInputs in = layer_inputs();
+  in.geometry.reservoirs = {Polygon{{{500, kTop}, {1500, kTop}, {1500, kBottom}, {500, kBottom}}}};
+  in.particle_radius = 40;
+  in.dp = {{-20e6}};
+  in.sw = {std::nullopt};
+  in.particle_load_increment = 5e6;
+  auto cracks = [&](double low, double high, unsigned seed) {
+    GeomechInputs c = in;
+    c.seed = seed;
+    for (auto& m : c.materials) {
+      m.strength = strength(5e6, 1e6, 30);
+      m.strength.tensile[0] = low;
+      m.strength.tensile[1] = high;
+    }
+    const GeomechState st = run_engine("particles", c);
+    return st.steps.back().cracks;
+  };
+  const std::size_t weak = cracks(0.5e6, 0.5e6, 1).size() / 6, strong = cracks(1.5e6, 1.5e6, 1).size() / 6;
+  const auto a = cracks(0.5e6, 1.5e6, 1), b = cracks(0.5e6, 1.5e6, 1), c = cracks(0.5e6, 1.5e6, 2);
+  INFO("uniform 0.5 MPa: " << weak << " cracks, 1.5 MPa: " << strong << ", drawn: " << a.size() / 6 << " and "
+                           << c.size() / 6 << " (seed 2)");
+  REQUIRE(weak > strong);
+  CHECK(a.size() / 6 < weak);
+  CHECK(a.size() / 6 > strong);
+  CHECK(a == b);  // the same seed: the same bonds break
+  CHECK(a != c);  // another seed: other strengths
+}
+
+TEST_CASE("a fault of particles slides beside a depleting reservoir: the hanging wall down, more than locked, and a friction "
+          "trigger adds slip",
+          "[geomech]") {
+  GeomechInputs in = layer_inputs();
+  in.geometry.reservoirs = {Polygon{{{300, kTop}, {1200, kTop}, {1200, kBottom}, {300, kBottom}}}};
+  // 600 m at 60 deg dipping away from the reservoir (it lies in the foot wall), first point the top
+  const double cx = 1450, cz = 0.5 * (kTop + kBottom), hx = 150, hz = 150 * 1.7320508075688772;
+  in.geometry.faults = {{{cx - hx, cz - hz}, {cx + hx, cz + hz}}};
+  GeomechInputs::FaultProperties fp;
+  fp.name = "f";
+  fp.friction = std::atan(0.3);
+  fp.kn = 1e9;
+  fp.ks = 0.5e9;
+  in.faults = {fp};
+  in.dp = {{-20e6}, {-20e6}};
+  in.sw = {std::nullopt, std::nullopt};
+  in.relax.tolerance = 1e-6;
+  // the normal slip's peak (t runs down-dip; + side the foot wall: normal slip = -RSD)
+  auto peak = [](const GeomechState& st, std::size_t step) {
+    double m = -1e30;
+    for (double r : st.faults.at(0).rsd.at(step)) m = std::max(m, -r);
+    return m;
+  };
+  GeomechInputs locked = in;
+  locked.faults[0].sliding = false;
+  GeomechInputs later = in;
+  later.faults[0].from_step = 2;
+  GeomechInputs trigger = in;
+  trigger.faults[0].friction = std::atan(3.0);
+  trigger.faults[0].reduced_friction = 0;
+  trigger.faults[0].reduced_from_step = 2;
+  const GeomechState a = run_engine("particles", in), b = run_engine("particles", locked), c = run_engine("particles", later),
+                     d = run_engine("particles", trigger);
+  REQUIRE(a.faults.size() == 1);
+  REQUIRE(a.faults[0].rsd.size() == 3);
+  REQUIRE(a.faults[0].x.size() >= 10);  // every 2 R along 600 m
+  INFO("peak normal slip: sliding " << peak(a, 1) << " m, locked " << peak(b, 1) << ", sliding from step 2: " << peak(c, 1)
+                                    << " then " << peak(c, 2) << ", trigger " << peak(d, 1) << " then " << peak(d, 2));
+  // the hanging wall moves down, more than the locked band's elastic shear
+  CHECK(peak(a, 1) > 2 * peak(b, 1));
+  // the same dp again: nothing changes for a fault in equilibrium (to the relaxation's tolerance)
+  CHECK(peak(a, 2) == Approx(peak(a, 1)).epsilon(0.02));
+  // from_step 2: glued in step 1 (after sliding under gravity: the band's elastic shear, more
+  // than the fault glued from the start, whose band also carried gravity glued), then released
+  // at the same dp it slides to where the fault that slid all along is (path independence of
+  // a release at the Coulomb limit; 0.1 % measured)
+  CHECK(peak(c, 1) < 0.75 * peak(a, 1));
+  CHECK(peak(c, 2) == Approx(peak(a, 2)).epsilon(0.05));
+  // the friction trigger at step 2 (tan 71.6 deg -> 0) slips at the same dp
+  CHECK(peak(d, 2) > 1.5 * peak(d, 1));
+  CHECK(peak(d, 2) > peak(a, 2));  // friction 0 against 0.3
 }

@@ -9,7 +9,7 @@
 
 using namespace fourd;
 
-TEST_CASE("every geomech validation case passes (fourd validate mdem.)", "[geomech]") {
+TEST_CASE("every geomech validation case passes (fourd validate mdem.)", "[geomech][validation]") {
   for (const validation::Case& c : geomech::validation_cases()) {
     const validation::Result r = c.run();
     REQUIRE_FALSE(r.figures.empty());

@@ -188,3 +188,35 @@ TEST_CASE("writing a mesh into a missing directory throws naming the path", "[ge
   REQUIRE_THROWS_WITH(write_vtu(path, two_triangles(), {}, {}),
                       Contains(path) && Contains("does not exist"));
 }
+
+TEST_CASE("disks are written as VTK poly-data vertices and their contacts as lines, in ParaView's axes", "[geomech]") {
+  const std::vector<Point2> centres{{0.0, 20.0}, {40.0, 20.0}, {20.0, 54.64}};
+  const std::string disks = temp_vtu("disks.vtp");
+  write_vtp(disks, centres, {{"radius", 1, {20, 20, 20}}, {"displacement", 2, {0.1, 0.2, 0.0, -0.5, 1.5, 0.0}}}, {}, {});
+  const std::string d = slurp(disks);
+  CHECK(attribute(d, "type") == "PolyData");
+  CHECK(attribute(d, "NumberOfVerts") == "3");
+  CHECK(attribute(d, "NumberOfLines") == "0");
+  const auto points = data_array(d, "Points");
+  REQUIRE(points);
+  CHECK(points->values == std::vector<double>{0, -20, 0, 40, -20, 0, 20, -54.64, 0});
+  const auto u = data_array(d, "displacement");
+  REQUIRE(u);
+  CHECK(u->values == std::vector<double>{0.1, -0.2, 0, 0, 0.5, 0, 1.5, 0, 0});  // uz down -> -y
+  CHECK(data_array(d, "connectivity")->values == std::vector<double>{0, 1, 2});
+  CHECK(data_array(d, "offsets")->values == std::vector<double>{1, 2, 3});
+
+  const std::string contacts = temp_vtu("contacts.vtp");
+  write_vtp(contacts, centres, {}, {{{0, 1}}, {{1, 2}}}, {{"normal_force", 1, {1e6, -2e5}}});
+  const std::string c = slurp(contacts);
+  CHECK(attribute(c, "NumberOfVerts") == "0");
+  CHECK(attribute(c, "NumberOfLines") == "2");
+  CHECK(data_array(c, "connectivity")->values == std::vector<double>{0, 1, 1, 2});
+  CHECK(data_array(c, "offsets")->values == std::vector<double>{2, 4});
+  CHECK(data_array(c, "normal_force")->values == std::vector<double>{1e6, -2e5});
+  // refused: a line's end that is not a disk, a cell field of the wrong size, cell fields without lines
+  CHECK_THROWS_WITH(write_vtp(contacts, centres, {}, {{{0, 3}}}, {}), Contains("line 0 ends at point 3"));
+  CHECK_THROWS_WITH(write_vtp(contacts, centres, {}, {{{0, 1}}}, {{"normal_force", 1, {1, 2}}}),
+                    Contains("normal_force") && Contains("2 values"));
+  CHECK_THROWS_AS(write_vtp(contacts, centres, {}, {}, {{"normal_force", 1, {1, 2, 3}}}), InputError);
+}
