@@ -15,7 +15,8 @@
 //    takes the harmonic means (particles.h);
 //  - without strengths or faults every touching pair joined by an unbreakable contact bond
 //    (linear elastic, stress-free); with faults (below) the unbonded packing settles under
-//    gravity first and is then so joined; with strengths it settles first, then parallel
+//    gravity first (its effective weight: less the pore fluid's buoyancy) and is then so
+//    joined; with strengths it settles first, then parallel
 //    bonds are installed stress-free, the stiffness split half and half between contacts and
 //    bonds, which break at a tensile strength and a shear strength (the cohesion) drawn per bond
 //    between the materials' [low, high] ranges (seeded with geomech.seed);
@@ -74,7 +75,8 @@ constexpr double kSqrt3 = 1.7320508075688772;
 constexpr double kPi = 3.14159265358979323846;
 // The default load increment of sliding faults in unbreakable rock, Pa (engine.h
 // particle_load_increment): particles.fault_fig_2_14's peak slip came out the same within 1 %
-// with one relaxation per 20 MPa step and with 5 MPa increments (0.207 and 0.206 m).
+// with one relaxation per 20 MPa step and with 5 MPa increments (0.207 and 0.206 m; a trial
+// with the disks' full weight, before the buoyancy).
 constexpr double kFaultIncrement = 5e6;
 
 double disk_radius(const GeomechInputs& in) {
@@ -343,6 +345,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
   glue.normal_strength = glue.shear_strength = std::numeric_limits<double>::infinity();
   const std::uint16_t glue_type = m.add_bond_type(glue);
   const bool settled = failing || !g.faults.empty();
+  std::vector<double> buoyancy(n, 0.0);  // N/m per disk, z down (settled runs)
   if (settled) {
     // a fault locked for good is glued from the start; one that slides (from step 1 or later)
     // slides under gravity too, so that step 0 is its equilibrium (the slip under gravity is not
@@ -353,6 +356,18 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     // Gravity first, unbonded (but for locked faults), under the box's rollers (thesis §2.4.1: "after packing,
     // gravitational force is added under zero lateral strain ... finally, [the] bonds are
     // inserted"): the bonds' strengths then see the section's own stress.
+    // The skeleton carries the effective stress (Terzaghi): each disk's weight less the pore
+    // fluid's buoyancy, -dp/dz over its cell (2 sqrt3 R^2, whose bulk density the disk's mass
+    // carries), from the initial pore-pressure profile; so the contacts' forces are the
+    // effective stress's (what the friction of the rock's and a fault's contacts and a
+    // velocity model from the contacts need), the fluid's share in the reported total stress.
+    for (std::size_t p = 0; p < n; ++p) {
+      const double zp = m.z()[p];
+      const double dpdz = (in.initial.pore_pressure(zp + 0.5 * R) - in.initial.pore_pressure(std::max(0.0, zp - 0.5 * R))) /
+                          (zp + 0.5 * R - std::max(0.0, zp - 0.5 * R));
+      buoyancy[p] = -dpdz * 2 * kSqrt3 * R * R;
+    }
+    m.fz_external() = buoyancy;
     Options q = m.options();
     q.gravity_z = in.initial.gravity;
     m.set_options(q);
@@ -555,7 +570,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     for (long sub = 1; sub <= n_sub; ++sub) {
       const double w = static_cast<double>(sub) / static_cast<double>(n_sub);
       std::fill(m.fx_external().begin(), m.fx_external().end(), 0.0);
-      std::fill(m.fz_external().begin(), m.fz_external().end(), 0.0);
+      m.fz_external() = buoyancy;  // the settled state's, with gravity (zero without)
       for (const Face& f : faces) {
         const double ai = alpha_dp_previous[f.i] + w * (alpha_dp[f.i] - alpha_dp_previous[f.i]);
         const double aj = alpha_dp_previous[f.j] + w * (alpha_dp[f.j] - alpha_dp_previous[f.j]);

@@ -245,6 +245,22 @@ Result geertsma_far_field() {
   return res;
 }
 
+// The Table 2.1 section for the particle engine: disks of `radius` whose kn = 24 GN/m,
+// ks = 12 GN/m are, through the hexagonal packing's (3.15)-(3.17), the plane-strain E and nu of
+// every material (lambda = sqrt3/4 (kn - ks), mu = sqrt3/4 (kn + ks)).
+GeomechInputs table_2_1_particles(double radius) {
+  GeomechInputs in = table_2_1(10000, 4300, 50);
+  const double f = std::sqrt(3.0) / 4, kn = 24e9, ks = 12e9;
+  const double lambda = f * (kn - ks), mu = f * (kn + ks);
+  const double nu = lambda / (2 * (lambda + mu)), E = 2 * mu * (1 + nu);
+  for (auto& m : in.materials) {
+    m.E = E;
+    m.nu = nu;
+  }
+  in.particle_radius = radius;
+  return in;
+}
+
 // Thesis §2.4.1 (Figs 2.3-2.4): the Table 2.1 depletion with the particle engine. The DEM's
 // kn = 24 GN/m, ks = 12 GN/m are, through the hexagonal packing's (3.15)-(3.17), the plane-strain
 // E = 35.07 GPa, nu = 0.125 (lambda = sqrt3/4 (kn - ks), mu = sqrt3/4 (kn + ks)); the thesis's
@@ -255,14 +271,7 @@ Result geertsma_far_field() {
 Result particles_depletion_table_2_1() {
   Result res;
   const double radius = 20;
-  GeomechInputs in = table_2_1(10000, 4300, 50);
-  const double f = std::sqrt(3.0) / 4, kn = 24e9, ks = 12e9;
-  const double lambda = f * (kn - ks), mu = f * (kn + ks);
-  const double nu = lambda / (2 * (lambda + mu)), E = 2 * mu * (1 + nu);
-  for (auto& m : in.materials) {
-    m.E = E;
-    m.nu = nu;
-  }
+  GeomechInputs in = table_2_1_particles(radius);
   in.particle_radius = radius;
   in.relax.tolerance = 1e-6;  // 1e-7 and 1e-8 gave the same figures to 1e-4 (trial runs at 40 m disks)
   const GeomechState dem = run_engine("particles", in);
@@ -326,13 +335,9 @@ Result particles_depletion_table_2_1() {
 Result particles_cracks_figs_2_9_2_10() {
   Result res;
   const double radius = 50;
-  GeomechInputs in = table_2_1(10000, 4300, 50);
-  const double f = std::sqrt(3.0) / 4, kn = 24e9, ks = 12e9;
-  const double lambda = f * (kn - ks), mu = f * (kn + ks);
-  const double nu = lambda / (2 * (lambda + mu)), E = 2 * mu * (1 + nu);
+  GeomechInputs in = table_2_1_particles(radius);
+  const double E = in.materials[0].E, nu = in.materials[0].nu;
   for (auto& m : in.materials) {
-    m.E = E;
-    m.nu = nu;
     m.strength.given = true;
     for (int i = 0; i < 2; ++i) {
       m.strength.tensile[i] = m.strength.cohesion[i] = 5e6;
@@ -435,14 +440,7 @@ Result particles_cracks_figs_2_9_2_10() {
 Result particles_fault_fig_2_14() {
   Result res;
   const double radius = 50;
-  GeomechInputs in = table_2_1(10000, 4300, 50);
-  const double f = std::sqrt(3.0) / 4, kn = 24e9, ks = 12e9;
-  const double lambda = f * (kn - ks), mu = f * (kn + ks);
-  const double nu = lambda / (2 * (lambda + mu)), E = 2 * mu * (1 + nu);
-  for (auto& m : in.materials) {
-    m.E = E;
-    m.nu = nu;
-  }
+  GeomechInputs in = table_2_1_particles(radius);
   in.geometry.reservoirs = {rect(3750, 6250, 2000, 2500)};
   // 1480 m at 60 deg, centred at 2250 m depth 500 m right of the reservoir; first point the top
   const double c60 = 0.5 * 1480 * 0.5, s60 = 0.5 * 1480 * std::sqrt(3.0) / 2;
@@ -456,6 +454,9 @@ Result particles_fault_fig_2_14() {
   in.dp = {{-20e6}, {-40e6}};
   in.sw = {std::nullopt, std::nullopt};
   in.particle_radius = radius;
+  // one relaxation per step: the engine's default 5 MPa increments gave the same slip within
+  // 0.5 % (0.103 and 0.219 m against 0.103 and 0.220 m) at 1.5 times the cost
+  in.particle_load_increment = 20e6;
   in.relax.tolerance = 1e-5;
   const GeomechState sliding = run_engine("particles", in);
   in.faults[0].sliding = false;

@@ -238,21 +238,38 @@ TEST_CASE("a contact bond pulled apart breaks in tension at its normal strength,
   }
 }
 
-TEST_CASE("a parallel bond breaks when -Fn/A + |M| R/I reaches its tensile strength, at the stretch sigma_c / kn_bar", "[geomech]") {
+namespace {
+
+// A parallel bond of kn_bar 1e9, ks_bar 5e8 Pa/m, tensile strength 1 MPa, shear 10 MPa.
+BondType parallel_bond_1mpa() {
   BondType pb;
   pb.kind = BondKind::parallel;
   pb.kn = 1e9;
   pb.ks = 5e8;
   pb.tensile_strength = 1e6;
   pb.shear_strength_pb = 1e7;
-  Model m = two_held_bonded_disks(pb);
-  const Options o = m.options();
+  return pb;
+}
+
+// Pulls disk 1 of two_held_bonded_disks away at 1e-3 m per cycle until the bond breaks (at
+// most 40000 cycles); returns the stretch at the break.
+double pull_until_break(Model& m) {
   m.vx()[1] = 1e-3;
-  double stretch_at_break = 0;
+  double stretch = 0;
   for (int c = 0; c < 40000 && m.n_bonds() == 1; ++c) {
     m.cycle(1);
-    stretch_at_break = m.x()[1] - 2.0;
+    stretch = m.x()[1] - 2.0;
   }
+  return stretch;
+}
+
+}  // namespace
+
+TEST_CASE("a parallel bond breaks when -Fn/A + |M| R/I reaches its tensile strength, at the stretch sigma_c / kn_bar", "[geomech]") {
+  const BondType pb = parallel_bond_1mpa();
+  Model m = two_held_bonded_disks(pb);
+  const Options o = m.options();
+  const double stretch_at_break = pull_until_break(m);
   REQUIRE(m.broken_bonds().size() == 1);
   CHECK(m.broken_bonds()[0].mode == 1);
   CHECK(m.broken_bonds()[0].length == Approx(2.0));
@@ -272,23 +289,13 @@ TEST_CASE("a parallel bond breaks when -Fn/A + |M| R/I reaches its tensile stren
 }
 
 TEST_CASE("a parallel bond's own strengths replace its type's: half the tensile strength breaks at half the stretch", "[geomech]") {
-  BondType pb;
-  pb.kind = BondKind::parallel;
-  pb.kn = 1e9;
-  pb.ks = 5e8;
-  pb.tensile_strength = 1e6;
-  pb.shear_strength_pb = 1e7;
+  const BondType pb = parallel_bond_1mpa();
   Model m = two_held_bonded_disks(pb);
   REQUIRE(m.n_pairs() == 1);
   CHECK(m.bond_strengths(0)[0] == 1e6);
   CHECK(m.bond_strengths(0)[1] == 1e7);
   m.set_bond_strengths(0, 0.5e6, 1e7);
-  m.vx()[1] = 1e-3;
-  double stretch_at_break = 0;
-  for (int c = 0; c < 40000 && m.n_bonds() == 1; ++c) {
-    m.cycle(1);
-    stretch_at_break = m.x()[1] - 2.0;
-  }
+  const double stretch_at_break = pull_until_break(m);
   REQUIRE(m.broken_bonds().size() == 1);
   CHECK(m.broken_bonds()[0].mode == 1);
   CHECK(stretch_at_break == Approx(0.5e-3).margin(2e-7));

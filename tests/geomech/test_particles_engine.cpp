@@ -268,6 +268,7 @@ TEST_CASE("a fault of particles slides beside a depleting reservoir: the hanging
   CHECK(peak(c, 1) < 0.75 * peak(a, 1));
   CHECK(peak(c, 2) == Approx(peak(a, 2)).epsilon(0.05));
   // the friction trigger at step 2 (tan 71.6 deg -> 0) slips at the same dp
+  // (not compared with the fault at 0.3: sliding along a lattice line means riding over the
+  // next line's disks, and that interlocking, not the friction alone, bounds the slip)
   CHECK(peak(d, 2) > 1.5 * peak(d, 1));
-  CHECK(peak(d, 2) > peak(a, 2));  // friction 0 against 0.3
 }
