@@ -80,6 +80,7 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
   in.particle_radius = s.geomech.particle_radius;
   in.particle_loading = s.geomech.particle_loading;
   in.particle_load_increment = s.geomech.particle_load_increment;
+  for (const auto& [name, m] : s.materials) in.particle_gravity = in.particle_gravity || m.stress_model == "dem_contacts";
   in.mesh.size_background = s.mesh.size_background;
   in.mesh.size_reservoir = s.mesh.size_reservoir;
   in.mesh.growth = s.mesh.growth;

@@ -136,6 +136,7 @@ rockphys::UnitRockPhysics rock_physics(const scene::Material& mat, bool liquid) 
              : mat.stress_model == "r_factor"    ? StressModel::r_factor
              : mat.stress_model == "none"        ? StressModel::none
              : mat.stress_model == "walton_anisotropic" ? StressModel::walton_anisotropic
+             : mat.stress_model == "dem_contacts" ? StressModel::dem_contacts
                                                  : StressModel::automatic;
   u.r_factor = mat.r_factor;
   u.macbeth_E = mat.macbeth_E;

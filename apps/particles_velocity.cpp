@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
+
 #include "geomech/packing.h"
 #include "geomech/particles.h"
 #include "geomech/random_packing.h"
@@ -29,6 +31,65 @@ std::vector<rockphys::DemVelocities> particle_velocities(const ControlVolumes& v
                                                     grain_poisson, thickness);
   }
   return out;
+}
+
+void fill_dem_contact_stiffness(geomech::GeomechState& st, const std::vector<GrainElasticity>& grains) {
+  if (!st.particles) throw InputError("dem_contacts: the geomech state has no particles (engine = \"particles\")");
+  const geomech::ParticleData& pd = *st.particles;
+  const Grid2D& g = st.grid;
+  double r_max = 0;
+  for (double r : pd.radius) r_max = std::max(r_max, r);
+  const double h = std::max({3 * r_max, g.dx, g.dz});
+  double x_hi = 0, z_hi = 0;
+  for (std::size_t p = 0; p < pd.x.size(); ++p) {
+    x_hi = std::max(x_hi, pd.x[p] + pd.radius[p]);
+    z_hi = std::max(z_hi, pd.z[p] + pd.radius[p]);
+  }
+  for (std::size_t k = 0; k < st.steps.size() && k < pd.steps.size(); ++k) {
+    const geomech::ParticleData::Step& ps = pd.steps[k];
+    // each contact to the nodes whose window holds its (step-0) middle
+    std::vector<std::vector<std::uint32_t>> at_node(g.size());
+    for (std::size_t c = 0; c < ps.i.size(); ++c) {
+      const std::uint32_t i = ps.i[c], j = ps.j[c];
+      const double mx = 0.5 * (pd.x[i] + pd.x[j]), mz = 0.5 * (pd.z[i] + pd.z[j]);
+      const int i0 = std::max(0, static_cast<int>(std::ceil((mx - h - g.x0) / g.dx)));
+      const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((mx + h - g.x0) / g.dx)));
+      const int k0 = std::max(0, static_cast<int>(std::ceil((mz - h - g.z0) / g.dz)));
+      const int k1 = std::min(g.nz - 1, static_cast<int>(std::floor((mz + h - g.z0) / g.dz)));
+      for (int kk = k0; kk <= k1; ++kk)
+        for (int ii = i0; ii <= i1; ++ii) at_node[g.index(kk, ii)].push_back(static_cast<std::uint32_t>(c));
+    }
+    geomech::StepState& s = st.steps[k];
+    s.dem_c11 = s.dem_c13 = s.dem_c33 = s.dem_c55 = Field(g, "Pa", 0.0);
+#pragma omp parallel for schedule(dynamic, 16)
+    for (std::size_t q = 0; q < g.size(); ++q) {
+      const bool reservoir = st.region[q] == geomech::kReservoir;
+      std::vector<rockphys::ForceContact> contacts;
+      std::size_t grain = 0;
+      for (std::uint32_t c : at_node[q]) {
+        const std::uint32_t i = ps.i[c], j = ps.j[c];
+        if ((pd.compartment[i] >= 0) != reservoir || (pd.compartment[j] >= 0) != reservoir) continue;
+        const std::size_t mat = static_cast<std::size_t>(pd.material[i]);
+        if (mat >= grains.size() || !(grains[mat].shear_modulus > 0)) continue;
+        grain = mat;
+        const double dx = pd.x[j] + ps.ux[j] - pd.x[i] - ps.ux[i], dz = pd.z[j] + ps.uz[j] - pd.z[i] - ps.uz[i];
+        const double d = std::hypot(dx, dz);
+        contacts.push_back({dx / d, dz / d, d, ps.fn[c], pd.radius[i], pd.radius[j], false});
+      }
+      if (contacts.empty()) continue;
+      const double x = g.x(static_cast<int>(q % static_cast<std::size_t>(g.nx)));
+      const double z = g.z(static_cast<int>(q / static_cast<std::size_t>(g.nx)));
+      const double area = (std::min(x + h, x_hi) - std::max(x - h, 0.0)) * (std::min(z + h, z_hi) - std::max(z - h, 0.0));
+      if (!(area > 0)) continue;
+      // the density does not enter C; 1 kg/m^3 only satisfies the velocities' check
+      const rockphys::DemVelocities v = rockphys::dem_hertz_mindlin_velocities(
+          contacts, area, 1.0, grains[grain].shear_modulus, grains[grain].poisson);
+      s.dem_c11.data[q] = v.c[0][0];
+      s.dem_c13.data[q] = v.c[0][1];
+      s.dem_c33.data[q] = v.c[1][1];
+      s.dem_c55.data[q] = v.c[2][2];
+    }
+  }
 }
 
 namespace {

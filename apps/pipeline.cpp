@@ -33,6 +33,7 @@
 #include "core/progress.h"
 #include "geomech/engine.h"
 #include "geomech/vtu.h"
+#include "apps/particles_velocity.h"
 #include "rockphys/velocity_builder.h"
 #include "seismic/convolution.h"
 #include "seismic/exploding_reflector.h"
@@ -260,7 +261,29 @@ std::vector<std::string> run_geomech(Context& c, const std::string& hash) {
     vtu = write_vtu_files(c, *c.geo->mesh);
   }
   if (c.geo->particles) {
-    const std::vector<std::string> vtp = write_vtp_files(c, *c.geo->particles);
+    // the disks and their contacts per step (state.h ParticleData): for the .vtp files and for
+    // rockphys's dem_contacts stress model when the geomech stage is reused
+    const geomech::ParticleData& pd = *c.geo->particles;
+    auto doubles = [](const auto& v) { return std::vector<double>(v.begin(), v.end()); };
+    w.write_array("/particles/x", pd.x, pd.x.size(), 0, "m");
+    w.write_array("/particles/z", pd.z, pd.z.size(), 0, "m");
+    w.write_array("/particles/radius", pd.radius, pd.radius.size(), 0, "m");
+    w.write_array("/particles/material", doubles(pd.material), pd.material.size(), 0, "index of the scene's materials");
+    w.write_array("/particles/compartment", doubles(pd.compartment), pd.compartment.size(), 0, "-1 outside");
+    w.write_array("/particles/fault", doubles(pd.fault), pd.fault.size(), 0, "-1 none");
+    for (std::size_t k = 0; k < pd.steps.size(); ++k) {
+      const geomech::ParticleData::Step& ps = pd.steps[k];
+      const std::string g = fmt::format("/particles/step_{}", k);
+      w.write_array(g + "/ux", ps.ux, ps.ux.size(), 0, "m");
+      w.write_array(g + "/uz", ps.uz, ps.uz.size(), 0, "m");
+      std::vector<double> contacts;
+      contacts.reserve(5 * ps.i.size());
+      for (std::size_t q = 0; q < ps.i.size(); ++q)
+        contacts.insert(contacts.end(), {static_cast<double>(ps.i[q]), static_cast<double>(ps.j[q]), ps.fn[q], ps.fs[q],
+                                         static_cast<double>(ps.bond[q])});
+      w.write_array(g + "/contacts", contacts, ps.i.size(), 5, "i, j, normal force N/m (compression +), shear force N/m, bond kind");
+    }
+    const std::vector<std::string> vtp = write_vtp_files(c, pd);
     vtu.insert(vtu.end(), vtp.begin(), vtp.end());
   }
   w.commit();
@@ -339,6 +362,37 @@ void load_geomech(Context& c) {
     }
     st.mesh = std::move(md);
   }
+  if (h5_has(f, "/particles") && h5_has(f, "/particles/x")) {
+    geomech::ParticleData pd;
+    auto ints = [](const std::vector<double>& v) {
+      std::vector<int> o;
+      for (double d : v) o.push_back(static_cast<int>(d));
+      return o;
+    };
+    pd.x = read_array(f, "/particles/x");
+    pd.z = read_array(f, "/particles/z");
+    pd.radius = read_array(f, "/particles/radius");
+    pd.material = ints(read_array(f, "/particles/material"));
+    pd.compartment = ints(read_array(f, "/particles/compartment"));
+    pd.fault = ints(read_array(f, "/particles/fault"));
+    for (std::size_t k = 0; h5_has(f, fmt::format("/particles/step_{}/ux", k)); ++k) {
+      const std::string g = fmt::format("/particles/step_{}", k);
+      geomech::ParticleData::Step ps;
+      ps.ux = read_array(f, g + "/ux");
+      ps.uz = read_array(f, g + "/uz");
+      std::size_t rows = 0, cols = 0;
+      const std::vector<double> a = read_array(f, g + "/contacts", &rows, &cols);
+      for (std::size_t q = 0; q < rows && cols == 5; ++q) {
+        ps.i.push_back(static_cast<std::uint32_t>(a[5 * q]));
+        ps.j.push_back(static_cast<std::uint32_t>(a[5 * q + 1]));
+        ps.fn.push_back(a[5 * q + 2]);
+        ps.fs.push_back(a[5 * q + 3]);
+        ps.bond.push_back(static_cast<std::uint8_t>(a[5 * q + 4]));
+      }
+      pd.steps.push_back(std::move(ps));
+    }
+    st.particles = std::move(pd);
+  }
   c.geo = std::move(st);
 }
 
@@ -347,6 +401,17 @@ void run_rockphys(Context& c, const std::string& hash) {
   load_geomech(c);
   const MaterialMap mats = map_materials(c.s, seismic_grid(c.s));
   const rockphys::BaseModel base = base_model(mats);
+  bool dem_contacts = false;
+  for (const auto& u : base.units) dem_contacts = dem_contacts || u.stress == rockphys::StressModel::dem_contacts;
+  if (dem_contacts && c.geo->particles) {
+    // the grains' elasticity per scene material (the engine's disk material index): K_min, G_min
+    std::vector<GrainElasticity> grains;
+    for (const auto& [name, m] : c.s.materials) {
+      const double K = m.K_min, G = m.G_min;
+      grains.push_back({G, G > 0 && K > 0 ? (3 * K - 2 * G) / (2 * (3 * K + G)) : 0.0});
+    }
+    fill_dem_contact_stiffness(*c.geo, grains);
+  }
   Progress prog("rockphys: velocity models", static_cast<long>(c.s.schedule.size()) * base.grid.nz, c.verbose);
   c.models = rockphys::build_velocity_models(base, *c.geo, progress_callback(prog));
   prog.done();

@@ -46,8 +46,8 @@ const KeySpec kSchema[] = {
     {"materials.*", "vs", Type::quantity, D::velocity, nullptr, 0, 20000, false, false, "", "Baseline S-wave velocity (below vp / sqrt(4/3) so that K > 0)."},
     {"materials.*", "rho", Type::quantity, D::density, nullptr, 0, 25000, true, false, "", "Baseline bulk density (also loads the geostatic stress; below 25000 kg/m^3, beyond any rock)."},
     {"materials.*", "r_factor", Type::quantity, D::dimensionless, "5", 0, 100, false, false, "", "Hatchell-Bourne R: dV/V = -R eps_zz (1.102), for stress_model r_factor (auto: outside the reservoir)."},
-    {"materials.*", "stress_model", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|hertz_mindlin|macbeth|r_factor|walton_anisotropic|none", "Stress dependence: auto = hertz_mindlin in the reservoir and r_factor outside; hertz_mindlin: K, mu ~ sigma'_m^(1/3) (1.97)-(1.98); macbeth: M ~ 1 / (1 + E exp(-sigma'_m / P)) (MacBeth 2004); r_factor: V (1 - R eps_zz); walton_anisotropic: VTI frame stiffness of a sphere pack under the strain change (Walton 1987; needs K_min, G_min, porosity); none."},
-    {"materials.*", "G_min", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Grain shear modulus (walton_anisotropic)."},
+    {"materials.*", "stress_model", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|hertz_mindlin|macbeth|r_factor|walton_anisotropic|dem_contacts|none", "Stress dependence: auto = hertz_mindlin in the reservoir and r_factor outside; hertz_mindlin: K, mu ~ sigma'_m^(1/3) (1.97)-(1.98); macbeth: M ~ 1 / (1 + E exp(-sigma'_m / P)) (MacBeth 2004); r_factor: V (1 - R eps_zz); walton_anisotropic: VTI frame stiffness of a sphere pack under the strain change (Walton 1987; needs K_min, G_min, porosity); dem_contacts: engine = particles only, the DEM's own contacts with Hertz-Mindlin stiffnesses per contact force and (3.14) about the point (thesis §3.6; needs K_min, G_min of the grains; VTI, dry); none."},
+    {"materials.*", "G_min", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Grain shear modulus (walton_anisotropic, dem_contacts)."},
     {"materials.*", "coordination", Type::quantity, D::dimensionless, "9", 0, 20, true, false, "", "Coordination number of the sphere pack (walton_anisotropic)."},
     {"materials.*", "walton_limit", Type::string, D::dimensionless, "rough", 0, 0, false, false, "rough|smooth", "Walton contact limit: rough (no slip) or smooth (frictionless)."},
     {"materials.*", "macbeth_E", Type::quantity, D::dimensionless, "", 0, 1000, false, false, "", "MacBeth (2004) stress sensitivity E_m (required for stress_model = macbeth)."},
@@ -308,7 +308,9 @@ void cross_checks(const Scene& sc, Reader& r) {
     std::string aniso_name;
     for (const auto& [name, m] : sc.materials) {
       q = q || std::isfinite(m.qp) || std::isfinite(m.qs);
-      if (m.crack_model == "hudson" || m.crack_model == "linear_slip" || m.stress_model == "walton_anisotropic") aniso = true, aniso_name = name;
+      if (m.crack_model == "hudson" || m.crack_model == "linear_slip" || m.stress_model == "walton_anisotropic" ||
+          m.stress_model == "dem_contacts")
+        aniso = true, aniso_name = name;
     }
     if (q && aniso)
       r.problem(r.line("survey.type"), "survey.type",
@@ -455,6 +457,15 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
       if (m.stress_model == "walton_anisotropic" && (!has(v, "K_min") || !has(v, "G_min") || !has(v, "porosity")))
         r.problem(line_of(node), "materials." + name + ".stress_model",
                   "= \"walton_anisotropic\": needs K_min, G_min and porosity (the grains and the pack)");
+      if (m.stress_model == "dem_contacts" && (!has(v, "K_min") || !has(v, "G_min")))
+        r.problem(line_of(node), "materials." + name + ".stress_model",
+                  "= \"dem_contacts\": needs K_min and G_min (the grains' Hertz-Mindlin contacts, (3.49)-(3.52))");
+      if (m.stress_model == "dem_contacts" && m.fluid != "none")
+        r.problem(line_of(node), "materials." + name + ".fluid",
+                  fmt::format("= \"{}\": fluid substitution of the DEM contacts' anisotropic frame (dem_contacts) is not supported; use fluid = \"none\"", m.fluid));
+      if (m.stress_model == "dem_contacts" && m.crack_model != "none")
+        r.problem(line_of(node), "materials." + name + ".crack_model",
+                  fmt::format("= \"{}\": cracks on the DEM contacts' frame (dem_contacts) are not supported: broken bonds already soften it", m.crack_model));
       if (m.stress_model == "walton_anisotropic" && m.fluid != "none")
         r.problem(line_of(node), "materials." + name + ".fluid",
                   fmt::format("= \"{}\": fluid substitution of an anisotropic (walton_anisotropic) frame is not supported; use fluid = \"none\"", m.fluid));
@@ -793,6 +804,11 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
     }
     sc.geomech.bottom = v.at("bottom").text;
     sc.geomech.solver = v.at("solver").text;
+    for (const auto& [name, m] : sc.materials)
+      if (m.stress_model == "dem_contacts" && sc.geomech.engine != "particles")
+        r.problem(has(v, "engine") ? v.at("engine").line : 0, "geomech.engine",
+                  fmt::format("= \"{}\": materials.{}.stress_model = \"dem_contacts\" needs engine = \"particles\" (its contacts)",
+                              sc.geomech.engine, name));
     if (!sc.faults.empty() && sc.geomech.engine != "mdem" && sc.geomech.engine != "particles")
       r.problem(has(v, "engine") ? v.at("engine").line : 0, "geomech.engine",
                 fmt::format("= \"{}\" with [[faults]]: faults need the modified DEM (engine = \"mdem\") or the particles",
@@ -1248,9 +1264,12 @@ std::string geomech_inputs(const Scene& s) {
     t += fmt::format("mdem {} {} {} {} {:.17g} {:.17g} {:.17g}|mesh {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}|", g.bottom,
                      g.solver, g.explicit_start, g.damping, g.damping_alpha, g.tolerance, g.max_cycles, s.mesh.size_background, s.mesh.size_reservoir,
                      s.mesh.growth, s.mesh.min_angle, s.mesh.max_triangles);
-  if (g.engine == "particles")
-    t += fmt::format("particles {} {:.17g} {} {:.17g} {:.17g} {:.17g}|", g.bottom, g.particle_radius, g.particle_loading, g.tolerance,
-                     g.max_cycles, g.particle_load_increment) + strength_inputs(s);
+  if (g.engine == "particles") {
+    bool gravity = false;  // dem_contacts needs the contacts' gravity state (geomech_inputs.cpp)
+    for (const auto& [name, m] : s.materials) gravity = gravity || m.stress_model == "dem_contacts";
+    t += fmt::format("particles {} {:.17g} {} {:.17g} {:.17g} {:.17g} {}|", g.bottom, g.particle_radius, g.particle_loading, g.tolerance,
+                     g.max_cycles, g.particle_load_increment, gravity) + strength_inputs(s);
+  }
   for (const auto& f : s.faults)
     t += fmt::format("fault {} {:.17g} {} {} {:.17g} {} {:.17g} {:.17g}{}|", f.name, f.friction_angle, f.sliding, f.from_step,
                      f.reduced_friction_angle, f.reduced_from_step, f.normal_stiffness, f.shear_stiffness, points_text(f.points));

@@ -93,6 +93,10 @@ struct GeomechInputs {
   // cohesion ranges; 5 MPa for sliding faults in unbreakable rock). Without strengths or
   // sliding faults a step is one relaxation (the model is linear).
   double particle_load_increment = 0;
+  // Settle the packing under gravity first even without strengths or faults (then the contacts
+  // carry the gravity state, which rockphys's dem_contacts stress model needs; the linear
+  // model's change is the same).
+  bool particle_gravity = false;
 };
 
 using Progress = std::function<void(long, long)>;

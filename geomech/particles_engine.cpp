@@ -344,7 +344,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
   glue.kind = BondKind::contact;
   glue.normal_strength = glue.shear_strength = std::numeric_limits<double>::infinity();
   const std::uint16_t glue_type = m.add_bond_type(glue);
-  const bool settled = failing || !g.faults.empty();
+  const bool settled = failing || !g.faults.empty() || in.particle_gravity;
   std::vector<double> buoyancy(n, 0.0);  // N/m per disk, z down (settled runs)
   if (settled) {
     // a fault locked for good is glued from the start; one that slides (from step 1 or later)

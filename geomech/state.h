@@ -28,6 +28,11 @@ struct StepState {
   // Crack density (1.88) per node from engines that crack (DEM clusters); empty (no data)
   // for engines that do not (the Geertsma engine): rockphys then sees no crack change.
   Field crack_density;
+  // The particle engine's frame stiffness (3.14) about each node from its contacts with
+  // Hertz-Mindlin stiffnesses per contact force (thesis §3.6, (3.49)-(3.52)): Voigt xx, xz,
+  // zz, shear, Pa. Filled by apps (apps/particles_velocity.h) for rockphys's dem_contacts
+  // stress model; empty otherwise.
+  Field dem_c11, dem_c13, dem_c33, dem_c55;
   // Cracks present at this step (engines that crack), n x 6 row-major: x, z (m), the normal's
   // angle from the x axis (rad), mode (1 tensile, 2 shear), the step it formed, length (m).
   std::vector<double> cracks;

@@ -145,6 +145,7 @@ struct CellInputs {
   double e0, e1;           // crack density, initial and now
   double c0, c1;           // the cracks' <cos 2 theta>, initial and now (Hudson from the engine)
   double s0, s1;           // and their <sin 2 theta>
+  double r11 = 1, r13 = 1, r33 = 1, r55 = 1;  // dem_contacts: C(step) / C(step 0)
 };
 
 // The stress model, fluid substitution and cracks of one cell (see the header). Throws Error
@@ -170,6 +171,11 @@ CellElastic evaluate_cell(const CellInputs& in, std::size_t step, double dp) {
     const CellElastic b = isotropic_cell(rho_strained, K0, mu0);
     return {rho_strained, b.c11 * C1(0, 0) / C0(0, 0), b.c13 * C1(0, 2) / C0(0, 2), b.c33 * C1(2, 2) / C0(2, 2),
             b.c55 * C1(4, 4) / C0(4, 4)};
+  }
+  if (in.model == StressModel::dem_contacts) {
+    // Each stiffness component scales by the DEM contacts' C(step) / C(step 0).
+    const CellElastic b = isotropic_cell(rho_strained, K0, mu0);
+    return {rho_strained, b.c11 * in.r11, b.c13 * in.r13, b.c33 * in.r33, b.c55 * in.r55};
   }
   // Stress factor of the frame moduli (f) or of the velocities (R-factor).
   double f_moduli = 1.0, v_ratio = 1.0;
@@ -261,7 +267,8 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
   const Grid2D& g = base.grid;
   bool anisotropic = false;
   for (const auto& u : base.units)
-    anisotropic = anisotropic || u.crack == CrackModel::hudson || u.crack == CrackModel::linear_slip || u.stress == StressModel::walton_anisotropic;
+    anisotropic = anisotropic || u.crack == CrackModel::hudson || u.crack == CrackModel::linear_slip ||
+                  u.stress == StressModel::walton_anisotropic || u.stress == StressModel::dem_contacts;
   // Tilt (c15, c35) only from the engine's crack orientation with an anisotropic crack model.
   bool tilt = false;
   for (const auto& u : base.units)
@@ -314,6 +321,11 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
     const Field oriented0 = product(s0state.crack_density, s0state.crack_orientation);
     const Field tilted = product(s.crack_density, s.crack_orientation_sin);
     const Field tilted0 = product(s0state.crack_density, s0state.crack_orientation_sin);
+    for (const auto& u : base.units)
+      if (u.stress == StressModel::dem_contacts && (s.dem_c11.data.empty() || s0state.dem_c11.data.empty()))
+        throw InputError(fmt::format("material {}: stress_model = dem_contacts needs the particle engine's contact "
+                                     "stiffness (engine = \"particles\"); step {} has none",
+                                     u.name, step));
     ElasticModel m{Field(g, "m/s"), Field(g, "m/s"), Field(g, "kg/m^3"), {}, {}, {}, {}, {}, {}};
     if (anisotropic) m.c11 = m.c13 = m.c33 = m.c55 = Field(g, "Pa");
     if (tilt) m.c15 = m.c35 = Field(g, "Pa", 0.0);
@@ -372,6 +384,24 @@ std::vector<ElasticModel> build_velocity_models(const BaseModel& base,
         if (needs_stress(in.model)) {
           in.sm0 = at(sm0);
           in.sm1 = at(sm);
+        }
+        if (in.model == StressModel::dem_contacts) {
+          auto ratio = [&](const Field& now, const Field& then) {
+            const double a = at(now), b = at(then);
+            return a > 0 && b > 0 ? a / b : std::nan("");
+          };
+          in.r11 = ratio(s.dem_c11, s0state.dem_c11);
+          in.r13 = ratio(s.dem_c13, s0state.dem_c13);
+          in.r33 = ratio(s.dem_c33, s0state.dem_c33);
+          in.r55 = ratio(s.dem_c55, s0state.dem_c55);
+          if (!std::isfinite(in.r11 * in.r13 * in.r33 * in.r55)) {
+#pragma omp critical
+            failure = fmt::format("material {} at x = {:g} m, z = {:g} m: the particle model's contacts there carry no "
+                                  "compression at step 0 or step {} (dem_contacts: no frame stiffness); use another "
+                                  "stress_model for this material",
+                                  unit.name, X, Z, step);
+            continue;
+          }
         }
         if (unit.fluid.kind != FluidKind::none) {
           in.p0 = at(s0state.pp);

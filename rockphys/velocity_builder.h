@@ -20,6 +20,11 @@
 //                  (compression positive; horizontal = the mean of eps_xx and the plane-strain
 //                  eps_yy = 0, Walton's VTI form); each of C11, C13, C33, C55 of the baseline
 //                  scales by its ratio C(eps0 + d eps) / C(eps0), so the cell becomes VTI.
+//   dem_contacts   the particle engine's own contacts (thesis §3.6): the frame stiffness (3.14)
+//                  of the contacts about the point with Hertz-Mindlin stiffnesses per contact
+//                  force (3.49)-(3.52), geomech's StepState dem_c11 .. dem_c55 (filled by apps);
+//                  each of C11, C13, C33, C55 of the baseline scales by its ratio to step 0's,
+//                  so the cell becomes VTI (dry: no fluid substitution)
 //   none           no stress dependence
 //   automatic      hertz_mindlin inside the reservoir, r_factor outside
 // Without a fluid, the stress factor f applies to the moduli at fixed density: V = V0 sqrt(f).
@@ -62,7 +67,7 @@
 
 namespace fourd::rockphys {
 
-enum class StressModel { automatic, hertz_mindlin, macbeth, r_factor, walton_anisotropic, none };
+enum class StressModel { automatic, hertz_mindlin, macbeth, r_factor, walton_anisotropic, dem_contacts, none };
 enum class FluidKind { none, brine, oil, gas };
 enum class CrackModel { none, budiansky_oconnell, hudson, linear_slip };
 

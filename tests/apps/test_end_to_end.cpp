@@ -877,3 +877,43 @@ TEST_CASE("a fault of particles in the Table 2.1 particle scene writes its RSD t
   for (std::size_t q = 0; q < cols; ++q) normal = std::max(normal, -rsd[cols + q]);  // t down-dip, + side the foot wall
   CHECK(normal > 0.005);  // the hanging wall slides down beside 0.13 m of compaction
 }
+
+TEST_CASE("the dem_contacts stress model: the particle engine's own contacts, Hertz-Mindlin per contact force, stiffen the "
+          "depleted chalk as the effective stress's cube root",
+          "[apps][e2e]") {
+  const auto dir = test::temp_dir("e2e_dem_contacts");
+  std::ifstream in(std::string(FOURD_SOURCE_DIR) + "/data/scenes/table21_particles.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = test::replace_once(text, "particle_radius = \"20 m\"", "particle_radius = \"90 m\"");
+  text = test::replace_once(text, "method = \"fd\"", "method = \"convolution\"");
+  // the chalk dry, its frame from the DEM's contacts (calcite grains: Mavko et al. 2009, Table 7.1)
+  text = test::replace_once(text, "fluid = \"brine\"", "fluid = \"none\"\nstress_model = \"dem_contacts\"\nG_min = \"32 GPa\"\n#");
+  text += "\n[outputs]\npng = false\nreport = false\n";
+  apps::RunOptions opt;
+  opt.verbose = false;
+  opt.out_dir = dir.string();
+  apps::run_scene(scene::load(test::write_file(dir / "s.toml", text)), opt);
+  const std::string g = (dir / "geomech.h5").string(), r = (dir / "rockphys.h5").string();
+  const Field vp0 = read_field(r, "/step_0/vp"), vp1 = read_field(r, "/step_1/vp");
+  const Field szz0 = read_field(g, "/step_0/szz"), szz1 = read_field(g, "/step_1/szz"), pp0 = read_field(g, "/step_0/pp"),
+              pp1 = read_field(g, "/step_1/pp");
+  auto at = [](const Field& f, double x, double z) {
+    const int i = static_cast<int>(std::lround((x - f.grid.x0) / f.grid.dx));
+    const int k = static_cast<int>(std::lround((z - f.grid.z0) / f.grid.dz));
+    return f(k, i);
+  };
+  const double ratio = at(vp1, 5000, 2250) / at(vp0, 5000, 2250);
+  const double s0 = at(szz0, 5000, 2250) - at(pp0, 5000, 2250), s1 = at(szz1, 5000, 2250) - at(pp1, 5000, 2250);
+  INFO("vertical Vp ratio " << ratio << "; sigma'_zz " << s0 * 1e-6 << " -> " << s1 * 1e-6 << " MPa, (ratio)^(1/6) "
+                            << std::pow(s1 / s0, 1.0 / 6));
+  // Hertz-Mindlin: a contact's stiffness grows as F^(1/3), so C33 as sigma'^(1/3) where the
+  // contacts' forces grow with the vertical effective stress and Vp as its sixth root; the
+  // lattice's inclined contacts share the load unevenly: within a third of the exponent
+  REQUIRE(s1 > s0);
+  CHECK(ratio > std::pow(s1 / s0, 1.0 / 9));
+  CHECK(ratio < std::pow(s1 / s0, 1.0 / 4.5));
+  // the stage reused: the contacts come back from geomech.h5 and give the same velocities
+  std::filesystem::remove(dir / "rockphys.h5");
+  apps::run_scene(scene::load(test::write_file(dir / "s.toml", text)), opt);
+  CHECK(read_field(r, "/step_1/vp").data == vp1.data);
+}

@@ -71,6 +71,9 @@ std::vector<MalformedCase> malformed_cases() {
       {"grid_count_overflow", "dx = \"10 m\"", "dx = \"1e-300 m\"", "seismic_grid.dx gives 4e+303 cells along the section: at most 1e7"},
       {"max_shift_one_sample", "max_shift = \"30 ms\"", "max_shift = \"4 ms\"", "timeshift.max_shift = 0.004 s: must be at least two samples of 0.004 s"},
       {"memory_bomb", "dx = \"10 m\"", "dx = \"0.01 m\"", "of memory, more than 80 % of this machine's"},
+      {"dem_contacts_needs_particles", "vs = \"1500 m/s\"", "vs = \"1500 m/s\"\nstress_model = \"dem_contacts\"\nK_min = \"70 GPa\"\nG_min = \"32 GPa\"", "geomech.engine = \"geertsma\": materials.sand.stress_model = \"dem_contacts\" needs engine = \"particles\""},
+      {"dem_contacts_needs_grains", "vs = \"1500 m/s\"", "vs = \"1500 m/s\"\nstress_model = \"dem_contacts\"\nK_min = \"70 GPa\"", "materials.sand.stress_model = \"dem_contacts\": needs K_min and G_min"},
+      {"dem_contacts_dry", "vs = \"1500 m/s\"", "vs = \"1500 m/s\"\nstress_model = \"dem_contacts\"\nK_min = \"70 GPa\"\nG_min = \"32 GPa\"\nfluid = \"brine\"\nporosity = 0.3", "materials.sand.fluid = \"brine\": fluid substitution of the DEM contacts' anisotropic frame (dem_contacts) is not supported"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
 }
