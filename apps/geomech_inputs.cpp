@@ -27,6 +27,14 @@ geomech::GeomechInputs engine_inputs(const scene::Scene& s) {
         mm.strength.tensile[i] = m.tensile_strength ? (*m.tensile_strength)[i] : 0.0;
       }
     }
+    if (m.bond_tensile_strength) {
+      mm.bonds.given = true;
+      for (int i = 0; i < 2; ++i) {
+        mm.bonds.tensile[i] = (*m.bond_tensile_strength)[i];
+        mm.bonds.shear[i] = (*m.bond_shear_strength)[i];
+      }
+    }
+    if (m.contact_friction) mm.bonds.friction = *m.contact_friction;
     in.materials.push_back(mm);
   }
   geomech::SectionGeometry& g = in.geometry;

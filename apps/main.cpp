@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 
 #include "apps/compare.h"
 #include "apps/pipeline.h"
+#include "apps/calibrate.h"
 #include "apps/regime.h"
 #include "apps/render.h"
 #include "apps/rockphys_cli.h"
@@ -16,6 +19,7 @@
 #include "apps/wave.h"
 #include "core/error.h"
 #include "core/h5io.h"
+#include "core/units.h"
 #include "seismic/segy.h"
 #include "seismic/attributes.h"
 
@@ -235,6 +239,25 @@ int main(int argc, char** argv) {
   wave->add_option("--out", wave_out, "Output directory (default out/<experiment name>)");
   wave->add_flag("--doc", wave_doc, "Print the experiment reference (docs/wave.md) generated from the schema");
 
+  std::vector<std::string> cal_materials, cal_confinements;
+  std::string cal_write;
+  int cal_trials = 8;
+  auto* cal = app.add_subcommand("calibrate",
+                                 "The particle engine's bond strengths from the scene's rock strengths (thesis §3.5): "
+                                 "Brazilian (3.48) and biaxial tests on its bonded hexagonal packing, the Mohr-Coulomb "
+                                 "envelope (Fig 3.21); prints how close it got, writes calibration.csv, a PNG per "
+                                 "material and, with --write, the scene with the micro-parameters (docs/cli.md)");
+  cal->add_option("SCENE", scene_path, "Scene file (TOML)")->required();
+  cal->add_option("--material", cal_materials, "Materials to calibrate (default: every material with a strength)");
+  cal->add_option("--confinement", cal_confinements, "Confinements of the envelope's biaxial tests, e.g. \"5 MPa\" (default 5, 10, 20 MPa)");
+  cal->add_option("--trials", cal_trials, "Most evaluations of tau_c / sigma_c (default 8)");
+  cal->add_option("--write", cal_write, "Write the scene with bond_tensile_strength, bond_shear_strength, contact_friction here");
+  cal->add_option("--out", out, "Output directory for calibration.csv and the PNGs (default out/<scene name>_calibrate)");
+  std::string cal_packing = "hexagonal";
+  cal->add_option("--packing", cal_packing, "hexagonal (the engine's: strengths and elastic check) or random (loose packings: "
+                                            "kn, ks by the fit (3.47), printed, not written)")
+      ->check(CLI::IsMember({"hexagonal", "random"}));
+
   std::vector<std::string> val_cases;
   std::string val_out = "out/validate";
   bool val_list = false;
@@ -306,6 +329,46 @@ int main(int argc, char** argv) {
     if (ts->parsed()) {
       if (ts->count("--inline")) segy_opt.inline_number = inline_number;
       return cmd_timeshift(base, monitor, out, ts_method, ts_opt, segy_opt);
+    }
+    if (cal->parsed()) {
+      const scene::Scene s = scene::load(scene_path);
+      if (out.empty()) out = (fs::path("out") / (fs::path(scene_path).stem().string() + "_calibrate")).string();
+      if (cal_packing == "random") {
+        if (!cal_write.empty()) throw InputError("calibrate --packing random --write: the particle engine packs hexagonally; "
+                                                 "a random packing's kn, ks are printed, not written into a scene");
+        const auto loose = apps::calibrate_loose(s, cal_materials, {});
+        for (const auto& c : loose)
+          for (const std::string& line : apps::loose_calibration_lines(c)) fmt::print("{}\n", line);
+        fmt::print("{}\n", apps::write_loose_calibration_csv(loose, out));
+        return 0;
+      }
+      apps::CalibrateOptions co;
+      co.materials = cal_materials;
+      co.max_trials = cal_trials;
+      if (!cal_confinements.empty()) {
+        co.confinements.clear();
+        for (const auto& c : cal_confinements) co.confinements.push_back(parse_quantity(c, Dimension::pressure));
+      }
+      const std::vector<apps::MaterialCalibration> result = apps::calibrate_particles(s, co, std::cout);
+      for (const auto& c : result)
+        for (const std::string& line : apps::calibration_lines(c)) fmt::print("{}\n", line);
+      for (const std::string& f : apps::write_calibration_files(result, out)) fmt::print("{}\n", f);
+      if (!cal_write.empty()) {
+        std::ifstream in(scene_path);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string written = apps::calibrated_scene_text(text, result);
+        // checked as the input scene's text (its relative paths resolve as the input's)
+        const std::vector<std::string> problems = scene::check_text(written, scene_path);
+        if (!problems.empty()) throw Error("calibrate: the scene to write does not check: " + problems.front());
+        {
+          std::ofstream f(cal_write + ".tmp");
+          f << written;
+          if (!f) throw Error("calibrate: cannot write " + cal_write);
+        }
+        fs::rename(cal_write + ".tmp", cal_write);
+        fmt::print("{}\n", cal_write);
+      }
+      return 0;
     }
     if (val->parsed()) {
       if (val_list) {

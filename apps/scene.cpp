@@ -76,6 +76,9 @@ const KeySpec kSchema[] = {
     {"materials.*", "cohesion", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "Shear strength S of the Mohr-Coulomb criterion |tau| = S + N tan(phi) (4.14), or [low, high]: per cluster a seeded uniform draw between them (geomech.seed). With friction_angle; for the failure engines and `fourd regime`."},
     {"materials.*", "friction_angle", Type::quantities, D::angle, "", 0, 1.5707963267948966, false, true, "", "Friction angle phi of Mohr-Coulomb (4.15), mu_f = tan(phi), or [low, high] drawn per cluster; needed with cohesion."},
     {"materials.*", "tensile_strength", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "Tensile strength T of the tension cut-off, failure where the least principal effective stress < -T (4.21), or [low, high] drawn per cluster; default 0 with cohesion."},
+    {"materials.*", "bond_tensile_strength", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "engine = particles: the parallel bonds' tensile strength sigma_c (Potyondy & Cundall 2004), or [low, high] drawn per bond (geomech.seed); with bond_shear_strength. `fourd calibrate` finds it from the rock's tensile_strength, cohesion and friction_angle; absent: tensile_strength is taken as a first guess."},
+    {"materials.*", "bond_shear_strength", Type::quantities, D::pressure, "", 0, kInf, false, true, "", "engine = particles: the parallel bonds' shear strength tau_c, or [low, high] drawn per bond; with bond_tensile_strength (`fourd calibrate`; absent: cohesion as a first guess)."},
+    {"materials.*", "contact_friction", Type::quantity, D::dimensionless, "", 0, 10, false, false, "", "engine = particles: the disks' contact friction coefficient mu_f (1.9) (`fourd calibrate`; absent: tan(friction_angle), or 0.5 without a strength)."},
     {"materials.*", "ks_kn_ratio", Type::quantity, D::dimensionless, "0.5", 0, 1, false, false, "", "A failed cluster's contact shear stiffness over its normal stiffness, r = ks / kn (thesis §4.2.1; kn is the intact micro-stiffness's diagonal); mdem with a strength."},
     {"layers[]", "material", Type::string, D::dimensionless, nullptr, 0, 0, false, false, "", "Name of a [materials.NAME] table."},
     {"layers[]", "base", Type::horizon, D::length, "", 0, kInf, true, false, "", "Base of the layer: a depth, or [[x, z], ...] points of a piecewise-linear horizon. Omitted only for the last layer (= section depth)."},
@@ -103,7 +106,7 @@ const KeySpec kSchema[] = {
     {"geomech", "engine", Type::string, D::dimensionless, "geertsma", 0, 0, false, false, "geertsma|geertsma3d|mdem|particles", "Geomechanics engine: geertsma = analytic 2D nucleus of strain in a homogeneous half-plane, (1.70)-(1.79) (a reservoir infinitely long out of the plane); geertsma3d = Geertsma's (1973) 3D nucleus of strain for a disc-shaped reservoir (the rectangular reservoir read as the section through the disc's axis), reported on that section; mdem = modified DEM on a meshed section (thesis ch. 4): layered stiffness, several compartments, finite box; particles = bonded-particle DEM (thesis ch. 2-3): a hexagonal packing of disks depleted by forces on the reservoirs' boundary disks; with strengths or faults settled under gravity first, then parallel bonds that break; faults as lines of disks with their own friction and stiffness (thesis §2.6)."},
     {"geomech", "particle_loading", Type::string, D::dimensionless, "auto", 0, 0, false, false, "auto|faces|inner", "particles: where the depletion's forces sit at a reservoir's outline: faces = half on each disk of a face between the reservoir's cells and the rock's (the reservoir compacts as the union of its disks' cells; the rock's outer row carries half the outline's load, up to alpha dp / 2 of spurious tension on its bonds); inner = on the reservoir's boundary disks (thesis §2.4.1: the rock's bonds see the right change; the reservoir compacts as if a row of cells thinner); auto = faces without strengths, inner with them (docs/geomech.md)."},
     {"geomech", "particle_radius", Type::quantity, D::length, "", 0, kInf, true, false, "", "particles: the disks' radius (default: the radius that fills the section with about 30,000 disks, the thesis's Table 2.1 model: 20 m for 10 x 4.3 km)."},
-    {"geomech", "particle_load_increment", Type::quantity, D::pressure, "", 0, kInf, true, false, "", "particles with strengths or sliding faults: the largest change of alpha dp one relaxation takes; a schedule step's change is applied in equal increments no larger, each relaxed to equilibrium (quasi-static loading: a bonded packing loaded at once overshoots its static state and breaks bonds the static path would not). Default: half the smallest positive strength (the low ends of the materials' tensile_strength and cohesion); 5 MPa for sliding faults in unbreakable rock."},
+    {"geomech", "particle_load_increment", Type::quantity, D::pressure, "", 0, kInf, true, false, "", "particles with strengths or sliding faults: the largest change of alpha dp one relaxation takes; a schedule step's change is applied in equal increments no larger, each relaxed to equilibrium (quasi-static loading: a bonded packing loaded at once overshoots its static state and breaks bonds the static path would not). Default: half the smallest positive strength (the low ends of the materials' bond_tensile_strength and bond_shear_strength, or without them of their tensile_strength and cohesion); 5 MPa for sliding faults in unbreakable rock."},
     {"geomech", "E", Type::quantity, D::pressure, "", 0, kInf, true, true, "", "Drained Young's modulus of materials that give none (required unless every material has E)."},
     {"geomech", "nu", Type::quantity, D::dimensionless, "", -1, 0.5, true, true, "", "Drained Poisson's ratio of materials that give none (required unless every material has nu)."},
     {"geomech", "static_moduli", Type::string, D::dimensionless, "given", 0, 0, false, false, "given|horsrud", "Default of materials.*.static_moduli: given (E, nu from the materials or here) or horsrud (E from Vp, Horsrud 2001)."},
@@ -507,6 +510,13 @@ Scene parse(const std::string& path, Reader& r, const std::string* text = nullpt
         r.problem(line_of(node), "materials." + name + (m.cohesion ? ".cohesion" : ".friction_angle"),
                   "is given without " + std::string(m.cohesion ? "friction_angle" : "cohesion") +
                       ": Mohr-Coulomb needs both (tensile_strength is optional, default 0)");
+      m.bond_tensile_strength = strength("bond_tensile_strength");
+      m.bond_shear_strength = strength("bond_shear_strength");
+      if (has(v, "contact_friction")) m.contact_friction = num(v, "contact_friction", 0.0);
+      if (m.bond_tensile_strength.has_value() != m.bond_shear_strength.has_value())
+        r.problem(line_of(node), "materials." + name + (m.bond_tensile_strength ? ".bond_tensile_strength" : ".bond_shear_strength"),
+                  "is given without " + std::string(m.bond_tensile_strength ? "bond_shear_strength" : "bond_tensile_strength") +
+                      ": a parallel bond needs both (fourd calibrate writes the two)");
       if (m.tensile_strength && !m.cohesion)
         r.problem(line_of(node), "materials." + name + ".tensile_strength",
                   "is given without cohesion and friction_angle: the tension cut-off bounds a Mohr-Coulomb envelope");
@@ -1370,7 +1380,8 @@ std::string strength_inputs(const Scene& s) {
   };
   std::string t = fmt::format("strength v1 seed {}|", s.geomech.seed);
   for (const auto& [n, m] : s.materials)
-    t += fmt::format("{} {} {} {}|", n, range(m.cohesion), range(m.friction_angle), range(m.tensile_strength));
+    t += fmt::format("{} {} {} {} {} {} {:.17g}|", n, range(m.cohesion), range(m.friction_angle), range(m.tensile_strength),
+                     range(m.bond_tensile_strength), range(m.bond_shear_strength), m.contact_friction.value_or(-1.0));
   return t;
 }
 

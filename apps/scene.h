@@ -45,6 +45,11 @@ struct Material {
   // Strengths (Mohr-Coulomb with a tension cut-off, thesis §4.2.2): [low, high], equal for one
   // value; Pa, Pa and rad. Unset: the material does not fail.
   std::optional<std::array<double, 2>> cohesion, friction_angle, tensile_strength;
+  // The particle engine's bond micro-parameters (fourd calibrate): [low, high] of the parallel
+  // bonds' tensile and shear strength, Pa, and the contact friction coefficient. Unset: the
+  // engine takes tensile_strength, cohesion and tan(friction_angle) as first guesses.
+  std::optional<std::array<double, 2>> bond_tensile_strength, bond_shear_strength;
+  std::optional<double> contact_friction;
   double ks_kn_ratio = 0.5;
   std::string static_moduli;  // given | horsrud (empty at parse: [geomech]'s)
   std::string E_source, nu_source;

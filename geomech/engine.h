@@ -27,6 +27,15 @@ struct MechanicalMaterial {
   // not given: the material does not fail. ks_kn_ratio: a failed cluster's ks / kn.
   StrengthRange strength;
   double ks_kn_ratio = 0.5;
+  // The particle engine's bond micro-parameters (fourd calibrate): [low, high] of the parallel
+  // bonds' tensile and shear strength (Pa) when given, and the contact friction coefficient
+  // when >= 0. Not given: the engine takes strength's tensile and cohesion ranges and tan of its
+  // mean friction angle as first guesses.
+  struct ParticleBonds {
+    bool given = false;
+    double tensile[2] = {0, 0}, shear[2] = {0, 0};
+    double friction = -1;
+  } bonds;
 };
 
 enum class StaticSolver { explicit_dem, fem };

@@ -64,6 +64,7 @@
 #include "geomech/geostatic.h"
 #include "geomech/packing.h"
 #include "geomech/particles.h"
+#include "geomech/particles_lab.h"
 #include "geomech/particles_measure.h"
 #include "geomech/section_column.h"
 
@@ -88,11 +89,27 @@ struct Stiffness {
   double kn, ks, density;
 };
 
+// A material's bond strength ranges for the particle engine: its bond micro-parameters when
+// given (fourd calibrate), else its rock strengths as first guesses (tensile strength, cohesion).
+struct BondRange {
+  bool given = false;
+  double tensile[2] = {0, 0}, shear[2] = {0, 0};
+};
+BondRange bond_range(const MechanicalMaterial& m) {
+  BondRange b;
+  if (m.bonds.given) {
+    b.given = true;
+    for (int i = 0; i < 2; ++i) b.tensile[i] = m.bonds.tensile[i], b.shear[i] = m.bonds.shear[i];
+  } else if (m.strength.given) {
+    b.given = true;
+    for (int i = 0; i < 2; ++i) b.tensile[i] = m.strength.tensile[i], b.shear[i] = m.strength.cohesion[i];
+  }
+  return b;
+}
+
 Stiffness contact_stiffness(const MechanicalMaterial& m) {
-  const double lambda = m.E * m.nu / ((1 + m.nu) * (1 - 2 * m.nu)), mu = m.E / (2 * (1 + m.nu));
-  const double f = kSqrt3 / 4;
-  const double porosity = 1 - kPi / (2 * kSqrt3);  // (3.19)
-  return {(lambda + mu) / (2 * f), (mu - lambda) / (2 * f), m.rho / (1 - porosity)};
+  const particles::HexagonalStiffness k = particles::hexagonal_stiffness(m.E, m.nu, m.rho);  // (3.15)-(3.19), particles_lab.h
+  return {k.kn, k.ks, k.density};
 }
 
 // Weighted fits around a point over a set of disks (binned).
@@ -266,7 +283,7 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
   Model m;
   std::vector<std::uint16_t> mat_index(in.materials.size());
   bool failing = false;
-  for (const auto& mm : in.materials) failing = failing || mm.strength.given;
+  for (const auto& mm : in.materials) failing = failing || bond_range(mm).given;
   // With strengths the stiffness is split: half in the contact springs (which carry gravity),
   // half in parallel bonds installed stress-free after it (thesis §2.4.1; Potyondy & Cundall
   // 2004), so that the bonds' strengths are met by the changes, as the thesis's PFC2D model's.
@@ -278,10 +295,12 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     const MechanicalMaterial& mm = in.materials[q];
     const Stiffness k = contact_stiffness(mm);
     stiffness.push_back(k);
-    // contact friction: tan of the material's friction angle (the mean of its range) as a first
-    // guess, 0.5 without a strength (a DEM's contact friction is not the rock's; calibration
-    // relates them)
-    const double mu = mm.strength.given ? std::tan(0.5 * (mm.strength.friction[0] + mm.strength.friction[1])) : 0.5;
+    // contact friction: the material's contact_friction (fourd calibrate), else tan of its
+    // friction angle (the mean of its range) as a first guess, 0.5 without a strength (a DEM's
+    // contact friction is not the rock's; calibration relates them)
+    const double mu = mm.bonds.friction >= 0 ? mm.bonds.friction
+                      : mm.strength.given   ? std::tan(0.5 * (mm.strength.friction[0] + mm.strength.friction[1]))
+                                            : 0.5;
     mat_index[q] = m.add_material({contact_share * k.kn, contact_share * std::max(0.0, k.ks), mu, k.density});
   }
   std::vector<int> compartment(n), material(n);
@@ -421,10 +440,10 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
       if (v.bond != BondKind::parallel) continue;
       const double ut = unit(), us = unit();
       auto draw = [](const double r[2], double u) { return r[0] + u * (r[1] - r[0]); };
-      const StrengthRange &si = in.materials[static_cast<std::size_t>(material[v.i])].strength,
-                          &sj = in.materials[static_cast<std::size_t>(material[v.j])].strength;
+      const BondRange si = bond_range(in.materials[static_cast<std::size_t>(material[v.i])]),
+                      sj = bond_range(in.materials[static_cast<std::size_t>(material[v.j])]);
       const double tensile = std::min(si.given ? draw(si.tensile, ut) : inf, sj.given ? draw(sj.tensile, ut) : inf);
-      const double shear = std::min(si.given ? draw(si.cohesion, us) : inf, sj.given ? draw(sj.cohesion, us) : inf);
+      const double shear = std::min(si.given ? draw(si.shear, us) : inf, sj.given ? draw(sj.shear, us) : inf);
       m.set_bond_strengths(k, tensile, shear);
     }
   } else {
@@ -541,8 +560,8 @@ GeomechState run_particles_engine(const GeomechInputs& in, const Progress& progr
     // kFaultIncrement for sliding faults in unbreakable rock
     increment = std::numeric_limits<double>::infinity();
     for (const auto& mm : in.materials)
-      if (mm.strength.given)
-        for (double low : {mm.strength.tensile[0], mm.strength.cohesion[0]})
+      if (const BondRange b = bond_range(mm); b.given)
+        for (double low : {b.tensile[0], b.shear[0]})
           if (low > 0) increment = std::min(increment, 0.5 * low);
     if (!std::isfinite(increment)) increment = kFaultIncrement;
   }

@@ -7,6 +7,7 @@
 
 #include "geomech/packing.h"
 #include "geomech/particles.h"
+#include "geomech/particles_lab.h"
 #include "geomech/particles_measure.h"
 #include "geomech/random_packing.h"
 #include "geomech/validation.h"
@@ -794,6 +795,41 @@ validation::Result particles_waves_random() {
   res.notes.push_back(fmt::format("against (3.43)-(3.44) at the cell's z: plane waves {:+.1f} % (Vp), {:+.1f} % (Vs); the "
                                   "thesis's PFC2D -5.3 %, -5.2 %",
                                   100 * (w.vp / vp_343 - 1), 100 * (w.vs / vs_344 - 1)));
+  return res;
+}
+
+// Thesis §3.4.2, (3.47) and Fig 3.16: a loose packing's static Poisson's ratio against ks / kn
+// (kn fixed), a logarithm; the thesis's PFC2D sample: A = -0.172, B = 0.091, with nu beyond
+// the dense packings' limit 1/3 at small ks / kn. Here the Table 3.6 Pbrick (120 disks, packed
+// with friction 0.1), bonded, its relaxed static stiffness at ks / kn 0.05 to 2; then the
+// calibration to Table 2.1's E, nu (2D uniaxial stress) measured back.
+validation::Result particles_loose_packing_3_47() {
+  using validation::Compare;
+  const double E_ps = 35.07403e9 / (1 - 0.125 * 0.125), nu_ps = 0.125 / (1 - 0.125);
+  const particles::LoosePackingCalibration c = particles::calibrate_loose_packing(E_ps, nu_ps, {});
+  validation::Result res;
+  // A: the seeds 1-3 give -0.175, -0.165, -0.188 (std 0.012): the sample's own spread, 2.5 of it
+  res.figures.push_back({"(3.47) A, the slope of nu in ln(ks / kn), against the thesis's", c.A, -0.172, 0.03, Compare::absolute, "1"});
+  res.figures.push_back({"1/3 - nu at ks / kn = 0.05 (below 0: beyond the dense packings' limit, Fig 3.16)",
+                         1.0 / 3 - c.points.front().nu, 0.0, 0.0, Compare::at_most, "1"});
+  // the logarithm's residual over ks / kn 0.05-2 (measured 0.014-0.027 over the seeds)
+  res.figures.push_back({"(3.47)'s largest residual over the tested ratios", c.worst, 0.0, 0.04, Compare::at_most, "1"});
+  // nu and E between two tested ratios linear in ln(ks / kn): the curvature of nu over a step
+  // of ln 1.43-2 leaves up to ~1e-3 (measured 7e-4); E to 0.5 % (measured 0.1 %)
+  res.figures.push_back({"calibrated to Table 2.1: nu measured back against the target", c.nu, nu_ps, 2e-3, Compare::absolute, "1"});
+  res.figures.push_back({"calibrated to Table 2.1: E measured back against the target", c.E * 1e-9, E_ps * 1e-9, 5e-3,
+                         Compare::relative, "GPa"});
+  validation::Table t{"the Pbrick's static E and nu against ks / kn (kn 1e10 N/m)", {"ks / kn", "E GPa", "nu", "(3.47) fit"}, {}};
+  for (const auto& p : c.points)
+    t.rows.push_back({fmt::format("{:g}", p.ks_kn), fmt::format("{:.4g}", p.E * 1e-9), fmt::format("{:.4f}", p.nu),
+                      fmt::format("{:.4f}", c.A * std::log(p.ks_kn) + c.B)});
+  res.tables.push_back(t);
+  res.notes.push_back(fmt::format("Pbrick: {} disks, porosity {:.3f}, z {:.2f}, {} rattlers; A = {:.4f}, B = {:.4f} (thesis -0.172, "
+                                  "0.091: B varies from sample to sample, 0.14-0.21 over seeds 1-3)",
+                                  c.disks, c.porosity, c.coordination, c.rattlers, c.A, c.B));
+  res.notes.push_back(fmt::format("Table 2.1 (E {:.4g} GPa, nu {:.4f} in 2D uniaxial stress): kn {:.4g} N/m, ks {:.4g} N/m (ks / kn "
+                                  "{:.4g}) give E {:.4g} GPa, nu {:.4f}; the dense hexagonal packing needs kn 24e9, ks 12e9",
+                                  E_ps * 1e-9, nu_ps, c.kn, c.ks, c.ks_kn, c.E * 1e-9, c.nu));
   return res;
 }
 

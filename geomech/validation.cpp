@@ -1542,6 +1542,10 @@ std::vector<validation::Case> validation_cases() {
       {"particles.waves_random", "thesis Table 3.6: plane waves (80 kHz) through the replicated random Pbrick (z = 3.4) "
                                  "against the cell's static relaxed stiffness, the affine (3.14) bound and (3.43)-(3.44)",
        particles_waves_random},
+      {"particles.loose_packing_3_47", "thesis §3.4.2, (3.47), Fig 3.16: a bonded loose (random) Pbrick's static nu against "
+                                       "ks / kn, a logarithm with the thesis's slope; calibrated to Table 2.1's E, nu and "
+                                       "measured back",
+       particles_loose_packing_3_47},
       {"particles.cosserat_3_69", "thesis (3.69)-(3.70): plane waves through a bonded hexagonal packing with every rotation "
                                   "held and ks = 3 kn: S faster than P, as the Cosserat relations say",
        particles_cosserat_3_69},

@@ -74,6 +74,7 @@ std::vector<MalformedCase> malformed_cases() {
       {"dem_contacts_needs_particles", "vs = \"1500 m/s\"", "vs = \"1500 m/s\"\nstress_model = \"dem_contacts\"\nK_min = \"70 GPa\"\nG_min = \"32 GPa\"", "geomech.engine = \"geertsma\": materials.sand.stress_model = \"dem_contacts\" needs engine = \"particles\""},
       {"dem_contacts_needs_grains", "vs = \"1500 m/s\"", "vs = \"1500 m/s\"\nstress_model = \"dem_contacts\"\nK_min = \"70 GPa\"", "materials.sand.stress_model = \"dem_contacts\": needs K_min and G_min"},
       {"dem_contacts_dry", "vs = \"1500 m/s\"", "vs = \"1500 m/s\"\nstress_model = \"dem_contacts\"\nK_min = \"70 GPa\"\nG_min = \"32 GPa\"\nfluid = \"brine\"\nporosity = 0.3", "materials.sand.fluid = \"brine\": fluid substitution of the DEM contacts' anisotropic frame (dem_contacts) is not supported"},
+      {"bond_strength_alone", "vs = \"1500 m/s\"", "vs = \"1500 m/s\"\nbond_tensile_strength = \"2 MPa\"", "materials.sand.bond_tensile_strength is given without bond_shear_strength"},
       {"layer_outside", "base = \"500 m\"", "base = \"1700 m\"", "layers[0].base[0] = [0, 1700] m: must lie inside the section, x in [0, 4000] m, z in [0, 1600] m"},
   };
 }

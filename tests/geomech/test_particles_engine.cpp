@@ -219,6 +219,50 @@ TEST_CASE("bond strengths drawn per bond between low and high break between the 
   CHECK(a != c);  // another seed: other strengths
 }
 
+TEST_CASE("the bonds' micro-parameters (fourd calibrate) replace the rock's strengths and friction as the bonds'",
+          "[geomech]") {
+  GeomechInputs in = layer_inputs();
+  in.geometry.reservoirs = {Polygon{{{500, kTop}, {1500, kTop}, {1500, kBottom}, {500, kBottom}}}};
+  in.particle_radius = 40;
+  in.dp = {{-20e6}};
+  in.sw = {std::nullopt};
+  in.particle_load_increment = 5e6;
+  auto run = [&](bool micro, double rock_tensile, double friction) {
+    GeomechInputs c = in;
+    for (auto& m : c.materials) {
+      m.strength = strength(5e6, rock_tensile, 30);
+      if (micro) {
+        m.bonds.given = true;
+        m.bonds.tensile[0] = m.bonds.tensile[1] = 0.5e6;
+        m.bonds.shear[0] = m.bonds.shear[1] = 5e6;
+        m.bonds.friction = friction;
+      }
+    }
+    return run_engine("particles", c);
+  };
+  auto cracks = [](const GeomechState& st) { return st.steps.back().cracks.size() / 6; };
+  auto compaction = [](const GeomechState& st) {
+    double sum = 0;
+    for (double v : st.steps.back().compaction.values) sum += std::isfinite(v) ? v : 0.0;
+    return sum;
+  };
+  // bonds of 0.5 MPa from the micro-parameters with a 50 MPa rock tensile strength break as
+  // the 0.5 MPa rock strength's first guess (friction tan 30 deg both)
+  const double tan30 = std::tan(30 * 3.14159265358979323846 / 180);
+  const GeomechState guess = run(false, 0.5e6, 0), micro = run(true, 50e6, tan30), slippery = run(true, 50e6, 0.05);
+  INFO("first guess " << cracks(guess) << " cracks, micro-parameters " << cracks(micro) << ", friction 0.05: " << cracks(slippery)
+                      << "; compaction sums " << compaction(guess) << ", " << compaction(micro) << ", " << compaction(slippery));
+  REQUIRE(cracks(guess) > 0);
+  CHECK(cracks(micro) == cracks(guess));
+  CHECK(compaction(micro) == compaction(guess));
+  CHECK(cracks(run(false, 50e6, 0)) < cracks(guess) / 10);  // the 50 MPa rock strength itself: almost none
+  // the contact friction is the micro-parameter's: at 0.05 the broken bonds' contacts slide
+  // more freely and the reservoir compacts more (measured 7 %; ignored, the two runs would be
+  // the same bits)
+  CHECK(compaction(slippery) > compaction(micro));
+  CHECK(cracks(slippery) != cracks(micro));
+}
+
 TEST_CASE("a fault of particles slides beside a depleting reservoir: the hanging wall down, more than locked, and a friction "
           "trigger adds slip",
           "[geomech]") {
