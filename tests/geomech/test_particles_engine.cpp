@@ -188,15 +188,26 @@ TEST_CASE("weak bonds break around a depleted reservoir: cracks by mode and step
   CHECK(c2.size() > c1.size());
 }
 
-TEST_CASE("bond strengths drawn per bond between low and high break between the uniform low and uniform high, the same for "
-          "the same seed",
-          "[geomech]") {
+namespace {
+
+// The layer with a 1000 m reservoir of 40 m disks depleted by 20 MPa in 5 MPa increments: a
+// bonded rock that breaks (the strength tests).
+GeomechInputs breaking_layer_inputs() {
   GeomechInputs in = layer_inputs();
   in.geometry.reservoirs = {Polygon{{{500, kTop}, {1500, kTop}, {1500, kBottom}, {500, kBottom}}}};
   in.particle_radius = 40;
   in.dp = {{-20e6}};
   in.sw = {std::nullopt};
   in.particle_load_increment = 5e6;
+  return in;
+}
+
+}  // namespace
+
+TEST_CASE("bond strengths drawn per bond between low and high break between the uniform low and uniform high, the same for "
+          "the same seed",
+          "[geomech]") {
+  GeomechInputs in = breaking_layer_inputs();
   auto cracks = [&](double low, double high, unsigned seed) {
     GeomechInputs c = in;
     c.seed = seed;
@@ -221,12 +232,7 @@ TEST_CASE("bond strengths drawn per bond between low and high break between the 
 
 TEST_CASE("the bonds' micro-parameters (fourd calibrate) replace the rock's strengths and friction as the bonds'",
           "[geomech]") {
-  GeomechInputs in = layer_inputs();
-  in.geometry.reservoirs = {Polygon{{{500, kTop}, {1500, kTop}, {1500, kBottom}, {500, kBottom}}}};
-  in.particle_radius = 40;
-  in.dp = {{-20e6}};
-  in.sw = {std::nullopt};
-  in.particle_load_increment = 5e6;
+  GeomechInputs in = breaking_layer_inputs();
   auto run = [&](bool micro, double rock_tensile, double friction) {
     GeomechInputs c = in;
     for (auto& m : c.materials) {
