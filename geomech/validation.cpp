@@ -1522,6 +1522,9 @@ std::vector<validation::Case> validation_cases() {
        box_size},
       {"mdem.uniaxial", "laterally confined layer: compaction c_m alpha dP h (exact on any mesh)", uniaxial},
       {"mdem.layered", "soft overburden over a stiff reservoir: explicit vs FEM; compaction vs the uniaxial estimate", layered},
+      {"flow.bar_4_33", "thesis §4.7.3, (4.33), Figs 4.19-4.20: the pipe network's pressure in a bar with a raised end "
+                        "at 100 s and 400 s, uniform and random meshes refined twice, implicit and explicit",
+       flow_bar_4_33},
       {"particles.damping_fig_1_4", "thesis Fig 1.4: a disk pushed onto a fixed one by 1e6 N/m (kn 1e9 N/m) settles at "
                                     "u = 1e-3 m with local damping 0.4 and 0.7, 0.7 first, and oscillates undamped",
        particles_damping_fig_1_4},
