@@ -33,6 +33,8 @@ Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c) {
 
 PipeNetwork::PipeNetwork(const TriMesh& mesh, const std::vector<FlowProperties>& prop, const FlowBoundary& boundary) {
   const std::size_t nt = mesh.triangles.size();
+  nodes_ = mesh.nodes;
+  triangles_ = mesh.triangles;
   if (prop.size() != nt)
     throw InputError(fmt::format("pipe network: {} flow properties for {} triangles", prop.size(), nt));
   for (std::size_t t = 0; t < nt; ++t) {
@@ -183,18 +185,31 @@ std::vector<double> PipeNetwork::outflow(const std::vector<double>& p) const {
   return out;
 }
 
-void PipeNetwork::step_explicit(std::vector<double>& p, double dt) const {
+int PipeNetwork::domain_at(double x, double z) const {
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    const auto& tri = triangles_[t];
+    const Point2 &a = nodes_[static_cast<std::size_t>(tri[0])], &b = nodes_[static_cast<std::size_t>(tri[1])],
+                 &c = nodes_[static_cast<std::size_t>(tri[2])];
+    auto side = [&](const Point2& u, const Point2& v) { return (v[0] - u[0]) * (z - u[1]) - (v[1] - u[1]) * (x - u[0]); };
+    if (side(a, b) >= 0 && side(b, c) >= 0 && side(c, a) >= 0) return domain_[t];
+  }
+  return -1;
+}
+
+void PipeNetwork::step_explicit(std::vector<double>& p, double dt, const std::vector<double>* source) const {
   if (p.size() != capacity_.size()) throw InputError("pipe network: pressures per domain expected");
   if (!(dt > 0) || dt > stable_dt_ * (1 + 1e-12))
     throw InputError(fmt::format("pipe network: explicit step dt = {:g} s: must be in (0, {:g}] s, the network's stability limit; "
                                  "take smaller steps or the implicit scheme",
                                  dt, stable_dt_));
+  if (source && source->size() != p.size()) throw InputError("pipe network: sources per domain expected");
   const std::vector<double> q = outflow(p);
-  for (std::size_t t = 0; t < p.size(); ++t) p[t] -= dt * q[t] / capacity_[t];  // (4.31)
+  for (std::size_t t = 0; t < p.size(); ++t) p[t] += dt * ((source ? (*source)[t] : 0.0) - q[t]) / capacity_[t];  // (4.31)
 }
 
-void PipeNetwork::step_implicit(std::vector<double>& p, double dt) {
+void PipeNetwork::step_implicit(std::vector<double>& p, double dt, const std::vector<double>* source) {
   if (p.size() != capacity_.size()) throw InputError("pipe network: pressures per domain expected");
+  if (source && source->size() != p.size()) throw InputError("pipe network: sources per domain expected");
   if (!(dt > 0) || !std::isfinite(dt)) throw InputError(fmt::format("pipe network: implicit step dt = {:g} s: must be > 0", dt));
   const std::size_t n = capacity_.size();
   if (!factor_ || factor_dt_ != dt) {
@@ -220,7 +235,7 @@ void PipeNetwork::step_implicit(std::vector<double>& p, double dt) {
     factor_dt_ = dt;
   }
   Eigen::VectorXd rhs(static_cast<int>(n));
-  for (std::size_t t = 0; t < n; ++t) rhs(static_cast<int>(t)) = capacity_[t] / dt * p[t];
+  for (std::size_t t = 0; t < n; ++t) rhs(static_cast<int>(t)) = capacity_[t] / dt * p[t] + (source ? (*source)[t] : 0.0);
   for (const Pipe& q : pipes_)
     if (q.b < 0) rhs(q.a) += q.g * q.fixed;
   const Eigen::VectorXd x = factor_->llt.solve(rhs);

@@ -62,8 +62,13 @@ class PipeNetwork {
   double stable_timestep() const { return stable_dt_; }
   // Advances the pressures p (Pa, per domain) by dt: explicit needs dt <= stable_timestep()
   // (InputError otherwise); implicit any dt > 0 (the factorisation is kept for the same dt).
-  void step_explicit(std::vector<double>& p, double dt) const;
-  void step_implicit(std::vector<double>& p, double dt);
+  // source (optional, per domain): volume rates into the domains, m^2/s (per metre out of the
+  // plane; positive injects), held over the step: A Phi c_f dP/dt = -sum q + source.
+  void step_explicit(std::vector<double>& p, double dt, const std::vector<double>* source = nullptr) const;
+  void step_implicit(std::vector<double>& p, double dt, const std::vector<double>* source = nullptr);
+  // The domain of the triangle holding (x, z) (a well perpendicular to the section), or -1
+  // outside the mesh.
+  int domain_at(double x, double z) const;
   // Volume rate out of each domain at pressures p, m^2/s (sum over its pipes of q), for checks.
   std::vector<double> outflow(const std::vector<double>& p) const;
   const std::vector<double>& capacity() const { return capacity_; }  // A Phi c_f, m^2/Pa
@@ -80,6 +85,8 @@ class PipeNetwork {
   std::vector<double> capacity_;
   std::vector<int> domain_;
   std::vector<Point2> centre_;
+  std::vector<Point2> nodes_;                  // the mesh's, for domain_at
+  std::vector<std::array<int, 3>> triangles_;
   std::vector<Pipe> pipes_;
   long negative_ = 0;
   double stable_dt_ = 0;

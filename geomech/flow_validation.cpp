@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <gsl/gsl_sf_expint.h>
+
 #include "geomech/flow_network.h"
 #include "geomech/mesh.h"
 #include "geomech/structured_mesh.h"
@@ -159,6 +161,79 @@ validation::Result flow_bar_4_33() {
   scatter(uni[1], "uniform");
   scatter(ran[1], "random");
   res.plots.push_back(plot);
+  return res;
+}
+
+// A well perpendicular to the section at constant rate against the 2D line source (issue 13):
+// dp = (Q mu / (4 pi k)) E1(r^2 / (4 D t)), D = k / (mu Phi c_t). A 2 x 2 km box (no flow out:
+// the pressure has not reached it, E1 < 2e-3 at 1 km after a day), k = 100 mD, mu = 1 cP,
+// Phi = 0.2, c_t = 1 / GPa (D = 0.5 m^2/s), Q = 1e-4 m^2/s; Gmsh's mesh of 5 m within 150 m of
+// the well growing by 1.15 to 100 m; implicit steps of 60 s. Compared at 50, 100, 200 and 400 m
+// (the mean over the domains within 2 % of each radius) after 6 h and 1 day.
+validation::Result flow_line_source() {
+  using validation::Compare;
+  const double k = 1e-13, mu = 1e-3, phi = 0.2, ct = 1e-9, Q = 1e-4, xw = 1000, zw = 1000;
+  const double D = k / (mu * phi * ct);
+  SectionGeometry g;
+  g.width = g.depth = 2000;
+  g.layer_material = {0};
+  g.reservoirs = {Polygon{{{xw - 150, zw - 150}, {xw + 150, zw - 150}, {xw + 150, zw + 150}, {xw - 150, zw + 150}}}};
+  g.reservoir_material = {0};
+  MeshOptions o;
+  o.size_reservoir = 5;
+  o.size_background = 100;
+  o.growth = 1.15;
+  const TriMesh mesh = mesh_section(g, o);
+  PipeNetwork net(mesh, std::vector<FlowProperties>(mesh.triangles.size(), FlowProperties{k, k, 0, phi, mu, ct}), nullptr);
+  const int well = net.domain_at(xw, zw);
+  std::vector<double> source(net.n_domains(), 0.0), p(net.n_domains(), 0.0);
+  source[static_cast<std::size_t>(well)] = Q;
+  const double amplitude = Q * mu / (4 * kPi * k);
+  validation::Result res;
+  validation::Table t{"line source: the network's dp against (Q mu / 4 pi k) E1(r^2 / 4 D t)", {"t", "r m", "network kPa", "E1 kPa", "error"},
+                      {}};
+  validation::Plot plot{"line_source", "A well at constant rate: dp against r (the line source)", "r (m)", "dp (kPa)", {}};
+  double worst = 0;
+  double t_now = 0;
+  for (double t_end : {6 * 3600.0, 86400.0}) {
+    while (t_now < t_end - 1e-6) {
+      net.step_implicit(p, 60, &source);
+      t_now += 60;
+    }
+    validation::Plot::Curve num{fmt::format("network, {:g} h", t_end / 3600), {}, {}}, ref{fmt::format("E1, {:g} h", t_end / 3600), {}, {}};
+    for (double r = 10; r <= 600; r *= 1.2) {
+      ref.x.push_back(r);
+      ref.y.push_back(amplitude * gsl_sf_expint_E1(r * r / (4 * D * t_end)) * 1e-3);
+    }
+    for (std::size_t d = 0; d < p.size(); d += 3) {
+      const double r = std::hypot(net.centres()[d][0] - xw, net.centres()[d][1] - zw);
+      if (r > 10 && r < 600 && std::fabs(net.centres()[d][1] - zw) < 20 && net.centres()[d][0] > xw) num.x.push_back(r), num.y.push_back(p[d] * 1e-3);
+    }
+    plot.curves.push_back(ref);
+    plot.curves.push_back(num);
+    for (double r : {50.0, 100.0, 200.0, 400.0}) {
+      double sum = 0;
+      long n = 0;
+      for (std::size_t d = 0; d < p.size(); ++d) {
+        const double rd = std::hypot(net.centres()[d][0] - xw, net.centres()[d][1] - zw);
+        if (std::fabs(rd / r - 1) < 0.02) sum += p[d] - amplitude * gsl_sf_expint_E1(rd * rd / (4 * D * t_end)), ++n;
+      }
+      const double exact = amplitude * gsl_sf_expint_E1(r * r / (4 * D * t_end));
+      const double err = sum / static_cast<double>(std::max(1L, n)) / exact;
+      worst = std::max(worst, std::fabs(err));
+      t.rows.push_back({fmt::format("{:g} h", t_end / 3600), fmt::format("{:g}", r), fmt::format("{:.3f}", (exact + err * exact) * 1e-3),
+                        fmt::format("{:.3f}", exact * 1e-3), fmt::format("{:+.2f} %", 100 * err)});
+    }
+  }
+  res.tables.push_back(t);
+  res.plots.push_back(plot);
+  // the near-well domains are 5 m across, the radii 10 to 80 cells out: second order leaves
+  // ~(5 / 50)^2 of the curvature's effect; backward Euler's 60 s against the 6 h diffusion
+  // time to 100 m: within 2 %
+  res.figures.push_back({"largest |mean dp / E1 - 1| at 50-400 m after 6 h and 1 day", worst, 0.0, 0.02, Compare::at_most, "1"});
+  res.notes.push_back(fmt::format("{} domains, {} clamped; the well's domain at ({:.1f}, {:.1f}) m", net.n_domains(),
+                                  net.negative_permeabilities(), net.centres()[static_cast<std::size_t>(well)][0],
+                                  net.centres()[static_cast<std::size_t>(well)][1]));
   return res;
 }
 

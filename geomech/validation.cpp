@@ -1525,6 +1525,9 @@ std::vector<validation::Case> validation_cases() {
       {"flow.bar_4_33", "thesis §4.7.3, (4.33), Figs 4.19-4.20: the pipe network's pressure in a bar with a raised end "
                         "at 100 s and 400 s, uniform and random meshes refined twice, implicit and explicit",
        flow_bar_4_33},
+      {"flow.line_source", "a well perpendicular to the section at constant rate in the pipe network against the 2D "
+                           "line source (Q mu / 4 pi k) E1(r^2 / 4 D t) at 50-400 m, 6 h and 1 day",
+       flow_line_source},
       {"particles.damping_fig_1_4", "thesis Fig 1.4: a disk pushed onto a fixed one by 1e6 N/m (kn 1e9 N/m) settles at "
                                     "u = 1e-3 m with local damping 0.4 and 0.7, 0.7 first, and oscillates undamped",
        particles_damping_fig_1_4},

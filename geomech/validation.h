@@ -39,6 +39,7 @@ validation::Result particles_waves_random();
 validation::Result particles_cosserat_3_69();
 validation::Result particles_loose_packing_3_47();
 validation::Result flow_bar_4_33();
+validation::Result flow_line_source();
 // The thesis's Table 2.1 particle model (§2.4.1): 31,250 disks of radius 20 m in a hexagonal
 // packing (250 x 125 rows, 10 km x 4.3 km), kn = 24 GN/m, ks = 12 GN/m, friction 0.5, density
 // 2650 kg/m^3 (not in Table 2.1), rigid walls on the sides and the floor, gravity, local damping

@@ -1,6 +1,7 @@
 // The pipe network on the cluster mesh (geomech/flow_network.h, thesis §4.7).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -119,4 +120,26 @@ TEST_CASE("the explicit step refuses a step above the network's computed stabili
   for (double v : p) CHECK(std::fabs(v) <= 1.0 + 1e-12);  // bounded, and between its bounds
   CHECK_THROWS_AS(PipeNetwork(mesh, std::vector<FlowProperties>(mesh.triangles.size(), FlowProperties{-1, 1, 0, 1, 1, 1}), nullptr),
                   InputError);
+}
+
+TEST_CASE("a well's injected volume is the network's stored volume in a closed box, explicit and implicit", "[geomech]") {
+  // no flow out: sum_d C_d P_d = Q t exactly (each step conserves the pipes' exchange)
+  const TriMesh mesh = random_box(10);
+  const std::vector<FlowProperties> prop(mesh.triangles.size(), FlowProperties{1e-13, 1e-13, 0, 0.2, 1e-3, 1e-9});
+  PipeNetwork net(mesh, prop, nullptr);
+  const int well = net.domain_at(50, 20);
+  REQUIRE(well >= 0);
+  CHECK(net.domain_at(150, 20) == -1);
+  std::vector<double> source(net.n_domains(), 0.0);
+  source[static_cast<std::size_t>(well)] = 1e-4;  // m^2/s
+  for (bool implicit : {false, true}) {
+    INFO((implicit ? "implicit" : "explicit"));
+    std::vector<double> p(net.n_domains(), 0.0);
+    const double dt = implicit ? 50 * net.stable_timestep() : net.stable_timestep();
+    for (int s = 0; s < 100; ++s) implicit ? net.step_implicit(p, dt, &source) : net.step_explicit(p, dt, &source);
+    double stored = 0;
+    for (std::size_t d = 0; d < p.size(); ++d) stored += net.capacity()[d] * p[d];
+    CHECK(stored == Approx(1e-4 * 100 * dt).epsilon(1e-9));
+    CHECK(p[static_cast<std::size_t>(well)] == *std::max_element(p.begin(), p.end()));
+  }
 }
