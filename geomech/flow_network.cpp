@@ -22,11 +22,13 @@ struct PipeNetwork::Factor {
 
 namespace {
 
-Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c) {
+// The circumcentre's offset from a (computed from the edge vectors: no cancellation at large
+// coordinates).
+Point2 circumcentre_offset(const Point2& a, const Point2& b, const Point2& c) {
   const double bx = b[0] - a[0], bz = b[1] - a[1], cx = c[0] - a[0], cz = c[1] - a[1];
   const double d = 2 * (bx * cz - bz * cx);
   const double b2 = bx * bx + bz * bz, c2 = cx * cx + cz * cz;
-  return {a[0] + (cz * b2 - bz * c2) / d, a[1] + (bx * c2 - cx * b2) / d};
+  return {(cz * b2 - bz * c2) / d, (bx * c2 - cx * b2) / d};
 }
 
 }  // namespace
@@ -58,9 +60,13 @@ PipeNetwork::PipeNetwork(const TriMesh& mesh, const std::vector<FlowProperties>&
     const Point2 p[3] = {mesh.nodes[static_cast<std::size_t>(tri[0])], mesh.nodes[static_cast<std::size_t>(tri[1])],
                          mesh.nodes[static_cast<std::size_t>(tri[2])]};
     const double A = mesh.area(t);
+    if (!(A > 0) || !std::isfinite(A))
+      throw InputError(fmt::format("pipe network: triangle {} ({:g}, {:g})-({:g}, {:g})-({:g}, {:g}) m has area {:g} m^2: the "
+                                   "mesh's triangles must be counter-clockwise in (x, z) and not degenerate",
+                                   t, p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1], A));
     capacity_[t] = A * prop[t].porosity * prop[t].compressibility;
-    const Point2 c = circumcentre(p[0], p[1], p[2]);
-    centre[t] = c;
+    const Point2 off = circumcentre_offset(p[0], p[1], p[2]);
+    centre[t] = {p[0][0] + off[0], p[0][1] + off[1]};
     Eigen::Matrix3d M;
     double knn[3];  // e_i n_i^T K n_i: the sub-pipe's permeability for an isotropic K, (4.30)'s
                     // solution then; used where l_i = 0 leaves (4.30)'s k_i undetermined
@@ -70,7 +76,9 @@ PipeNetwork::PipeNetwork(const TriMesh& mesh, const std::vector<FlowProperties>&
       // l_i signed (negative where c lies beyond the edge: the longest edge of an obtuse triangle)
       const double edge = std::hypot(v[0] - u[0], v[1] - u[1]);
       const double dx = (v[1] - u[1]) / edge, dz = -(v[0] - u[0]) / edge;
-      double l = (0.5 * (u[0] + v[0]) - c[0]) * dx + (0.5 * (u[1] + v[1]) - c[1]) * dz;
+      // m_i - c from the offsets: (u - p0) + (v - u) / 2 - off
+      const double mx = (u[0] - p[0][0]) + 0.5 * (v[0] - u[0]) - off[0], mz = (u[1] - p[0][1]) + 0.5 * (v[1] - u[1]) - off[1];
+      double l = mx * dx + mz * dz;
       if (std::fabs(l) < 1e-12 * edge) l = 0;  // c on the edge: a right angle opposite
       len[t][static_cast<std::size_t>(i)] = l;
       knn[i] = edge * (dx * dx * prop[t].kxx + 2 * dx * dz * prop[t].kxz + dz * dz * prop[t].kzz);
@@ -115,8 +123,11 @@ PipeNetwork::PipeNetwork(const TriMesh& mesh, const std::vector<FlowProperties>&
       }
       const auto [s, j] = it->second;
       open.erase(it);
-      if (len[t][static_cast<std::size_t>(i)] == 0 && len[s][static_cast<std::size_t>(j)] == 0) {
-        // two right triangles sharing their hypotenuse share their circumcentre: one domain
+      const double la = len[s][static_cast<std::size_t>(j)], lb = len[t][static_cast<std::size_t>(i)];
+      const Point2 &eu = mesh.nodes[static_cast<std::size_t>(u)], &ev = mesh.nodes[static_cast<std::size_t>(v)];
+      if (std::fabs(la + lb) <= 1e-9 * std::hypot(ev[0] - eu[0], ev[1] - eu[1])) {
+        // two triangles of one circle (a cyclic quadrilateral cut by a diagonal; two right
+        // triangles on their shared hypotenuse) share their circumcentre: one domain
         unite(static_cast<int>(s), static_cast<int>(t));
         continue;
       }

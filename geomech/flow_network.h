@@ -4,23 +4,27 @@
 //
 // Geometry: each cluster's fluid domain sits at its circumcentre c, where the perpendiculars
 // from its edges' midpoints meet (§4.7.2); sub-pipe i runs from c to the midpoint m_i of edge i,
-// length l_i = |m_i - c|, direction I_i = (m_i - c) / l_i. (For an obtuse triangle c lies
-// outside it, beyond the longest edge, whose sub-pipe then points inward: Fig 4.18.)
+// m_i - c = l_i n_i with n_i the edge's outward normal and l_i signed (negative where c lies
+// beyond the edge: the longest edge of an obtuse triangle, Fig 4.18).
 // Pipe permeabilities (4.30): per cluster, the three k_i (m^3: permeability times the pipe's
 // width, per metre out of the plane) that reproduce the cluster's permeability tensor,
-//   [kxx, kzz, kxz]^T = 1 / (2 A) M [k_1, k_2, k_3]^T,
-//   M = [[I_11^2 L_1, I_21^2 L_2, I_31^2 L_3], [I_12^2 L_1, ...], [2 I_11 I_12 L_1, ...]],
-// with L_i = 2 l_i, the pipe's length as seen from the cluster (to the mirror image of its
-// domain across the edge): on a mesh of equilateral triangles the network is then exactly the
-// finite-volume scheme on the Voronoi dual, k_i = 2 A k / (3 l_i) . A negative k_i (poor
-// triangles, §4.7.2) is set to 0 and counted, as the thesis suggests; a singular M (a right
-// angle puts c on the hypotenuse: l = 0) is solved in the least-squares sense.
+//   K = 1 / (2 A) sum_i L_i k_i n_i n_i^T, L_i = 2 l_i
+// (the pipe's length as seen from the cluster, to the mirror image of its domain; the thesis's
+// third row, kxy, is the coefficient of P_xz, 2 kxz). For an isotropic K the solution is
+// k_i = k e_i exactly (sum_i e_i l_i n_i n_i^T = A I for every triangle): the network is the
+// two-point finite-volume scheme on the Voronoi dual, consistent on a Delaunay mesh. Where
+// l_i = 0 (c on the edge) k_i = e_i n_i^T K n_i. Clamped to 0 and counted
+// (negative_permeabilities()): a negative k_i (an anisotropic K), a pipe whose sub-pipes'
+// lengths do not add to a positive distance (a non-Delaunay pair), a boundary pipe whose c lies
+// on or beyond its edge (given the length max(|l|, edge / 20)).
 // Flow: the pipe across a shared edge is the two clusters' sub-pipes in series, conductance
-// G = 1 / (mu (l_a / k_a + l_b / k_b)) (m^2 / (Pa s) per metre), Darcy (4.24) q = G (P_a - P_b);
-// the cluster's volume balance (4.26)-(4.27) and the pressure update (4.31):
-//   A Phi c_f dP/dt = -sum_pipes q.
-// Boundary edges: no flow, or a fixed pressure reached through the cluster's own sub-pipe
-// (G = k_a / (mu l_a)).
+// G = 1 / (mu_a l_a / k_a + mu_b l_b / k_b) (m^2 / (Pa s) per metre), Darcy (4.24)
+// q = G (P_a - P_b); the cluster's volume balance (4.26)-(4.27) and the pressure update (4.31):
+//   A Phi c_f dP/dt = -sum_pipes q (+ sources).
+// Two clusters whose circumcentres coincide (a cyclic quadrilateral cut by a diagonal: two right
+// triangles on their hypotenuse) are one domain.
+// Boundary edges: no flow, or a fixed pressure at the midpoint through the cluster's own
+// sub-pipe (G = k_a / (mu_a l_a)).
 // Time stepping: explicit (forward Euler) below the network's stability limit, computed from
 // the Gershgorin bound of C^-1 L (C = A Phi c_f per cluster, L the conductance Laplacian):
 // dt_max = min_a C_a / sum_b G_ab, within a factor 2 of the true limit 2 / lambda_max; or
@@ -49,12 +53,12 @@ using FlowBoundary = std::function<std::optional<double>(double x, double z)>;
 class PipeNetwork {
  public:
   // properties per triangle (as many as mesh.triangles). Throws InputError naming the triangle
-  // for a property out of range.
+  // for a property out of range or a triangle that is clockwise or degenerate.
   PipeNetwork(const TriMesh& mesh, const std::vector<FlowProperties>& properties, const FlowBoundary& boundary);
 
-  // Domains: one per cluster, but two right triangles that share their hypotenuse share their
-  // circumcentre (a zero-length pipe) and are one domain (on a structured mesh of squares cut
-  // by diagonals the network is then the five-point finite-volume scheme on the squares).
+  // Domains: one per cluster, but clusters sharing their circumcentre are one domain (on a
+  // structured mesh of squares cut by diagonals the network is then the five-point
+  // finite-volume scheme on the squares).
   std::size_t n_domains() const { return capacity_.size(); }
   int domain_of(std::size_t triangle) const { return domain_[triangle]; }
   long negative_permeabilities() const { return negative_; }  // sub-pipes clamped to 0 by (4.30)

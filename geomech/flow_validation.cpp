@@ -10,6 +10,7 @@
 #include "geomech/flow_network.h"
 #include "geomech/mesh.h"
 #include "geomech/structured_mesh.h"
+#include "core/error.h"
 #include "geomech/validation.h"
 
 namespace fourd::geomech {
@@ -99,8 +100,8 @@ TriMesh random_bar(double h) {
 // 400 s, refined twice; implicit steps of 0.05 s (backward Euler's own error: 0.25 s steps gave
 // an rms 1e-4 of P_L larger on the finest meshes, 0.05 s about 2e-5), and the explicit scheme at
 // its computed stability limit on the finest random mesh. Tolerances: the rms at h = 1.25 m
-// at most 1e-3 of P_L (second order from 3e-3 at 5 m); the uniform mesh is the five-point
-// finite-volume scheme, second order (+-0.3).
+// at most 4e-4 of P_L (second order from 3e-3 at 5 m predicts 1.9e-4; twice that); the uniform
+// mesh is the five-point finite-volume scheme, second order (+-0.3).
 validation::Result flow_bar_4_33() {
   using validation::Compare;
   validation::Result res;
@@ -125,16 +126,16 @@ validation::Result flow_bar_4_33() {
   // the uniform mesh is the five-point finite-volume scheme: second order in h
   const double order_uni = std::log2(uni[1].rms[0] / uni[2].rms[0]);
   const double order_ran = std::log2(ran[1].rms[0] / ran[2].rms[0]);
-  res.figures.push_back({"uniform mesh, h = 1.25 m: rms error at 100 s / P_L", uni[2].rms[0], 0.0, 1e-3, Compare::at_most, "1"});
-  res.figures.push_back({"uniform mesh, h = 1.25 m: rms error at 400 s / P_L", uni[2].rms[1], 0.0, 1e-3, Compare::at_most, "1"});
+  res.figures.push_back({"uniform mesh, h = 1.25 m: rms error at 100 s / P_L", uni[2].rms[0], 0.0, 4e-4, Compare::at_most, "1"});
+  res.figures.push_back({"uniform mesh, h = 1.25 m: rms error at 400 s / P_L", uni[2].rms[1], 0.0, 4e-4, Compare::at_most, "1"});
   res.figures.push_back({"uniform mesh: order of the rms error at 100 s in h (2.5 -> 1.25 m)", order_uni, 2.0, 0.3, Compare::absolute, "1"});
-  res.figures.push_back({"random mesh, h = 1.25 m: rms error at 100 s / P_L", ran[2].rms[0], 0.0, 1e-3, Compare::at_most, "1"});
-  res.figures.push_back({"random mesh, h = 1.25 m: rms error at 400 s / P_L", ran[2].rms[1], 0.0, 1e-3, Compare::at_most, "1"});
+  res.figures.push_back({"random mesh, h = 1.25 m: rms error at 100 s / P_L", ran[2].rms[0], 0.0, 4e-4, Compare::at_most, "1"});
+  res.figures.push_back({"random mesh, h = 1.25 m: rms error at 400 s / P_L", ran[2].rms[1], 0.0, 4e-4, Compare::at_most, "1"});
   // Gmsh's random meshes are not nested (their quality changes with h): a wider band
   res.figures.push_back({"random mesh: order of the rms error at 100 s in h (2.5 -> 1.25 m)", order_ran, 2.0, 0.5, Compare::absolute, "1"});
   // explicit at the stability limit against implicit, the finest random mesh
   const BarRun ex = bar(random_bar(1.25), 1e9, true);
-  res.figures.push_back({"random mesh, h = 1.25 m: explicit (at the computed limit) rms error at 400 s / P_L", ex.rms[1], 0.0, 1e-3,
+  res.figures.push_back({"random mesh, h = 1.25 m: explicit (at the computed limit) rms error at 400 s / P_L", ex.rms[1], 0.0, 4e-4,
                          Compare::at_most, "1"});
   res.notes.push_back(fmt::format("explicit limit on the finest random mesh {:.3g} s ({} domains, {} negative sub-pipe "
                                   "permeabilities clamped); on the finest uniform mesh {:.3g} s",
@@ -186,11 +187,17 @@ validation::Result flow_line_source() {
   const TriMesh mesh = mesh_section(g, o);
   PipeNetwork net(mesh, std::vector<FlowProperties>(mesh.triangles.size(), FlowProperties{k, k, 0, phi, mu, ct}), nullptr);
   const int well = net.domain_at(xw, zw);
+  if (well < 0) throw NumericalError("flow.line_source: the well lies in no triangle of the mesh");
+  // the source acts at its domain's centre (2.7 m from the well here): radii from there (from
+  // the well itself the offset alone gives an rms of 3 % at 50 m, (delta / r) |d ln dp / d ln r|
+  // / sqrt2)
+  const double xs = net.centres()[static_cast<std::size_t>(well)][0], zs = net.centres()[static_cast<std::size_t>(well)][1];
   std::vector<double> source(net.n_domains(), 0.0), p(net.n_domains(), 0.0);
   source[static_cast<std::size_t>(well)] = Q;
   const double amplitude = Q * mu / (4 * kPi * k);
   validation::Result res;
-  validation::Table t{"line source: the network's dp against (Q mu / 4 pi k) E1(r^2 / 4 D t)", {"t", "r m", "network kPa", "E1 kPa", "error"},
+  validation::Table t{"line source: the network's dp against (Q mu / 4 pi k) E1(r^2 / 4 D t), domain by domain",
+                      {"t", "r m", "domains", "E1 at r kPa", "mean error", "rms error"},
                       {}};
   validation::Plot plot{"line_source", "A well at constant rate: dp against r (the line source)", "r (m)", "dp (kPa)", {}};
   double worst = 0;
@@ -206,31 +213,40 @@ validation::Result flow_line_source() {
       ref.y.push_back(amplitude * gsl_sf_expint_E1(r * r / (4 * D * t_end)) * 1e-3);
     }
     for (std::size_t d = 0; d < p.size(); d += 3) {
-      const double r = std::hypot(net.centres()[d][0] - xw, net.centres()[d][1] - zw);
-      if (r > 10 && r < 600 && std::fabs(net.centres()[d][1] - zw) < 20 && net.centres()[d][0] > xw) num.x.push_back(r), num.y.push_back(p[d] * 1e-3);
+      const double r = std::hypot(net.centres()[d][0] - xs, net.centres()[d][1] - zs);
+      if (r > 10 && r < 600 && std::fabs(net.centres()[d][1] - zs) < 20 && net.centres()[d][0] > xs) num.x.push_back(r), num.y.push_back(p[d] * 1e-3);
     }
     plot.curves.push_back(ref);
     plot.curves.push_back(num);
     for (double r : {50.0, 100.0, 200.0, 400.0}) {
-      double sum = 0;
+      // every domain within 2 % of r against E1 at its own radius: the mean (bias) and the rms
+      // of the relative errors (the rms is the figure: angular errors do not cancel in it)
+      double sum = 0, ss = 0;
       long n = 0;
       for (std::size_t d = 0; d < p.size(); ++d) {
-        const double rd = std::hypot(net.centres()[d][0] - xw, net.centres()[d][1] - zw);
-        if (std::fabs(rd / r - 1) < 0.02) sum += p[d] - amplitude * gsl_sf_expint_E1(rd * rd / (4 * D * t_end)), ++n;
+        const double rd = std::hypot(net.centres()[d][0] - xs, net.centres()[d][1] - zs);
+        if (std::fabs(rd / r - 1) >= 0.02) continue;
+        const double e = p[d] / (amplitude * gsl_sf_expint_E1(rd * rd / (4 * D * t_end))) - 1;
+        sum += e, ss += e * e, ++n;
       }
+      if (n < 8) throw NumericalError(fmt::format("flow.line_source: {} domains within 2 % of r = {:g} m: too few to compare", n, r));
+      const double bias = sum / static_cast<double>(n), rms = std::sqrt(ss / static_cast<double>(n));
+      // the figure within 1.5 diffusion lengths sqrt(4 D t) (at 6 h, 400 m is 1.9 of them out,
+      // where dp is 0.2 % of its value at 50 m, E1's exponential tail, which the 35 m cells there
+      // resolve poorly: in the table, not the figure)
+      if (r <= 1.5 * std::sqrt(4 * D * t_end)) worst = std::max(worst, rms);
       const double exact = amplitude * gsl_sf_expint_E1(r * r / (4 * D * t_end));
-      const double err = sum / static_cast<double>(std::max(1L, n)) / exact;
-      worst = std::max(worst, std::fabs(err));
-      t.rows.push_back({fmt::format("{:g} h", t_end / 3600), fmt::format("{:g}", r), fmt::format("{:.3f}", (exact + err * exact) * 1e-3),
-                        fmt::format("{:.3f}", exact * 1e-3), fmt::format("{:+.2f} %", 100 * err)});
+      t.rows.push_back({fmt::format("{:g} h", t_end / 3600), fmt::format("{:g}", r), fmt::format("{}", n),
+                        fmt::format("{:.3f}", exact * 1e-3), fmt::format("{:+.2f} %", 100 * bias), fmt::format("{:.2f} %", 100 * rms)});
     }
   }
   res.tables.push_back(t);
   res.plots.push_back(plot);
-  // the near-well domains are 5 m across, the radii 10 to 80 cells out: second order leaves
-  // ~(5 / 50)^2 of the curvature's effect; backward Euler's 60 s against the 6 h diffusion
-  // time to 100 m: within 2 %
-  res.figures.push_back({"largest |mean dp / E1 - 1| at 50-400 m after 6 h and 1 day", worst, 0.0, 0.02, Compare::at_most, "1"});
+  // 5 m domains within 150 m (the radii 50 and 100 m 10 and 20 cells out), then growing to
+  // ~40 m at 400 m: the outer mesh's coarseness dominates at the larger radii and later times
+  // (the error grows from 6 h to a day as the front crosses it); within 2 %
+  res.figures.push_back({"largest rms |dp / E1 - 1| over the domains at 50-400 m within 1.5 sqrt(4 D t), 6 h and 1 day", worst, 0.0,
+                         0.02, Compare::at_most, "1"});
   res.notes.push_back(fmt::format("{} domains, {} clamped; the well's domain at ({:.1f}, {:.1f}) m", net.n_domains(),
                                   net.negative_permeabilities(), net.centres()[static_cast<std::size_t>(well)][0],
                                   net.centres()[static_cast<std::size_t>(well)][1]));

@@ -111,13 +111,17 @@ TEST_CASE("the explicit step refuses a step above the network's computed stabili
   const std::vector<FlowProperties> prop(mesh.triangles.size(), FlowProperties{1, 1, 0, 1, 1, 1});
   PipeNetwork net(mesh, prop, [](double x, double) -> std::optional<double> { return x < 1e-9 ? std::optional<double>(1.0) : std::nullopt; });
   // squares of 5 m, the diagonals' pairs merged: 20 domains of 25 m^2, pipes of k / mu = 1:
-  // C / sum G = 25 / 4 for an inner domain
+  // the x = 0 column's domains have three neighbours' pipes at most and the fixed pressure's
+  // half-length pipe (conductance 2): C / sum G = 25 / 4 there, the smallest
   CHECK(net.n_domains() == 20);
   CHECK(net.stable_timestep() == Approx(25.0 / 4).epsilon(1e-12));
   std::vector<double> p(net.n_domains(), 0.0);
   CHECK_THROWS_WITH(net.step_explicit(p, 1.01 * net.stable_timestep()), Catch::Matchers::Contains("stability limit"));
   for (int s = 0; s < 200; ++s) net.step_explicit(p, net.stable_timestep());
-  for (double v : p) CHECK(std::fabs(v) <= 1.0 + 1e-12);  // bounded, and between its bounds
+  for (double v : p) {  // bounded, between its bounds (a monotone scheme at the limit)
+    CHECK(v >= -1e-12);
+    CHECK(v <= 1.0 + 1e-12);
+  }
   CHECK_THROWS_AS(PipeNetwork(mesh, std::vector<FlowProperties>(mesh.triangles.size(), FlowProperties{-1, 1, 0, 1, 1, 1}), nullptr),
                   InputError);
 }
@@ -142,4 +146,48 @@ TEST_CASE("a well's injected volume is the network's stored volume in a closed b
     CHECK(stored == Approx(1e-4 * 100 * dt).epsilon(1e-9));
     CHECK(p[static_cast<std::size_t>(well)] == *std::max_element(p.begin(), p.end()));
   }
+}
+
+TEST_CASE("(4.30) with a full tensor: the sub-pipes' permeabilities sum back to K, kxz included", "[geomech]") {
+  // one acute triangle held at fixed pressures on its three edges: each boundary pipe is the
+  // sub-pipe itself, g_i = k_i / (mu l_i), so k_i = g_i mu l_i; (1 / 2A) sum_i 2 l_i k_i n_i n_i^T
+  // must be the tensor
+  TriMesh m;
+  m.nodes = {{0, 0}, {9, 1}, {3, 7}};
+  m.triangles = {{0, 1, 2}};
+  m.material = {0};
+  m.compartment = {-1};
+  // a tensor mild enough that (4.30)'s three k_i stay positive on this triangle (a stronger
+  // anisotropy gives a negative one, clamped and counted)
+  const FlowProperties f{1.2e-13, 1e-13, 0.1e-13, 0.2, 1e-3, 1e-9};
+  PipeNetwork net(m, {f}, [](double, double) -> std::optional<double> { return 0.0; });
+  REQUIRE(net.negative_permeabilities() == 0);
+  REQUIRE(net.pipes().size() == 3);
+  const Point2 c = net.centres()[0];
+  const double A = 0.5 * (9 * 7 - 1 * 3);
+  double kxx = 0, kzz = 0, kxz = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Point2 &u = m.nodes[static_cast<std::size_t>(i)], &v = m.nodes[static_cast<std::size_t>((i + 1) % 3)];
+    const double e = std::hypot(v[0] - u[0], v[1] - u[1]), nx = (v[1] - u[1]) / e, nz = -(v[0] - u[0]) / e;
+    const double l = (0.5 * (u[0] + v[0]) - c[0]) * nx + (0.5 * (u[1] + v[1]) - c[1]) * nz;
+    REQUIRE(l > 0.05 * e);  // acute: c inside, no length floor
+    // the boundary pipes come in the order of their edges' sorted node pairs
+    const std::pair<int, int> key{std::min(i, (i + 1) % 3), std::max(i, (i + 1) % 3)};
+    const int order = key == std::pair<int, int>{0, 1} ? 0 : key == std::pair<int, int>{0, 2} ? 1 : 2;
+    const double g = net.pipes()[static_cast<std::size_t>(order)].g;
+    const double k = g * f.viscosity * l;
+    kxx += 2 * l * k * nx * nx / (2 * A);
+    kzz += 2 * l * k * nz * nz / (2 * A);
+    kxz += 2 * l * k * nx * nz / (2 * A);
+  }
+  CHECK(kxx == Approx(f.kxx).epsilon(1e-9));
+  CHECK(kzz == Approx(f.kzz).epsilon(1e-9));
+  CHECK(kxz == Approx(f.kxz).epsilon(1e-9));
+  // the stronger anisotropy: clamped and counted
+  PipeNetwork strong(m, {FlowProperties{4e-13, 1e-13, 0.8e-13, 0.2, 1e-3, 1e-9}}, [](double, double) -> std::optional<double> { return 0.0; });
+  CHECK(strong.negative_permeabilities() == 1);
+  // a clockwise triangle is refused
+  TriMesh cw = m;
+  cw.triangles = {{0, 2, 1}};
+  CHECK_THROWS_WITH(PipeNetwork(cw, {f}, nullptr), Catch::Matchers::Contains("counter-clockwise"));
 }
